@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.20)
+project(teamtask VERSION 0.1.0 LANGUAGES CXX)
+
+# teamtask: benchmark and verification toolkit for decentralized task
+# allocation (CBBA, CNP) against integer-program optima.
+#
+# Module layout (arrows point to what a module may use; no cycles):
+#   model      <- io, scoring, instances, verify
+#   scoring    <- solvers/*
+#   verify     depends on model only (never on scoring or solvers)
+#   cli, bench, tests on top of everything.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TEAMTASK_BUILD_TESTS "Build the test suite" ON)
+option(TEAMTASK_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
+option(TEAMTASK_WERROR "Treat warnings as errors" OFF)
+
+add_library(teamtask_warnings INTERFACE)
+target_compile_options(teamtask_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+  -Wconversion -Wno-sign-conversion -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual)
+if(TEAMTASK_WERROR)
+  target_compile_options(teamtask_warnings INTERFACE -Werror)
+endif()
+
+find_package(nlohmann_json 3.10 CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+
+# Every first-party target calls this: C++20, warnings, include root.
+function(teamtask_target name)
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE teamtask_warnings)
+endfunction()
+
+add_subdirectory(model)
+add_subdirectory(io)
+add_subdirectory(scoring)
+add_subdirectory(instances)
+add_subdirectory(verify)
+add_subdirectory(solvers)
+add_subdirectory(cli)
+
+if(TEAMTASK_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest CONFIG REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+if(TEAMTASK_BUILD_BENCH)
+  find_package(benchmark CONFIG REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,48 @@
+#pragma once
+// Seeded instance families (issue 2): the same options give a byte-identical
+// instance on every run and machine (own generator, see instances/rng.hpp).
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "model/problem.hpp"
+
+namespace teamtask::instances {
+
+enum class Family { uniform, clustered, tight_windows, heterogeneous, return_deadline, tethered };
+/// CLI name of a family: "uniform", "clustered", "tight-windows", "heterogeneous", "return", "tethered".
+const char* to_string(Family f);
+std::optional<Family> parse_family(const std::string& name);
+std::vector<std::string> family_names();
+
+/// Communication graph requested on the command line; range and the named
+/// shapes become SPEC `network` objects ("range" or explicit "edges").
+enum class NetworkShape { full, range, line, ring, star, tree };
+const char* to_string(NetworkShape s);
+std::optional<NetworkShape> parse_network_shape(const std::string& name);
+
+/// Parameter ranges: `teamtask` (documented in docs/instances.md) or `mit`
+/// (the MIT reference CBBA code's defaults).
+enum class Profile { teamtask, mit };
+
+struct GeneratorOptions {
+  Family family = Family::uniform;
+  int agents = 5;                         ///< N_a >= 1
+  int tasks = 20;                         ///< N_t >= 0 (tethered: must equal agents)
+  std::uint64_t seed = 1;
+  std::optional<int> max_bundle;          ///< L_t; default per family
+  NetworkShape network = NetworkShape::full;
+  double range = 0.0;                     ///< for NetworkShape::range (m)
+  Profile profile = Profile::teamtask;
+  FuelModel fuel_model = FuelModel::constant;
+  /// Every problem in the options; returns one message per problem (empty: valid).
+  std::vector<std::string> validate() const;
+};
+
+/// The instance named "<family>-a<N>-t<M>-s<seed>". Throws std::invalid_argument
+/// when options.validate() is not empty.
+Problem generate(const GeneratorOptions& options);
+
+}  // namespace teamtask::instances

@@ -1,0 +1,43 @@
+#pragma once
+// JSON at the edge (SPEC 1 and 5): reading and writing instance and solution
+// files. Core headers stay JSON-free; only io/ includes nlohmann_json.
+//
+// Every read error is an InputError whose message has the form
+//   "<file>: <json.path>: expected <what>[, got <what>]"
+// e.g. "inst.json: tasks[2].end: expected a number, got string". A syntax
+// error names the byte offset instead of a path.
+
+#include <string>
+
+#include "model/problem.hpp"
+#include "model/solution.hpp"
+
+namespace teamtask::io {
+
+/// Parses and validates an instance document. `origin` names the source in
+/// messages (usually the file name). Throws InputError.
+Problem parse_problem(const std::string& text, const std::string& origin);
+/// Reads an instance file. Throws InputError (also for an unreadable file).
+Problem read_problem(const std::string& file);
+
+/// The instance as `teamtask-instance/1` JSON text (pretty-printed, keys in a
+/// fixed order, so equal problems give byte-identical text).
+std::string problem_to_json(const Problem& problem);
+
+/// Parses a `teamtask-solution/1` document (structure and types only; the
+/// contents are the checker's business). Throws InputError.
+SolutionRecord parse_solution(const std::string& text, const std::string& origin);
+SolutionRecord read_solution(const std::string& file);
+
+/// The solution as `teamtask-solution/1` JSON text.
+std::string solution_to_json(const SolutionRecord& solution);
+
+/// Writes `content` to `file` atomically: to a temporary file in the same
+/// directory, flushed, then renamed over `file`. On failure nothing is left
+/// behind and InputError is thrown.
+void write_file_atomic(const std::string& file, const std::string& content);
+
+/// Whole content of a file. Throws InputError when it cannot be read.
+std::string read_file(const std::string& file);
+
+}  // namespace teamtask::io

@@ -1,0 +1,35 @@
+#pragma once
+// Typed errors raised at the boundary between input and the model.
+
+#include <stdexcept>
+#include <string>
+
+namespace teamtask {
+
+/// A value of the problem breaks a rule of SPEC 1. `path` is the JSON path of
+/// the offending value as the user wrote it (e.g. "tasks[2].end").
+class ModelError : public std::runtime_error {
+ public:
+  ModelError(std::string path, const std::string& what)
+      : std::runtime_error(what), path_(std::move(path)) {}
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+/// Bad input from a file or the command line: one sentence naming the file,
+/// the JSON path and what was expected. The CLI maps it to exit status 2.
+class InputError : public std::runtime_error {
+ public:
+  explicit InputError(const std::string& what) : std::runtime_error(what) {}
+};
+
+/// A method cannot handle a (valid) instance, e.g. moving targets before they
+/// are supported, or a disconnected network for a decentralized method. Exit 2.
+class UnsupportedError : public std::runtime_error {
+ public:
+  explicit UnsupportedError(const std::string& what) : std::runtime_error(what) {}
+};
+
+}  // namespace teamtask

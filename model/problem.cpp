@@ -1,0 +1,251 @@
+#include "model/problem.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <set>
+
+#include "model/error.hpp"
+
+namespace teamtask {
+namespace {
+
+std::string at(const char* array, std::size_t k, const char* field) {
+  return std::string(array) + "[" + std::to_string(k) + "]." + field;
+}
+
+void require_finite(double v, const std::string& path) {
+  if (!std::isfinite(v)) throw ModelError(path, "expected a finite number");
+}
+
+void require_finite(const Point& p, const std::string& prefix) {
+  require_finite(p.x, prefix + "x");
+  require_finite(p.y, prefix + "y");
+  require_finite(p.z, prefix + "z");
+}
+
+void validate_agents(const std::vector<Agent>& agents) {
+  std::set<int> seen;
+  for (std::size_t k = 0; k < agents.size(); ++k) {
+    const Agent& a = agents[k];
+    if (a.id < 0) throw ModelError(at("agents", k, "id"), "expected a non-negative integer id");
+    if (!seen.insert(a.id).second) {
+      throw ModelError(at("agents", k, "id"),
+                       "expected a unique agent id, but id " + std::to_string(a.id) +
+                           " appears twice");
+    }
+    require_finite(a.avail, at("agents", k, "avail"));
+    require_finite(a.start, at("agents", k, ""));
+    require_finite(a.velocity, at("agents", k, "velocity"));
+    if (!(a.velocity > 0.0)) {
+      throw ModelError(at("agents", k, "velocity"), "expected a velocity > 0");
+    }
+    require_finite(a.fuel, at("agents", k, "fuel"));
+    if (a.fuel < 0.0) throw ModelError(at("agents", k, "fuel"), "expected a fuel cost >= 0");
+    if (a.return_by) require_finite(*a.return_by, at("agents", k, "return_by"));
+    if (a.return_to) require_finite(*a.return_to, at("agents", k, "return_to."));
+  }
+}
+
+void validate_tasks(const std::vector<Task>& tasks) {
+  std::set<int> seen;
+  for (std::size_t k = 0; k < tasks.size(); ++k) {
+    const Task& t = tasks[k];
+    if (t.id < 0) throw ModelError(at("tasks", k, "id"), "expected a non-negative integer id");
+    if (!seen.insert(t.id).second) {
+      throw ModelError(at("tasks", k, "id"), "expected a unique task id, but id " +
+                                                 std::to_string(t.id) + " appears twice");
+    }
+    require_finite(t.value, at("tasks", k, "value"));
+    if (t.value < 0.0) throw ModelError(at("tasks", k, "value"), "expected a value >= 0");
+    require_finite(t.start, at("tasks", k, "start"));
+    require_finite(t.end, at("tasks", k, "end"));
+    if (t.start > t.end) {
+      throw ModelError(at("tasks", k, "end"), "expected end >= start (" + std::to_string(t.start) +
+                                                  "), got " + std::to_string(t.end));
+    }
+    require_finite(t.duration, at("tasks", k, "duration"));
+    if (t.duration < 0.0) {
+      throw ModelError(at("tasks", k, "duration"), "expected a duration >= 0");
+    }
+    require_finite(t.pos, at("tasks", k, ""));
+    require_finite(t.discount, at("tasks", k, "discount"));
+    if (t.discount < 0.0) {
+      throw ModelError(at("tasks", k, "discount"), "expected a discount >= 0");
+    }
+    if (t.vel) require_finite(*t.vel, at("tasks", k, "v"));
+  }
+}
+
+void validate_compatibility(const Problem::Data& d) {
+  if (!d.compatibility) return;
+  std::set<std::string> task_types;
+  for (const Task& t : d.tasks) task_types.insert(t.type);
+  for (const auto& [agent_type, allowed] : *d.compatibility) {
+    for (std::size_t k = 0; k < allowed.size(); ++k) {
+      if (!task_types.contains(allowed[k])) {
+        throw ModelError("compatibility." + agent_type + "[" + std::to_string(k) + "]",
+                         "expected a task type used by some task, got unknown type \"" +
+                             allowed[k] + "\"");
+      }
+    }
+  }
+}
+
+void validate_network(const Problem::Data& d) {
+  const Network& n = d.network;
+  if (n.kind == Network::Kind::range) {
+    require_finite(n.range, "network.range");
+    if (n.range < 0.0) throw ModelError("network.range", "expected a range >= 0");
+  }
+  if (n.kind != Network::Kind::edges) return;
+  std::set<int> ids;
+  for (const Agent& a : d.agents) ids.insert(a.id);
+  for (std::size_t k = 0; k < n.edges.size(); ++k) {
+    const auto [u, v] = n.edges[k];
+    const std::string path = "network.edges[" + std::to_string(k) + "]";
+    if (!ids.contains(u)) {
+      throw ModelError(path + "[0]", "expected an agent id, got unknown agent " + std::to_string(u));
+    }
+    if (!ids.contains(v)) {
+      throw ModelError(path + "[1]", "expected an agent id, got unknown agent " + std::to_string(v));
+    }
+    if (u == v) throw ModelError(path, "expected an edge between two different agents");
+  }
+}
+
+void validate(const Problem::Data& d) {
+  if (d.max_bundle < 1) throw ModelError("max_bundle", "expected max_bundle >= 1");
+  if (d.distance.decimals < 0 || d.distance.decimals > 9) {
+    throw ModelError("distance.decimals", "expected decimals between 0 and 9");
+  }
+  validate_agents(d.agents);
+  validate_tasks(d.tasks);
+  validate_compatibility(d);
+  validate_network(d);
+}
+
+std::vector<std::pair<int, int>> id_table(const auto& items) {
+  std::vector<std::pair<int, int>> table;
+  table.reserve(items.size());
+  for (std::size_t k = 0; k < items.size(); ++k) table.emplace_back(items[k].id, static_cast<int>(k));
+  return table;  // items are already sorted by id, so the table is too
+}
+
+int lookup(const std::vector<std::pair<int, int>>& table, int id) {
+  const auto it = std::lower_bound(table.begin(), table.end(), std::pair<int, int>{id, -1});
+  return (it != table.end() && it->first == id) ? it->second : kNone;
+}
+
+}  // namespace
+
+Problem::Problem(Data data) : data_(std::move(data)) {
+  validate(data_);
+  std::stable_sort(data_.agents.begin(), data_.agents.end(),
+                   [](const Agent& a, const Agent& b) { return a.id < b.id; });
+  std::stable_sort(data_.tasks.begin(), data_.tasks.end(),
+                   [](const Task& a, const Task& b) { return a.id < b.id; });
+  agent_ids_ = id_table(data_.agents);
+  task_ids_ = id_table(data_.tasks);
+
+  const std::size_t na = data_.agents.size();
+  const std::size_t nt = data_.tasks.size();
+  compatible_.assign(na * nt, 1);
+  if (data_.compatibility) {
+    for (std::size_t i = 0; i < na; ++i) {
+      const auto it = data_.compatibility->find(data_.agents[i].type);
+      for (std::size_t j = 0; j < nt; ++j) {
+        const bool ok = it != data_.compatibility->end() &&
+                        std::find(it->second.begin(), it->second.end(), data_.tasks[j].type) !=
+                            it->second.end();
+        compatible_[i * nt + j] = ok ? 1 : 0;
+      }
+    }
+  }
+  for (const Task& t : data_.tasks) has_moving_tasks_ = has_moving_tasks_ || t.vel.has_value();
+
+  neighbours_.assign(na, {});
+  switch (data_.network.kind) {
+    case Network::Kind::full:
+      for (std::size_t i = 0; i < na; ++i) {
+        for (std::size_t k = 0; k < na; ++k) {
+          if (k != i) neighbours_[i].push_back(static_cast<int>(k));
+        }
+      }
+      break;
+    case Network::Kind::range:
+      for (std::size_t i = 0; i < na; ++i) {
+        for (std::size_t k = 0; k < na; ++k) {
+          if (k != i && euclidean(data_.agents[i].start, data_.agents[k].start) <=
+                            data_.network.range) {
+            neighbours_[i].push_back(static_cast<int>(k));
+          }
+        }
+      }
+      break;
+    case Network::Kind::edges:
+      for (const auto& [u, v] : data_.network.edges) {
+        const int a = agent_index(u);
+        const int b = agent_index(v);
+        neighbours_[a].push_back(b);
+        neighbours_[b].push_back(a);
+      }
+      for (auto& list : neighbours_) {
+        std::sort(list.begin(), list.end());
+        list.erase(std::unique(list.begin(), list.end()), list.end());
+      }
+      break;
+  }
+}
+
+AgentIndex Problem::agent_index(int id) const { return lookup(agent_ids_, id); }
+TaskIndex Problem::task_index(int id) const { return lookup(task_ids_, id); }
+
+namespace {
+// Hop distances from `source`; kNone for unreachable agents.
+std::vector<int> bfs(const std::vector<std::vector<AgentIndex>>& adj, AgentIndex source) {
+  std::vector<int> dist(adj.size(), kNone);
+  std::deque<AgentIndex> queue{source};
+  dist[source] = 0;
+  while (!queue.empty()) {
+    const AgentIndex u = queue.front();
+    queue.pop_front();
+    for (const AgentIndex v : adj[u]) {
+      if (dist[v] == kNone) {
+        dist[v] = dist[u] + 1;
+        queue.push_back(v);
+      }
+    }
+  }
+  return dist;
+}
+}  // namespace
+
+bool Problem::network_connected() const {
+  if (neighbours_.size() <= 1) return true;
+  const auto dist = bfs(neighbours_, 0);
+  return std::none_of(dist.begin(), dist.end(), [](int d) { return d == kNone; });
+}
+
+int Problem::network_diameter() const {
+  const int n = num_agents();
+  if (n <= 1) return 0;
+  if (data_.network.kind == Network::Kind::full) return 1;
+  int diameter = 0;
+  for (int s = 0; s < n; ++s) {
+    for (const int d : bfs(neighbours_, s)) {
+      if (d == kNone) return kNone;
+      diameter = std::max(diameter, d);
+    }
+  }
+  return diameter;
+}
+
+void require_static_targets(const Problem& problem, const std::string& method) {
+  if (problem.has_moving_tasks()) {
+    throw UnsupportedError("method '" + method +
+                           "' does not support moving targets (tasks with vx/vy/vz) yet");
+  }
+}
+
+}  // namespace teamtask

@@ -1,0 +1,141 @@
+#pragma once
+// The problem model (SPEC 1-2): agents (the seed's UAV fields, section 1.3),
+// tasks (the seed's target fields), type compatibility, the communication
+// network, L_t, the fuel model and the distance convention.
+//
+// A Problem is an immutable value: built from Problem::Data by the JSON reader,
+// a generator or an importer, validated once in the constructor, then passed
+// as `const Problem&` everywhere.
+//
+// Index convention: agents and tasks are stored sorted by ascending id, and
+// every solver works with indices into these arrays (AgentIndex, TaskIndex).
+// Because the order is by id, "lowest id" tie rules (SPEC 3) are "lowest
+// index" rules. Ids appear only at the I/O edge.
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "model/geometry.hpp"
+
+namespace teamtask {
+
+using AgentIndex = int;  ///< position of an agent in Problem::agents() (id order)
+using TaskIndex = int;   ///< position of a task in Problem::tasks() (id order)
+inline constexpr int kNone = -1;  ///< "no agent" / "no task"
+
+/// Feasibility tolerance on every time inequality (SPEC 2), in seconds.
+inline constexpr double kTimeTolerance = 1e-6;
+
+enum class FuelModel {
+  constant,  ///< each task costs fuel_i * d(agent_i, j), whatever the order (CBBA reference)
+  path,      ///< fuel_i * distance actually flown (+ return leg when return_by is set)
+};
+
+/// One UAV (seed 1.3 "Possible UAVs fields").
+struct Agent {
+  int id = 0;                           ///< unique non-negative id
+  std::string type;                     ///< agent type, key of the compatibility map
+  double avail = 0.0;                   ///< time the agent becomes available (s)
+  Point start;                          ///< start position (m)
+  double velocity = 1.0;                ///< cruise speed (m/s), > 0
+  double fuel = 0.0;                    ///< fuel cost per metre flown, >= 0
+  std::optional<double> return_by;      ///< return deadline at `home`, if any
+  std::optional<Point> return_to;       ///< explicit return position, if given
+  Point home() const { return return_to.value_or(start); }  ///< where the agent returns
+};
+
+/// One target (seed 1.3 "Possible target (task) fields").
+struct Task {
+  int id = 0;               ///< unique non-negative id
+  std::string type;         ///< task type
+  double value = 0.0;       ///< reward, >= 0
+  double start = 0.0;       ///< earliest start of execution (s)
+  double end = 0.0;         ///< latest start of execution (s), >= start
+  double duration = 0.0;    ///< execution time (s), >= 0
+  Point pos;                ///< position (m) at time 0
+  double discount = 0.0;    ///< lambda >= 0 of the time-discounted reward
+  std::optional<Point> vel;  ///< velocity (m/s) of a moving target (SPEC 4), if any
+};
+
+/// The communication graph of the decentralized methods.
+struct Network {
+  enum class Kind { full, range, edges };
+  Kind kind = Kind::full;
+  double range = 0.0;                         ///< for Kind::range (m)
+  std::vector<std::pair<int, int>> edges;     ///< for Kind::edges, by agent id
+};
+
+class Problem {
+ public:
+  /// Everything the user specifies; the constructor validates it.
+  struct Data {
+    std::string name;
+    int max_bundle = 1;  ///< L_t
+    FuelModel fuel_model = FuelModel::constant;
+    std::vector<Agent> agents;
+    std::vector<Task> tasks;
+    /// agent type -> task types it may perform; nullopt: everyone does everything.
+    std::optional<std::map<std::string, std::vector<std::string>>> compatibility;
+    Network network;
+    DistanceRule distance;
+    /// Top-level "x-..." extension members, kept verbatim as JSON text.
+    std::map<std::string, std::string> extensions;
+  };
+
+  /// Validates `data` (SPEC 1) and derives compatibility and adjacency.
+  /// Throws ModelError naming the JSON path of the first offending value,
+  /// counted in the order the data was given (before sorting by id).
+  explicit Problem(Data data);
+
+  const std::string& name() const { return data_.name; }
+  int max_bundle() const { return data_.max_bundle; }
+  FuelModel fuel_model() const { return data_.fuel_model; }
+  const std::vector<Agent>& agents() const { return data_.agents; }
+  const std::vector<Task>& tasks() const { return data_.tasks; }
+  const Agent& agent(AgentIndex i) const { return data_.agents[i]; }
+  const Task& task(TaskIndex j) const { return data_.tasks[j]; }
+  int num_agents() const { return static_cast<int>(data_.agents.size()); }
+  int num_tasks() const { return static_cast<int>(data_.tasks.size()); }
+  const Data& data() const { return data_; }
+
+  /// Index of the agent / task with this id, or kNone.
+  AgentIndex agent_index(int id) const;
+  TaskIndex task_index(int id) const;
+
+  /// May agent i perform task j (by type)?
+  bool compatible(AgentIndex i, TaskIndex j) const {
+    return compatible_[static_cast<std::size_t>(i) * data_.tasks.size() + j] != 0;
+  }
+
+  /// Leg length after the distance convention (SPEC 1 `distance`).
+  double distance(const Point& a, const Point& b) const {
+    return data_.distance.apply(euclidean(a, b));
+  }
+
+  /// True when some task has a velocity (SPEC 4).
+  bool has_moving_tasks() const { return has_moving_tasks_; }
+
+  /// Neighbours of agent i in the communication graph, ascending index.
+  const std::vector<AgentIndex>& neighbours(AgentIndex i) const { return neighbours_[i]; }
+  /// Is the communication graph connected (true for 0 or 1 agents)?
+  bool network_connected() const;
+  /// Diameter (in hops) of the communication graph; kNone when disconnected.
+  int network_diameter() const;
+
+ private:
+  Data data_;
+  std::vector<std::uint8_t> compatible_;          ///< row-major N_a x N_t
+  std::vector<std::vector<AgentIndex>> neighbours_;
+  std::vector<std::pair<int, int>> agent_ids_;    ///< (id, index) sorted by id
+  std::vector<std::pair<int, int>> task_ids_;     ///< (id, index) sorted by id
+  bool has_moving_tasks_ = false;
+};
+
+/// Throws UnsupportedError naming `method` when the problem has moving targets.
+void require_static_targets(const Problem& problem, const std::string& method);
+
+}  // namespace teamtask

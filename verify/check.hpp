@@ -1,0 +1,52 @@
+#pragma once
+// The independent checker (SPEC 2 and 5). It depends only on the model: it
+// shares no code with the scoring engine or any solver, so that a bug there
+// cannot hide itself here.
+
+#include <optional>
+#include <string>
+
+#include "model/problem.hpp"
+#include "model/solution.hpp"
+
+namespace teamtask::verify {
+
+enum class ViolationKind {
+  instance_mismatch,   ///< the solution names another instance
+  unknown_agent,       ///< an agent id not in the instance
+  duplicate_agent,     ///< an agent listed twice
+  missing_agent,       ///< an agent of the instance not listed
+  times_mismatch,      ///< path and times differ in length
+  unknown_task,        ///< a task id not in the instance
+  conflict,            ///< a task in two paths, or twice in one
+  bundle_length,       ///< a path longer than max_bundle
+  incompatible,        ///< a task the agent's type may not perform
+  arrival,             ///< a start time before the agent can be there
+  window,              ///< a start time outside [start, end]
+  return_deadline,     ///< back at home after return_by
+  objective_mismatch,  ///< reported objective differs from the recomputed one
+  bound_below_objective,  ///< a reported bound below the objective
+};
+const char* to_string(ViolationKind kind);
+
+struct Violation {
+  ViolationKind kind;
+  std::string message;  ///< one sentence naming the agent, task and numbers
+};
+
+struct CheckReport {
+  std::optional<Violation> violation;  ///< the first violation found, if any
+  double objective = 0.0;              ///< objective recomputed from the paths and times
+  bool ok() const { return !violation.has_value(); }
+};
+
+/// Relative tolerance on the reported objective: |reported - recomputed| <=
+/// kObjectiveTolerance * max(1, |recomputed|).
+inline constexpr double kObjectiveTolerance = 1e-6;
+
+/// Checks feasibility (SPEC 2, tolerance kTimeTolerance on every time
+/// inequality) and recomputes the objective. Never throws on a bad solution;
+/// throws UnsupportedError for instances with moving targets.
+CheckReport check(const Problem& problem, const SolutionRecord& solution);
+
+}  // namespace teamtask::verify
