@@ -1,1 +1,24 @@
-# placeholder
+# tests/ mirrors the source tree: one folder per module.
+set(TEAMTASK_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(TEAMTASK_BENCHMARKS_DIR ${PROJECT_SOURCE_DIR}/../shared/benchmarks CACHE PATH
+    "Folder of the public benchmark instances (shared/benchmarks)")
+
+# teamtask_test(NAME SOURCES... LIBS libs...): one gtest executable, its tests
+# registered with CTest; TEAMTASK_TEST_DATA and TEAMTASK_BENCHMARKS_DIR are
+# passed as compile definitions.
+function(teamtask_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  teamtask_target(${name})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main GTest::gmock)
+  target_compile_definitions(${name} PRIVATE
+    TEAMTASK_TEST_DATA="${TEAMTASK_TEST_DATA}"
+    TEAMTASK_BENCHMARKS_DIR="${TEAMTASK_BENCHMARKS_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+foreach(module model io scoring instances verify solvers cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()
