@@ -1,1 +1,16 @@
+# cli: the `teamtask` executable (SPEC 6). On top of every other module.
+add_library(teamtask_cli_lib methods.cpp cmd_generate.cpp cmd_import.cpp cmd_solve.cpp
+  cmd_verify.cpp)
+teamtask_target(teamtask_cli_lib)
+target_link_libraries(teamtask_cli_lib PUBLIC teamtask_model CLI11::CLI11
+  PRIVATE teamtask_io teamtask_instances teamtask_verify teamtask_scoring teamtask_sga)
+foreach(method cbba exact cnp)
+  if(TARGET teamtask_${method})
+    target_link_libraries(teamtask_cli_lib PRIVATE teamtask_${method})
+    target_compile_definitions(teamtask_cli_lib PRIVATE TEAMTASK_HAVE_${method})
+  endif()
+endforeach()
 
+add_executable(teamtask main.cpp)
+teamtask_target(teamtask)
+target_link_libraries(teamtask PRIVATE teamtask_cli_lib)

@@ -1,0 +1,70 @@
+// `teamtask solve INSTANCE --method M [--out FILE] ...`
+
+#include <iostream>
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "cli/methods.hpp"
+#include "io/json_io.hpp"
+#include "model/error.hpp"
+
+namespace teamtask::cli {
+namespace {
+
+struct SolveArgs {
+  std::string instance;
+  std::string method;
+  std::string out;
+  MethodOptions options;
+};
+
+void run_solve(const SolveArgs& args) {
+  const MethodInfo* method = find_method(args.method);
+  if (method == nullptr) {
+    throw InputError("--method: expected one of " + method_names() + ", got '" + args.method +
+                     "'");
+  }
+  if (const auto problems = args.options.validate(); !problems.empty()) {
+    throw InputError(problems.front());
+  }
+  const Problem problem = io::read_problem(args.instance);
+  Solution solution = method->run(problem, args.options);
+  solution.options["threads"] = std::to_string(args.options.threads);
+  const std::string json = io::solution_to_json(to_record(problem, solution));
+  if (args.out.empty()) {
+    std::cout << json;
+    return;
+  }
+  io::write_file_atomic(args.out, json);
+  std::cout << problem.name() << "  method=" << solution.method
+            << "  status=" << to_string(solution.status) << "  objective=" << solution.objective
+            << "  runtime_s=" << solution.stats.runtime_s << "  -> " << args.out << "\n";
+}
+
+}  // namespace
+
+void add_solve(CLI::App& app) {
+  auto args = std::make_shared<SolveArgs>();
+  CLI::App* cmd = app.add_subcommand("solve", "Solve an instance with one method");
+  cmd->add_option("instance", args->instance, "Instance file (teamtask-instance/1 JSON)")
+      ->required();
+  cmd->add_option("--method,-m", args->method, "Method: " + method_names())->required();
+  cmd->add_option("--out,-o", args->out,
+                  "Solution file to write (teamtask-solution/1); default: print to stdout");
+  cmd->add_option("--time-limit", args->options.time_limit_s,
+                  "Wall-clock limit of exact methods in seconds")
+      ->default_val(60.0);
+  cmd->add_option("--threads", args->options.threads,
+                  "Worker threads; results are identical for any value")
+      ->default_val(1);
+  cmd->add_option("--max-rounds", args->options.max_rounds,
+                  "Round limit of CBBA/CNP (0: the method's default)")
+      ->default_val(0);
+  cmd->add_flag("--bid-warping", args->options.bid_warping,
+                "CBBA: bid min(c_ij, previous bid) so that the 'path' fuel model converges");
+  cmd->add_option("--seed", args->options.seed, "Random seed of stochastic methods")
+      ->default_val(1);
+  cmd->callback([args] { run_solve(*args); });
+}
+
+}  // namespace teamtask::cli

@@ -1,0 +1,46 @@
+// teamtask: decentralized task allocation (CBBA, CNP) for UAV teams, checked
+// against integer-program optima. See README.md and docs/.
+
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "model/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "teamtask: benchmark and verify decentralized task allocation (CBBA, CNP) for UAV teams\n"
+      "Exit status: 0 success, 1 a verification that fails, 2 bad input or usage."};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "teamtask 0.1.0");
+  teamtask::cli::add_generate(app);
+  teamtask::cli::add_import(app);
+  teamtask::cli::add_solve(app);
+  teamtask::cli::add_verify(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  } catch (const teamtask::cli::VerificationFailed& e) {
+    return e.exit_code;
+  } catch (const teamtask::InputError& e) {
+    std::cerr << "teamtask: error: " << e.what() << "\n";
+    return 2;
+  } catch (const teamtask::UnsupportedError& e) {
+    std::cerr << "teamtask: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "teamtask: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "teamtask: internal error: " << e.what() << "\n";
+    return 3;
+  }
+  return 0;
+}

@@ -1,0 +1,39 @@
+#include "cli/methods.hpp"
+
+#include "solvers/sga/sga.hpp"
+
+namespace teamtask::cli {
+
+std::vector<std::string> MethodOptions::validate() const {
+  std::vector<std::string> problems;
+  if (!(time_limit_s > 0.0)) problems.emplace_back("--time-limit must be > 0");
+  if (threads < 1) problems.emplace_back("--threads must be >= 1");
+  if (max_rounds < 0) problems.emplace_back("--max-rounds must be >= 0");
+  return problems;
+}
+
+const std::vector<MethodInfo>& methods() {
+  static const std::vector<MethodInfo> registry = [] {
+    std::vector<MethodInfo> m;
+    m.push_back({.name = "sga",
+                 .summary = "sequential greedy assignment (centralized reference, SPEC 3)",
+                 .run = [](const Problem& p, const MethodOptions&) { return sga::solve(p); }});
+    return m;
+  }();
+  return registry;
+}
+
+const MethodInfo* find_method(const std::string& name) {
+  for (const MethodInfo& m : methods()) {
+    if (m.name == name) return &m;
+  }
+  return nullptr;
+}
+
+std::string method_names() {
+  std::string names;
+  for (const MethodInfo& m : methods()) names += (names.empty() ? "" : ", ") + m.name;
+  return names;
+}
+
+}  // namespace teamtask::cli

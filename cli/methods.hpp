@@ -1,0 +1,38 @@
+#pragma once
+// The registry of solution methods behind `teamtask solve --method M`.
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "model/problem.hpp"
+#include "model/solution.hpp"
+
+namespace teamtask::cli {
+
+/// Options shared by the methods; each method reads those that apply to it.
+struct MethodOptions {
+  double time_limit_s = 60.0;  ///< wall-clock limit of exact methods (s)
+  int threads = 1;             ///< worker threads (results never depend on it)
+  int max_rounds = 0;          ///< CBBA/CNP round limit; 0 = the method's default
+  bool bid_warping = false;    ///< CBBA bid warping (SPEC 3)
+  std::uint64_t seed = 1;      ///< random seed of stochastic methods (message loss...)
+  /// Problems with the options (empty: valid).
+  std::vector<std::string> validate() const;
+};
+
+struct MethodInfo {
+  std::string name;     ///< --method value
+  std::string summary;  ///< one line for --help
+  std::function<Solution(const Problem&, const MethodOptions&)> run;
+};
+
+/// Every method built into this executable.
+const std::vector<MethodInfo>& methods();
+/// The method called `name`, or nullptr.
+const MethodInfo* find_method(const std::string& name);
+/// "sga, cbba, ..." for messages.
+std::string method_names();
+
+}  // namespace teamtask::cli

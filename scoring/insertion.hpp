@@ -1,0 +1,68 @@
+#pragma once
+// The insertion query of SPEC 3 (seed eq. 2.2-2.3): the best position at
+// which to insert a task into an agent's path whose times never move, its
+// start time and its marginal score.
+//
+// PathState caches, for each gap n = 0..|p| of the path, the finish time and
+// position of the previous stop, the start time and position of the next one,
+// and the length of the leg it replaces. A query is then O(1) per position
+// (two leg lengths, one exp), never a re-walk of the path.
+
+#include <limits>
+#include <span>
+#include <vector>
+
+#include "model/problem.hpp"
+
+namespace teamtask::scoring {
+
+/// Result of an insertion query.
+struct Insertion {
+  int position = kNone;  ///< gap index 0..|p|, kNone when no position is feasible
+  double time = 0.0;     ///< execution start time t = lo of that gap
+  double marginal = -std::numeric_limits<double>::infinity();  ///< S(p + j) - S(p)
+  bool feasible() const { return position != kNone; }
+};
+
+/// One agent's path with fixed execution times, plus the per-gap cache.
+/// Invariant: the times are feasible for the agent (as produced by insertions).
+class PathState {
+ public:
+  PathState(const Problem& problem, AgentIndex agent);
+
+  AgentIndex agent() const { return agent_; }
+  std::span<const TaskIndex> tasks() const { return tasks_; }
+  std::span<const double> times() const { return times_; }
+  int size() const { return static_cast<int>(tasks_.size()); }
+  bool contains(TaskIndex j) const;
+
+  /// Best position for task j (SPEC 3): for each gap the window [lo, hi],
+  /// feasible if lo <= hi + kTimeTolerance, t = lo; marginal = reward(j, lo)
+  /// minus the marginal fuel; ties to the smallest position. Does not check
+  /// compatibility, L_t or whether j is already in the path: callers do.
+  Insertion best_insertion(TaskIndex j) const;
+
+  /// Inserts j at `position` with start time `time` (from best_insertion).
+  void insert(TaskIndex j, int position, double time);
+  /// Removes j from the path; the other tasks keep their times.
+  void remove(TaskIndex j);
+  /// Removes every task.
+  void clear();
+
+ private:
+  void rebuild_gaps();
+
+  const Problem* problem_;
+  AgentIndex agent_;
+  double inv_velocity_;
+  std::vector<TaskIndex> tasks_;  ///< path order
+  std::vector<double> times_;     ///< start time per path entry
+  // Per gap n (size |p| + 1): what precedes and follows an insertion there.
+  std::vector<double> prev_finish_;  ///< avail (n = 0) or finish time of entry n-1
+  std::vector<Point> prev_pos_;      ///< agent start (n = 0) or position of entry n-1
+  std::vector<double> next_time_;    ///< start of entry n; for n = |p| the return deadline bound
+  std::vector<Point> next_pos_;      ///< position of entry n; for n = |p| the home position
+  std::vector<double> replaced_leg_;  ///< d(prev, next) ('path' fuel), 0 where no leg exists
+};
+
+}  // namespace teamtask::scoring

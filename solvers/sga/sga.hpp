@@ -1,0 +1,19 @@
+#pragma once
+// Sequential greedy assignment (SGA, SPEC 3): the centralized reference that
+// CBBA reproduces under diminishing marginal gains (Choi, Brunet & How 2009).
+
+#include "model/problem.hpp"
+#include "model/solution.hpp"
+
+namespace teamtask::sga {
+
+struct Options {};  ///< SGA has no parameters; kept for a uniform solver interface.
+
+/// Starting from empty paths, repeatedly assigns the (agent, task) pair with
+/// the highest marginal score (SPEC 3 insertion rule; ties to the lowest agent
+/// id, then the lowest task id) among unassigned tasks and agents whose bundle
+/// is not full, while that score is > 0. Status `converged`.
+/// Throws UnsupportedError for moving targets.
+Solution solve(const Problem& problem, const Options& options = {});
+
+}  // namespace teamtask::sga
