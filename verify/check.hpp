@@ -47,6 +47,21 @@ inline constexpr double kObjectiveTolerance = 1e-6;
 /// Checks feasibility (SPEC 2, tolerance kTimeTolerance on every time
 /// inequality) and recomputes the objective. Never throws on a bad solution;
 /// throws UnsupportedError for instances with moving targets.
+///
+/// The checks run in the order of ViolationKind, each over the whole solution
+/// (agents in file order, positions in path order, both counted from 0), and
+/// the first violation found is reported; docs/verify.md lists them.
+/// `CheckReport::objective` is the recomputed objective of the times as given
+/// once the structure is sound (ids known, no conflict, lengths, bundle size,
+/// compatibility); it stays 0 when a structural check fails.
 CheckReport check(const Problem& problem, const SolutionRecord& solution);
+
+/// The objective (SPEC 2) of the paths and times of `solution` as given, with
+/// no feasibility check: the sum over agents of value_j * exp(-discount_j *
+/// (t - start_j)) minus the fuel cost of the instance's fuel model; an empty
+/// path scores 0. Throws std::invalid_argument when an agent or task id is not
+/// in the instance or a path and its times differ in length, and
+/// UnsupportedError for instances with moving targets.
+double recompute_objective(const Problem& problem, const SolutionRecord& solution);
 
 }  // namespace teamtask::verify

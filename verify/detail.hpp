@@ -1,0 +1,39 @@
+#pragma once
+// Internal parts of the checker, one pass group per file:
+//   structure.cpp  ids, agents, lengths, conflicts, bundle size, compatibility
+//   schedule.cpp   the feasibility walk of SPEC 2 (arrival, window, return)
+//   objective.cpp  the objective of SPEC 2, recomputed from scratch
+//   format.cpp     numbers and message prefixes
+// Not installed and not part of the module's interface.
+
+#include <optional>
+#include <string>
+
+#include "model/problem.hpp"
+#include "model/solution.hpp"
+#include "verify/check.hpp"
+
+namespace teamtask::verify::detail {
+
+/// Structural checks (instance_mismatch .. incompatible), in ViolationKind order.
+std::optional<Violation> check_structure(const Problem& problem, const SolutionRecord& solution);
+
+/// Time checks (arrival, window, return_deadline), in ViolationKind order.
+/// Requires check_structure() to have passed.
+std::optional<Violation> check_schedule(const Problem& problem, const SolutionRecord& solution);
+
+/// Path score S_i (SPEC 2) of agent `i` following `record` at its times.
+/// Requires known task ids and matching lengths.
+double path_score(const Problem& problem, AgentIndex i, const AgentRecord& record);
+
+/// Shortest decimal text that reads back as `v` ("812.4", "1e-06", "nan").
+std::string num(double v);
+
+/// "agent 3" / "agent 3, task 17 (position 2)": the subject of a message.
+std::string subject(int agent_id);
+std::string subject(int agent_id, int task_id, std::size_t position);
+
+/// " (tolerance 1e-06)" for the time tolerance.
+std::string time_tolerance();
+
+}  // namespace teamtask::verify::detail
