@@ -8,7 +8,7 @@
 namespace teamtask::scoring {
 
 PathState::PathState(const Problem& problem, AgentIndex agent)
-    : problem_(&problem), agent_(agent), inv_velocity_(1.0 / problem.agent(agent).velocity) {
+    : problem_(&problem), agent_(agent), velocity_(problem.agent(agent).velocity) {
   rebuild_gaps();
 }
 
@@ -59,14 +59,14 @@ Insertion PathState::best_insertion(TaskIndex j) const {
     // window end no later gap can be feasible either.
     if (prev_finish_[n] > latest) break;
     const double d_in = problem_->distance(prev_pos_[n], task.pos);
-    const double lo = std::max(task.start, prev_finish_[n] + d_in * inv_velocity_);
+    const double lo = std::max(task.start, prev_finish_[n] + d_in / velocity_);
     if (lo > latest) continue;
     const bool bounded_after = n < m || returns;
     double d_out = 0.0;
     double hi = task.end;
     if (bounded_after) {
       d_out = problem_->distance(task.pos, next_pos_[n]);
-      hi = std::min(hi, next_time_[n] - task.duration - d_out * inv_velocity_);
+      hi = std::min(hi, next_time_[n] - task.duration - d_out / velocity_);
     }
     if (lo > hi + kTimeTolerance) continue;
     if (!path_fuel) {

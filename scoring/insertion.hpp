@@ -54,7 +54,7 @@ class PathState {
 
   const Problem* problem_;
   AgentIndex agent_;
-  double inv_velocity_;
+  double velocity_;  ///< travel time = distance / velocity, exactly as SPEC 2 writes it
   std::vector<TaskIndex> tasks_;  ///< path order
   std::vector<double> times_;     ///< start time per path entry
   // Per gap n (size |p| + 1): what precedes and follows an insertion there.

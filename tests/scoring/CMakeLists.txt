@@ -1,0 +1,2 @@
+teamtask_test(test_scoring SOURCES path_score_test.cpp insertion_test.cpp
+  LIBS teamtask_scoring teamtask_model)
