@@ -1,0 +1,28 @@
+# End-to-end tests of the `teamtask` executable: exit statuses, messages,
+# no half-written output, determinism, generate -> solve -> verify.
+set(CLI_TEST ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh)
+set(CLI_ENV "TEAMTASK=$<TARGET_FILE:teamtask>;TEST_DATA=${TEAMTASK_TEST_DATA};BENCHMARKS=${TEAMTASK_BENCHMARKS_DIR}")
+
+foreach(scenario help_exits_0 usage_error_exits_2 unknown_method_exits_2 generate_is_deterministic
+    every_family_solves_and_verifies tampered_objective_fails_verify missing_agent_fails_verify
+    import_c101 import_top networks_generate count_writes_folder)
+  add_test(NAME cli.${scenario} COMMAND bash ${CLI_TEST} ${scenario})
+  set_tests_properties(cli.${scenario} PROPERTIES ENVIRONMENT "${CLI_ENV}" TIMEOUT 120)
+endforeach()
+
+# One test per broken fixture: exit 2, file and JSON path named, nothing written.
+if(EXISTS ${TEAMTASK_TEST_DATA}/bad/EXPECTED.tsv)
+  file(STRINGS ${TEAMTASK_TEST_DATA}/bad/EXPECTED.tsv fixtures)
+  foreach(line IN LISTS fixtures)
+    string(REPLACE "\t" ";" fields "${line}")
+    list(LENGTH fields n)
+    if(n LESS 2)
+      continue()
+    endif()
+    list(GET fields 0 fixture)
+    list(GET fields 1 json_path)
+    add_test(NAME cli.bad_input.${fixture}
+             COMMAND bash ${CLI_TEST} bad_fixture ${fixture} ${json_path})
+    set_tests_properties(cli.bad_input.${fixture} PROPERTIES ENVIRONMENT "${CLI_ENV}" TIMEOUT 60)
+  endforeach()
+endif()

@@ -1,0 +1,107 @@
+#!/usr/bin/env bash
+# cli_test.sh SCENARIO [ARGS...]: one end-to-end scenario of the teamtask CLI.
+# Environment: TEAMTASK (the executable), TEST_DATA, BENCHMARKS.
+set -uo pipefail
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+# expect STATUS CMD...: runs CMD, captures output in $work/out, checks the status.
+expect() {
+  local want=$1; shift
+  "$@" >"$work/out" 2>&1
+  local got=$?
+  [ "$got" -eq "$want" ] || { cat "$work/out" >&2; fail "'$*' exited $got, expected $want"; }
+}
+
+scenario=$1; shift
+case "$scenario" in
+  help_exits_0)
+    expect 0 "$TEAMTASK" --help
+    for cmd in generate import solve verify; do
+      expect 0 "$TEAMTASK" "$cmd" --help
+      grep -q -- "--" "$work/out" || fail "$cmd --help lists no option"
+    done ;;
+  usage_error_exits_2)
+    expect 2 "$TEAMTASK"
+    expect 2 "$TEAMTASK" solve
+    expect 2 "$TEAMTASK" generate --agents x --tasks 3 --out "$work/a.json"
+    expect 2 "$TEAMTASK" frobnicate ;;
+  unknown_method_exits_2)
+    "$TEAMTASK" generate --family uniform --agents 2 --tasks 4 --out "$work/i.json" >/dev/null
+    expect 2 "$TEAMTASK" solve "$work/i.json" --method nonsense --out "$work/s.json"
+    grep -q "sga" "$work/out" || fail "message does not list the available methods"
+    [ ! -e "$work/s.json" ] || fail "output written despite the error" ;;
+  generate_is_deterministic)
+    for f in uniform clustered tight-windows heterogeneous return tethered; do
+      "$TEAMTASK" generate --family "$f" --agents 5 --tasks 5 --seed 42 --network tree --out "$work/a.json" >/dev/null || fail "generate $f"
+      "$TEAMTASK" generate --family "$f" --agents 5 --tasks 5 --seed 42 --network tree --out "$work/b.json" >/dev/null || fail "generate $f"
+      cmp -s "$work/a.json" "$work/b.json" || fail "$f: two runs differ"
+      "$TEAMTASK" generate --family "$f" --agents 5 --tasks 5 --seed 43 --network tree --out "$work/c.json" >/dev/null || fail "generate $f"
+      ! cmp -s "$work/a.json" "$work/c.json" || fail "$f: seeds 42 and 43 give the same file"
+    done ;;
+  every_family_solves_and_verifies)
+    for f in uniform clustered tight-windows heterogeneous return tethered; do
+      for fuel in constant path; do
+        tasks=25; [ "$f" = tethered ] && tasks=6
+        "$TEAMTASK" generate --family "$f" --agents 6 --tasks $tasks --seed 3 --fuel-model $fuel --out "$work/i.json" >/dev/null || fail "generate $f"
+        expect 0 "$TEAMTASK" solve "$work/i.json" --method sga --out "$work/s.json"
+        expect 0 "$TEAMTASK" verify "$work/i.json" "$work/s.json"
+        grep -q "^OK" "$work/out" || fail "verify printed no OK line"
+      done
+    done ;;
+  tampered_objective_fails_verify)
+    "$TEAMTASK" generate --family uniform --agents 4 --tasks 20 --seed 5 --out "$work/i.json" >/dev/null
+    "$TEAMTASK" solve "$work/i.json" --method sga --out "$work/s.json" >/dev/null
+    sed -E 's/"objective": ([-0-9.e+]+)/"objective": 1e9/' "$work/s.json" >"$work/t.json"
+    expect 1 "$TEAMTASK" verify "$work/i.json" "$work/t.json"
+    grep -q "objective" "$work/out" || fail "violation not named" ;;
+  missing_agent_fails_verify)
+    "$TEAMTASK" generate --family uniform --agents 3 --tasks 10 --seed 5 --out "$work/i.json" >/dev/null
+    "$TEAMTASK" solve "$work/i.json" --method sga --out "$work/s.json" >/dev/null
+    python3 - "$work/s.json" "$work/t.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1])); s["agents"] = s["agents"][1:]
+json.dump(s, open(sys.argv[2], "w"))
+PY
+    expect 1 "$TEAMTASK" verify "$work/i.json" "$work/t.json"
+    grep -qi "agent" "$work/out" || fail "violation not named" ;;
+  import_c101)
+    expect 0 "$TEAMTASK" import --format toptw "$BENCHMARKS/optw_toptw/c_r_rc_100_100/c101.txt" --vehicles 1 --out "$work/c101.json"
+    python3 - "$work/c101.json" <<'PY' || fail "c101 import content"
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert len(d["tasks"]) == 100, len(d["tasks"])
+assert len(d["agents"]) == 1 and d["agents"][0]["return_by"] == 1236, d["agents"][0]
+assert d["distance"] == {"round": "floor", "decimals": 1}, d.get("distance")
+PY
+    expect 0 "$TEAMTASK" solve "$work/c101.json" --method sga --out "$work/s.json"
+    expect 0 "$TEAMTASK" verify "$work/c101.json" "$work/s.json" ;;
+  import_top)
+    expect 0 "$TEAMTASK" import --format top "$BENCHMARKS/top_chao/Set_21_234/p2.2.a.txt" --vehicles 2 --out "$work/top.json"
+    expect 0 "$TEAMTASK" solve "$work/top.json" --method sga --out "$work/s.json"
+    expect 0 "$TEAMTASK" verify "$work/top.json" "$work/s.json"
+    expect 2 "$TEAMTASK" import --format toptw "$work/missing.txt" --out "$work/x.json"
+    [ ! -e "$work/x.json" ] || fail "output written for a missing input" ;;
+  networks_generate)
+    for n in full line ring star tree range:3000; do
+      expect 0 "$TEAMTASK" generate --agents 6 --tasks 10 --network "$n" --out "$work/n.json"
+    done
+    expect 2 "$TEAMTASK" generate --agents 6 --tasks 10 --network range --out "$work/n2.json"
+    expect 2 "$TEAMTASK" generate --agents 6 --tasks 10 --network mesh --out "$work/n2.json"
+    [ ! -e "$work/n2.json" ] || fail "output written for a bad network" ;;
+  count_writes_folder)
+    expect 0 "$TEAMTASK" generate --family clustered --agents 3 --tasks 8 --seed 10 --count 4 --out "$work/set"
+    [ "$(ls "$work/set" | wc -l)" -eq 4 ] || fail "expected 4 files"
+    [ -e "$work/set/clustered-a3-t8-s13.json" ] || fail "seed naming" ;;
+  bad_fixture)
+    fixture=$1; json_path=$2
+    expect 2 "$TEAMTASK" solve "$TEST_DATA/bad/$fixture" --method sga --out "$work/s.json"
+    grep -qF "$fixture" "$work/out" || { cat "$work/out"; fail "message does not name the file"; }
+    grep -qF "$json_path" "$work/out" || { cat "$work/out"; fail "message does not name $json_path"; }
+    [ "$(wc -l <"$work/out")" -eq 1 ] || { cat "$work/out"; fail "expected one message line"; }
+    [ ! -e "$work/s.json" ] || fail "output written for bad input"
+    [ -z "$(ls -A "$work" | grep -v '^out$')" ] || fail "temporary files left behind" ;;
+  *) fail "unknown scenario $scenario" ;;
+esac
+echo "PASS: $scenario"
