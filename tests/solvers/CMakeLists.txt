@@ -1,4 +1,4 @@
-foreach(m sga cbba exact cnp)
+foreach(m IN LISTS TEAMTASK_SOLVERS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${m}/CMakeLists.txt)
     add_subdirectory(${m})
   endif()
