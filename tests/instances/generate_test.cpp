@@ -140,10 +140,12 @@ TEST_P(EveryFamily, DifferentSeedsGiveDifferentInstances) {
 
 TEST_P(EveryFamily, MostTasksAreProfitableForSomeAgent) {
   const GeneratorOptions o = options();
-  if (o.profile == Profile::mit || o.family == Family::return_deadline) {
-    GTEST_SKIP() << "MIT windows and the return family cut more by design (own tests)";
-  }
-  EXPECT_GE(profitable_fraction(generate(o)), 0.6);
+  // MIT's compatibility halves the capable agents (one agent: one task type)
+  // and the return family cuts reach by design (its own test below).
+  double least = 0.6;
+  if (o.profile == Profile::mit) least *= 0.5;
+  if (o.family == Family::return_deadline) least *= 0.5;
+  EXPECT_GE(profitable_fraction(generate(o)), least);
 }
 
 std::string case_name(const ::testing::TestParamInfo<Case>& info) {
