@@ -156,7 +156,7 @@ FamilyParams mit_params(Family family) {
       p.windows.per_duration = 0.5;
       break;
     case Family::return_deadline:
-      p.endurance = Range{40.0, 80.0};
+      p.endurance = Range{60.0, 120.0};
       break;
     case Family::tethered:
       p.windows = {.span = 100.0, .fit_in_span = true, .per_duration = 0.0,

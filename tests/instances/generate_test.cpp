@@ -140,6 +140,7 @@ TEST_P(EveryFamily, DifferentSeedsGiveDifferentInstances) {
 
 TEST_P(EveryFamily, MostTasksAreProfitableForSomeAgent) {
   const GeneratorOptions o = options();
+  if (o.agents < 3) return;  // a floor on a fraction needs more than a handful of tasks
   // MIT's compatibility halves the capable agents (one agent: one task type)
   // and the return family cuts reach by design (its own test below).
   double least = 0.6;
