@@ -1,0 +1,13 @@
+# cbba: the Consensus-Based Bundle Algorithm (seed ch. 2, SPEC 3), decentralized
+# agents in synchronous rounds over the instance's network. See docs/cbba.md.
+add_library(teamtask_cbba
+  agent_state.cpp
+  bundle.cpp
+  consensus.cpp
+  release.cpp
+  mailbox.cpp
+  thread_pool.cpp
+  runner.cpp)
+teamtask_target(teamtask_cbba)
+target_link_libraries(teamtask_cbba PUBLIC teamtask_model
+  PRIVATE teamtask_scoring Threads::Threads)

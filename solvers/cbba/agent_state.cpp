@@ -1,0 +1,78 @@
+#include "solvers/cbba/agent_state.hpp"
+
+#include <cassert>
+
+namespace teamtask::cbba {
+
+AgentState::AgentState(const Problem& problem, AgentIndex self)
+    : self_(self),
+      path_(problem, self),
+      z_(static_cast<std::size_t>(problem.num_tasks()), kNone),
+      y_(static_cast<std::size_t>(problem.num_tasks()), 0.0),
+      s_(static_cast<std::size_t>(problem.num_agents()), 0),
+      won_head_(static_cast<std::size_t>(problem.num_agents()), kNone),
+      won_next_(static_cast<std::size_t>(problem.num_tasks()), kNone),
+      won_prev_(static_cast<std::size_t>(problem.num_tasks()), kNone) {
+  levels.resize(static_cast<std::size_t>(problem.max_bundle()));
+}
+
+void AgentState::unlink(TaskIndex j) {
+  const AgentIndex a = z_[j];
+  if (a == kNone) return;
+  const TaskIndex p = won_prev_[j];
+  const TaskIndex n = won_next_[j];
+  if (p == kNone) {
+    won_head_[a] = n;
+  } else {
+    won_next_[p] = n;
+  }
+  if (n != kNone) won_prev_[n] = p;
+  won_prev_[j] = won_next_[j] = kNone;
+}
+
+void AgentState::link(TaskIndex j, AgentIndex a) {
+  if (a == kNone) return;
+  const TaskIndex h = won_head_[a];
+  won_next_[j] = h;
+  won_prev_[j] = kNone;
+  if (h != kNone) won_prev_[h] = j;
+  won_head_[a] = j;
+}
+
+void AgentState::set_belief(TaskIndex j, AgentIndex winner, double bid) {
+  if (z_[j] == winner && y_[j] == bid) return;
+  if (z_[j] != winner) {
+    unlink(j);
+    link(j, winner);
+    z_[j] = winner;
+  }
+  y_[j] = bid;
+  log_.push_back(j);
+}
+
+void AgentState::push_bundle(TaskIndex j, double bid, int position, double time) {
+  assert(static_cast<int>(bundle_.size()) < static_cast<int>(levels.size()));
+  bundle_.push_back(j);
+  bundle_bids_.push_back(bid);
+  path_.insert(j, position, time);
+}
+
+void AgentState::truncate_bundle(int n) {
+  assert(n >= 0 && n <= static_cast<int>(bundle_.size()));
+  while (static_cast<int>(bundle_.size()) > n) {
+    path_.remove(bundle_.back());
+    bundle_.pop_back();
+    bundle_bids_.pop_back();
+  }
+  if (valid_levels > n + 1) valid_levels = n + 1;
+}
+
+void AgentState::trim_log(long long e) {
+  if (e <= log_base_) return;
+  const auto drop = static_cast<std::size_t>(e - log_base_);
+  assert(drop <= log_.size());
+  log_.erase(log_.begin(), log_.begin() + static_cast<std::ptrdiff_t>(drop));
+  log_base_ = e;
+}
+
+}  // namespace teamtask::cbba

@@ -1,0 +1,103 @@
+#pragma once
+// The local state of one CBBA agent (seed 2.3): bundle b_i, path p_i with
+// times tau_i, winners z_i, winning bids y_i and timestamps s_i, plus the
+// caches that make bundle building and consensus incremental. Only the agent
+// itself (through bundle.cpp, consensus.cpp, release.cpp) touches it; the
+// runner moves Messages between agents and never reads another's state.
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "model/problem.hpp"
+#include "scoring/insertion.hpp"
+
+namespace teamtask::cbba {
+
+/// Round number of the latest information an agent holds about another (eq. 2.6).
+using Stamp = std::int64_t;
+/// "Never": the round of an event that has not happened.
+inline constexpr Stamp kNever = std::numeric_limits<Stamp>::max();
+
+/// c_ij of one task for one bundle prefix (eq. 2.2-2.3).
+struct Candidate {
+  TaskIndex task;  ///< the task
+  double score;    ///< its best marginal score c_ij (feasible insertion)
+};
+
+class AgentState {
+ public:
+  AgentState(const Problem& problem, AgentIndex self);
+
+  AgentIndex self() const { return self_; }
+  int num_tasks() const { return static_cast<int>(z_.size()); }
+
+  // --- seed 2.3 vectors -------------------------------------------------
+  /// b_i: tasks in the order they were added (eq. 2.5, 2.8).
+  const std::vector<TaskIndex>& bundle() const { return bundle_; }
+  /// The bid placed for bundle()[n] (what y_i held when it was added).
+  const std::vector<double>& bundle_bids() const { return bundle_bids_; }
+  /// p_i and tau_i: tasks in execution order with fixed start times.
+  const scoring::PathState& path() const { return path_; }
+  /// z_i[j]: who agent i believes wins task j, kNone for nobody. Index: task.
+  const std::vector<AgentIndex>& z() const { return z_; }
+  /// y_i[j]: the winning bid agent i believes in, 0 with no winner. Index: task.
+  const std::vector<double>& y() const { return y_; }
+  /// s_i[k]: round of the latest information about agent k (eq. 2.6). Index: agent.
+  const std::vector<Stamp>& s() const { return s_; }
+  std::vector<Stamp>& s_mut() { return s_; }
+
+  /// Sets (z_ij, y_ij); when that changes the pair, appends j to the change
+  /// log and keeps the per-winner index. Every write of z or y goes through here.
+  void set_belief(TaskIndex j, AgentIndex winner, double bid);
+
+  /// Appends j to the bundle and inserts it into the path (eq. 2.5); the
+  /// caller sets (z_ij, y_ij) = (i, bid).
+  void push_bundle(TaskIndex j, double bid, int position, double time);
+  /// Truncates the bundle to its first `n` tasks (eq. 2.8) and removes them
+  /// from the path; z and y are the caller's business (eq. 2.7).
+  void truncate_bundle(int n);
+
+  // --- bid cache (bundle.cpp) --------------------------------------------
+  /// levels[d]: c_ij of every still possible task for the prefix b_i1..b_id,
+  /// ascending task; valid for d < valid_levels. Times never move, so a
+  /// truncation back to length d finds its level d intact.
+  std::vector<std::vector<Candidate>> levels;
+  int valid_levels = 0;
+
+  // --- change log (consensus.cpp) -----------------------------------------
+  /// Number of (z, y) changes so far (the event clock of this agent).
+  long long events() const { return log_base_ + static_cast<long long>(log_.size()); }
+  /// Task changed by event e, for log_begin() <= e < events().
+  TaskIndex logged(long long e) const { return log_[static_cast<std::size_t>(e - log_base_)]; }
+  long long log_begin() const { return log_base_; }
+  /// Forgets events before e (no reader needs them any more).
+  void trim_log(long long e);
+
+  // --- per-winner index (consensus.cpp) ------------------------------------
+  /// First task agent i believes agent a wins (kNone if none); next_won() walks on.
+  TaskIndex first_won(AgentIndex a) const { return won_head_[a]; }
+  TaskIndex next_won(TaskIndex j) const { return won_next_[j]; }
+
+  /// First round at whose end every s_ik was > 0 (kNever so far).
+  Stamp complete_since = kNever;
+
+ private:
+  void unlink(TaskIndex j);
+  void link(TaskIndex j, AgentIndex a);
+
+  AgentIndex self_;
+  std::vector<TaskIndex> bundle_;
+  std::vector<double> bundle_bids_;
+  scoring::PathState path_;
+  std::vector<AgentIndex> z_;   ///< [task]
+  std::vector<double> y_;       ///< [task]
+  std::vector<Stamp> s_;        ///< [agent]
+  std::vector<TaskIndex> log_;  ///< tasks whose (z, y) changed, event log_base_ + position
+  long long log_base_ = 0;
+  std::vector<TaskIndex> won_head_;  ///< [agent] first task believed won by that agent
+  std::vector<TaskIndex> won_next_;  ///< [task] next task with the same believed winner
+  std::vector<TaskIndex> won_prev_;  ///< [task] previous one
+};
+
+}  // namespace teamtask::cbba

@@ -1,0 +1,31 @@
+#pragma once
+// Bundle building (seed 2.4, eq. 2.2-2.5; SPEC 3).
+
+#include "model/problem.hpp"
+#include "solvers/cbba/agent_state.hpp"
+
+namespace teamtask::cbba {
+
+/// Adds tasks to agent's bundle greedily until it holds L_t tasks or no task
+/// is winnable: for every task j not in the bundle, c_ij is the best insertion
+/// score with the path's times fixed (eq. 2.2-2.3, scoring::PathState); the
+/// bid is c_ij, or min(c_ij, previous bid in the bundle) with `bid_warping`;
+/// j is winnable (h_ij = 1) when the bid is > 0 and beats (y_ij, z_ij) under
+/// the SPEC tie rule. The winnable task with the highest c_ij (lowest task on
+/// ties) is added at its best position with z_ij = i, y_ij = bid (eq. 2.4-2.5).
+/// With warping the ranking uses c_ij while the shared bid is warped
+/// (Johnson, Choi, Ponda & How 2012). Returns the number of tasks added.
+///
+/// Bids are cached per bundle depth (AgentState::levels): c_ij only changes
+/// when the path changes, and since the feasible windows only shrink as tasks
+/// are inserted, a level is computed from the tasks still possible one level
+/// up. Under the `constant` model marginal gains diminish, so tasks whose
+/// score is <= 0 are dropped for deeper levels as well.
+int build_bundle(const Problem& problem, AgentState& agent, bool bid_warping);
+
+/// The level-d candidates (exposed for tests): recomputes levels[d] for the
+/// agent's current prefix of length d from levels[d-1] (or every compatible
+/// task for d = 0). Precondition: bundle().size() == d, d < L_t.
+void compute_level(const Problem& problem, AgentState& agent, int d);
+
+}  // namespace teamtask::cbba

@@ -1,0 +1,49 @@
+#pragma once
+// CBBA, the Consensus-Based Bundle Algorithm (seed ch. 2, sections 2.3-2.6;
+// Choi, Brunet & How 2009) with the reproducibility rules of SPEC 3.
+// docs/cbba.md describes the algorithm as implemented.
+
+#include <string>
+#include <vector>
+
+#include "model/problem.hpp"
+#include "model/solution.hpp"
+
+namespace teamtask::cbba {
+
+/// How a receiver walks a message in the consensus phase. Both give the same
+/// result (tests check it); `exhaustive` is the literal reading of seed 2.5.
+enum class ConsensusScan {
+  sparse,      ///< only tasks whose decision row can change anything (docs/cbba.md)
+  exhaustive,  ///< every task of every message
+};
+
+struct Options {
+  int threads = 1;           ///< worker threads of the build and consensus phases; results never depend on it
+  long long max_rounds = 0;  ///< round limit; 0 = default_max_rounds(problem)
+  bool bid_warping = false;  ///< bid min(c_ij, previous bid in the bundle) (SPEC 3)
+  ConsensusScan scan = ConsensusScan::sparse;  ///< consensus implementation (same result)
+  /// Every problem with the options, one sentence each (empty: valid).
+  std::vector<std::string> validate() const;
+};
+
+/// The default round limit: max(1000, 4 * min(N_t, L_t * N_a) * D + 10), D the
+/// network diameter (Theorem 1 of Choi et al. bounds `constant`-model runs by
+/// min(N_t, L_t * N_a) * D rounds).
+long long default_max_rounds(const Problem& problem);
+
+/// Runs CBBA in synchronous rounds (SPEC 3) until the first round in which no
+/// agent's bundle, z or y changes (status `converged`) or the round limit
+/// (status `not_converged`; the plans are then the agents' current paths and
+/// may conflict). Stats: rounds (last round that changed something),
+/// messages (one per directed neighbour pair per executed round), bytes
+/// (message_bytes per message), runtime_s.
+/// Throws UnsupportedError for a disconnected network or moving targets, and
+/// std::invalid_argument when options.validate() is not empty.
+Solution solve(const Problem& problem, const Options& options = {});
+
+/// Size model of one consensus message (z, y, s of one agent): a 16-byte
+/// header (sender, round, flags) + N_t * (4 + 8) for z and y + N_a * 8 for s.
+long long message_bytes(const Problem& problem);
+
+}  // namespace teamtask::cbba

@@ -1,0 +1,164 @@
+#include "solvers/cbba/consensus.hpp"
+
+#include <algorithm>
+
+#include "solvers/cbba/bid_rule.hpp"
+
+namespace teamtask::cbba {
+
+const char* to_string(Row row) {
+  switch (row) {
+    case Row::k_i: return "k/i";
+    case Row::k_k: return "k/k";
+    case Row::k_m: return "k/m";
+    case Row::k_none: return "k/none";
+    case Row::i_i: return "i/i";
+    case Row::i_k: return "i/k";
+    case Row::i_m: return "i/m";
+    case Row::i_none: return "i/none";
+    case Row::m_i: return "m/i";
+    case Row::m_k: return "m/k";
+    case Row::m_m: return "m/m";
+    case Row::m_n: return "m/n";
+    case Row::m_none: return "m/none";
+    case Row::none_i: return "none/i";
+    case Row::none_k: return "none/k";
+    case Row::none_m: return "none/m";
+    case Row::none_none: return "none/none";
+  }
+  return "?";
+}
+
+Row classify(AgentIndex k, AgentIndex z_kj, AgentIndex i, AgentIndex z_ij) {
+  // Receiver column: 0 = i, 1 = k, 2 = third agent, 3 = none.
+  auto column = [&](AgentIndex z) { return z == i ? 0 : z == k ? 1 : z == kNone ? 3 : 2; };
+  const int c = column(z_ij);
+  if (z_kj == k) return static_cast<Row>(static_cast<int>(Row::k_i) + c);
+  if (z_kj == i) return static_cast<Row>(static_cast<int>(Row::i_i) + c);
+  if (z_kj == kNone) return static_cast<Row>(static_cast<int>(Row::none_i) + c);
+  if (c == 0) return Row::m_i;
+  if (c == 1) return Row::m_k;
+  if (c == 3) return Row::m_none;
+  return z_ij == z_kj ? Row::m_m : Row::m_n;
+}
+
+Action decide(AgentIndex k, const BeliefView& sender, AgentIndex i, const BeliefView& receiver,
+              TaskIndex j) {
+  const AgentIndex zk = sender.z[j];
+  const AgentIndex zi = receiver.z[j];
+  const double yk = sender.y[j];
+  const double yi = receiver.y[j];
+  // "s_ka > s_ia": the sender has newer information about agent a.
+  auto newer = [&](AgentIndex a) { return sender.s[a] > receiver.s[a]; };
+  auto older = [&](AgentIndex a) { return receiver.s[a] > sender.s[a]; };
+  auto higher = [&] { return beats(yk, zk, yi, zi); };
+
+  switch (classify(k, zk, i, zi)) {
+    case Row::k_i: return higher() ? Action::update : Action::leave;
+    case Row::k_k: return Action::update;
+    case Row::k_m: return (newer(zi) || higher()) ? Action::update : Action::leave;
+    case Row::k_none: return Action::update;
+
+    case Row::i_i: return Action::leave;
+    case Row::i_k: return Action::reset;
+    case Row::i_m: return newer(zi) ? Action::reset : Action::leave;
+    case Row::i_none: return Action::leave;
+
+    case Row::m_i: return (newer(zk) && higher()) ? Action::update : Action::leave;
+    case Row::m_k: return newer(zk) ? Action::update : Action::reset;
+    case Row::m_m: return newer(zk) ? Action::update : Action::leave;
+    case Row::m_n:
+      if (newer(zk) && newer(zi)) return Action::update;
+      if (newer(zk) && higher()) return Action::update;
+      if (newer(zi) && older(zk)) return Action::reset;
+      return Action::leave;
+    case Row::m_none: return newer(zk) ? Action::update : Action::leave;
+
+    case Row::none_i: return Action::leave;
+    case Row::none_k: return Action::update;
+    case Row::none_m: return newer(zi) ? Action::update : Action::leave;
+    case Row::none_none: return Action::leave;
+  }
+  return Action::leave;
+}
+
+void ReceiverMemory::init(const Problem& problem, AgentIndex self) {
+  mark.assign(problem.neighbours(self).size(), -1);
+  seen.assign(static_cast<std::size_t>(problem.num_tasks()), 0);
+  serial = 0;
+  todo.clear();
+}
+
+namespace {
+
+/// Lists j in memory.todo once per message.
+inline void want(ReceiverMemory& memory, TaskIndex j) {
+  if (memory.seen[j] == memory.serial) return;
+  memory.seen[j] = memory.serial;
+  memory.todo.push_back(j);
+}
+
+void collect_won(const AgentState& receiver, ReceiverMemory& memory, AgentIndex a) {
+  for (TaskIndex j = receiver.first_won(a); j != kNone; j = receiver.next_won(j)) want(memory, j);
+}
+
+}  // namespace
+
+void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Message& msg,
+             Stamp round, ConsensusScan scan, ConsensusCounters& counters) {
+  const AgentIndex i = receiver.self();
+  const AgentIndex k = msg.sender;
+  const long long now = receiver.events();
+  const BeliefView sender = msg.view();
+
+  // Which task rows to decide. A row whose outcome cannot change the
+  // receiver is skipped (docs/cbba.md, "Sparse consensus").
+  if (++memory.serial == 0) {  // wrapped: forget every old serial
+    std::fill(memory.seen.begin(), memory.seen.end(), 0);
+    memory.serial = 1;
+  }
+  memory.todo.clear();
+  const long long prev_mark = memory.mark[static_cast<std::size_t>(slot)];
+  const bool stable = msg.complete_since <= round - 2 && receiver.complete_since <= round - 2 &&
+                      prev_mark >= receiver.log_begin();
+  if (scan == ConsensusScan::exhaustive) {
+    for (TaskIndex j = 0; j < receiver.num_tasks(); ++j) memory.todo.push_back(j);
+  } else if (stable) {
+    // Timestamps are shift-invariant now: a row that neither side changed
+    // since this neighbour's previous message gives last round's outcome,
+    // which changed nothing.
+    for (TaskIndex j : msg.delta) want(memory, j);
+    for (long long e = prev_mark; e < now; ++e) want(memory, receiver.logged(e));
+  } else {
+    // Every row the sender has an opinion on, plus the sender-none rows that
+    // act: none/k (receiver thinks k) and none/m with s_km > s_im.
+    for (TaskIndex j : msg.known) want(memory, j);
+    collect_won(receiver, memory, k);
+    const std::vector<Stamp>& si = receiver.s();
+    for (AgentIndex m = 0; m < static_cast<AgentIndex>(si.size()); ++m) {
+      if (m != i && m != k && msg.s[m] > si[m]) collect_won(receiver, memory, m);
+    }
+  }
+
+  const BeliefView mine = view_of(receiver);
+  for (const TaskIndex j : memory.todo) {
+    ++counters.decisions;
+    switch (decide(k, sender, i, mine, j)) {
+      case Action::leave: break;
+      case Action::update: receiver.set_belief(j, msg.z[j], msg.y[j]); break;
+      case Action::reset: receiver.set_belief(j, kNone, 0.0); break;
+    }
+  }
+
+  // eq. 2.6 after the message: direct neighbour k -> this round; everyone
+  // else -> the newest stamp heard (s only grows, so max over neighbours is
+  // the running max over messages).
+  std::vector<Stamp>& s = receiver.s_mut();
+  const Stamp own = s[i];
+  for (std::size_t n = 0; n < s.size(); ++n) s[n] = std::max(s[n], msg.s[n]);
+  s[i] = own;
+  s[k] = round;
+  memory.mark[static_cast<std::size_t>(slot)] = now;
+}
+
+}  // namespace teamtask::cbba

@@ -1,0 +1,49 @@
+#pragma once
+// Consensus messages (seed 2.5): what agent k sends its neighbours in a round,
+// the (z_k, y_k, s_k) it holds at the end of that round's building phase.
+// The runner owns one outbox per agent; the sender writes it (publish), the
+// receivers read it. No agent reads another agent's AgentState.
+
+#include <span>
+#include <vector>
+
+#include "model/problem.hpp"
+#include "solvers/cbba/agent_state.hpp"
+
+namespace teamtask::cbba {
+
+/// Read-only view of one agent's (z, y, s) rows, as consensus compares them.
+struct BeliefView {
+  std::span<const AgentIndex> z;  ///< [task] believed winner, kNone
+  std::span<const double> y;      ///< [task] winning bid
+  std::span<const Stamp> s;       ///< [agent] timestamps (eq. 2.6)
+};
+
+inline BeliefView view_of(const AgentState& a) { return {a.z(), a.y(), a.s()}; }
+
+/// One agent's outgoing message, kept between rounds so that publishing costs
+/// only the changes since the previous round. The content *is* the full
+/// (z, y, s) snapshot; `delta` and `known` are an encoding aid that lets
+/// receivers skip entries that cannot change anything (docs/cbba.md).
+struct Message {
+  AgentIndex sender = kNone;
+  Stamp round = 0;                 ///< round it was published in
+  std::vector<AgentIndex> z;       ///< [task] z_k at publication
+  std::vector<double> y;           ///< [task] y_k at publication
+  std::vector<Stamp> s;            ///< [agent] s_k at publication
+  std::vector<TaskIndex> delta;    ///< tasks whose (z, y) may differ from the previous message
+  std::vector<TaskIndex> known;    ///< tasks with z != none (any order)
+  std::vector<int> known_pos;      ///< [task] position in `known`, or -1
+  Stamp complete_since = kNever;   ///< sender's AgentState::complete_since
+  long long published_events = 0;  ///< sender's event clock at publication
+
+  BeliefView view() const { return {z, y, s}; }
+};
+
+/// Sizes `msg` for the problem (empty beliefs).
+void init_message(const Problem& problem, AgentIndex sender, Message& msg);
+
+/// Writes agent's current (z, y, s) into its outbox for `round`.
+void publish(const AgentState& agent, Stamp round, Message& msg);
+
+}  // namespace teamtask::cbba

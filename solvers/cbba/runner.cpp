@@ -1,0 +1,158 @@
+// The synchronous round loop of SPEC 3: build (all agents), publish, deliver
+// each neighbour's message in ascending sender id, release; until a round
+// changes nothing or the round limit is hit.
+
+#include <algorithm>
+#include <chrono>
+#include <stdexcept>
+#include <string>
+
+#include "model/error.hpp"
+#include "scoring/path_score.hpp"
+#include "solvers/cbba/agent_state.hpp"
+#include "solvers/cbba/bundle.hpp"
+#include "solvers/cbba/cbba.hpp"
+#include "solvers/cbba/consensus.hpp"
+#include "solvers/cbba/mailbox.hpp"
+#include "solvers/cbba/release.hpp"
+#include "solvers/cbba/thread_pool.hpp"
+
+namespace teamtask::cbba {
+
+std::vector<std::string> Options::validate() const {
+  std::vector<std::string> problems;
+  if (threads < 1) problems.emplace_back("cbba: threads must be >= 1");
+  if (max_rounds < 0) problems.emplace_back("cbba: max_rounds must be >= 0 (0: default)");
+  return problems;
+}
+
+long long default_max_rounds(const Problem& problem) {
+  const long long nmin = std::min<long long>(
+      problem.num_tasks(), static_cast<long long>(problem.max_bundle()) * problem.num_agents());
+  const long long diameter = std::max(1, problem.network_diameter());
+  return std::max(1000LL, 4 * nmin * diameter + 10);
+}
+
+long long message_bytes(const Problem& problem) {
+  return 16 + static_cast<long long>(problem.num_tasks()) * (4 + 8) +
+         static_cast<long long>(problem.num_agents()) * 8;
+}
+
+namespace {
+
+/// Everything one agent owns: its CBBA state and its receiver memory.
+struct Agent {
+  AgentState state;
+  ReceiverMemory memory;
+  ConsensusCounters counters;
+  long long additions = 0;      ///< tasks added by bundle building, all rounds
+  long long round_start = 0;    ///< event clock at the start of the current round
+};
+
+/// The consensus phase of one agent in `round`: its neighbours' messages in
+/// ascending sender id, then release (eq. 2.7-2.8).
+void consensus_phase(const Problem& problem, Agent& agent, const std::vector<Message>& outbox,
+                     Stamp round, ConsensusScan scan) {
+  AgentState& state = agent.state;
+  const std::vector<AgentIndex>& neighbours = problem.neighbours(state.self());
+  // Log entries older than every neighbour's mark are needed by nobody.
+  if (!neighbours.empty()) {
+    const long long oldest = *std::min_element(agent.memory.mark.begin(), agent.memory.mark.end());
+    if (oldest >= 0) state.trim_log(std::min(oldest, outbox[state.self()].published_events));
+  }
+  for (std::size_t slot = 0; slot < neighbours.size(); ++slot) {
+    receive(state, agent.memory, static_cast<int>(slot), outbox[neighbours[slot]], round, scan,
+            agent.counters);
+  }
+  release_outbid(state);
+  if (state.complete_since == kNever &&
+      std::all_of(state.s().begin(), state.s().end(), [](Stamp x) { return x > 0; })) {
+    state.complete_since = round;
+  }
+}
+
+}  // namespace
+
+Solution solve(const Problem& problem, const Options& options) {
+  if (const auto problems = options.validate(); !problems.empty()) {
+    throw std::invalid_argument(problems.front());
+  }
+  require_static_targets(problem, "cbba");
+  if (!problem.network_connected()) {
+    throw UnsupportedError("cbba: the communication network of instance '" + problem.name() +
+                           "' is disconnected; CBBA needs a connected network (SPEC 3)");
+  }
+  const auto started = std::chrono::steady_clock::now();
+  const int na = problem.num_agents();
+  const long long max_rounds =
+      options.max_rounds > 0 ? options.max_rounds : default_max_rounds(problem);
+
+  std::vector<Agent> agents;
+  agents.reserve(static_cast<std::size_t>(na));
+  std::vector<Message> outbox(static_cast<std::size_t>(na));
+  long long pairs = 0;  // directed neighbour pairs = messages per round
+  for (AgentIndex i = 0; i < na; ++i) {
+    agents.push_back(Agent{.state = AgentState(problem, i), .memory = {}, .counters = {}});
+    agents.back().memory.init(problem, i);
+    init_message(problem, i, outbox[i]);
+    pairs += static_cast<long long>(problem.neighbours(i).size());
+  }
+
+  ThreadPool pool(std::min(options.threads, std::max(1, na)));
+  std::vector<char> changed(static_cast<std::size_t>(na), 0);
+  long long last_changed = 0;
+  long long executed = 0;
+  bool converged = false;
+  for (Stamp round = 1; round <= max_rounds; ++round) {
+    executed = round;
+    // Phase 1: bundle building and publication of (z, y, s), per agent.
+    pool.parallel_for(na, [&](int i) {
+      Agent& agent = agents[static_cast<std::size_t>(i)];
+      agent.round_start = agent.state.events();
+      agent.additions += build_bundle(problem, agent.state, options.bid_warping);
+      agent.state.s_mut()[i] = round;  // an agent's information about itself is current
+      publish(agent.state, round, outbox[static_cast<std::size_t>(i)]);
+    });
+    // Phase 2: message delivery and release, per receiver.
+    pool.parallel_for(na, [&](int i) {
+      Agent& agent = agents[static_cast<std::size_t>(i)];
+      consensus_phase(problem, agent, outbox, round, options.scan);
+      changed[static_cast<std::size_t>(i)] = agent.state.events() != agent.round_start;
+    });
+    if (std::none_of(changed.begin(), changed.end(), [](char c) { return c != 0; })) {
+      converged = true;
+      break;
+    }
+    last_changed = round;
+  }
+
+  Solution solution{.instance = problem.name(),
+                    .method = "cbba",
+                    .status = converged ? Status::converged : Status::not_converged};
+  solution.plans.resize(static_cast<std::size_t>(na));
+  long long decisions = 0;
+  long long additions = 0;
+  for (AgentIndex i = 0; i < na; ++i) {
+    const scoring::PathState& path = agents[static_cast<std::size_t>(i)].state.path();
+    solution.plans[i].path.assign(path.tasks().begin(), path.tasks().end());
+    solution.plans[i].times.assign(path.times().begin(), path.times().end());
+    decisions += agents[static_cast<std::size_t>(i)].counters.decisions;
+    additions += agents[static_cast<std::size_t>(i)].additions;
+  }
+  solution.objective = scoring::objective(problem, solution.plans);
+  solution.stats.rounds = last_changed;
+  solution.stats.messages = pairs * executed;
+  solution.stats.bytes = pairs * executed * message_bytes(problem);
+  solution.stats.extra["rounds_executed"] = static_cast<double>(executed);
+  solution.stats.extra["decisions"] = static_cast<double>(decisions);
+  solution.stats.extra["bundle_additions"] = static_cast<double>(additions);
+  solution.stats.extra["diameter"] = static_cast<double>(problem.network_diameter());
+  solution.options["bid_warping"] = options.bid_warping ? "true" : "false";
+  solution.options["max_rounds"] = std::to_string(max_rounds);
+  solution.options["scan"] = options.scan == ConsensusScan::sparse ? "sparse" : "exhaustive";
+  solution.stats.runtime_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return solution;
+}
+
+}  // namespace teamtask::cbba
