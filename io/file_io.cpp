@@ -26,7 +26,8 @@ int last_error() { return errno != 0 ? errno : EIO; }
 // Best effort: make the rename itself durable. Failure here loses nothing.
 void sync_directory_of(const std::string& file) {
   const auto slash = file.rfind('/');
-  const std::string dir = slash == std::string::npos ? "." : (slash == 0 ? "/" : file.substr(0, slash));
+  const std::string dir =
+      slash == std::string::npos ? "." : (slash == 0 ? "/" : file.substr(0, slash));
   const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd < 0) return;
   (void)::fsync(fd);

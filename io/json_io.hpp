@@ -21,7 +21,9 @@ Problem parse_problem(const std::string& text, const std::string& origin);
 Problem read_problem(const std::string& file);
 
 /// The instance as `teamtask-instance/1` JSON text (pretty-printed, keys in a
-/// fixed order, so equal problems give byte-identical text).
+/// fixed order, so equal problems give byte-identical text; parsing it gives
+/// back the same data, every double bit for bit). Throws InputError when an
+/// extension key does not start with "x-" or its text is not valid JSON.
 std::string problem_to_json(const Problem& problem);
 
 /// Parses a `teamtask-solution/1` document (structure and types only; the
@@ -29,7 +31,8 @@ std::string problem_to_json(const Problem& problem);
 SolutionRecord parse_solution(const std::string& text, const std::string& origin);
 SolutionRecord read_solution(const std::string& file);
 
-/// The solution as `teamtask-solution/1` JSON text.
+/// The solution as `teamtask-solution/1` JSON text (agents in the record's
+/// order; absent counters written as null).
 std::string solution_to_json(const SolutionRecord& solution);
 
 /// Writes `content` to `file` atomically: to a temporary file in the same

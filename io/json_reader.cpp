@@ -133,8 +133,7 @@ void Node::expect_object(std::string_view what) const {
   if (!present() || !value_->is_object()) fail(what);
 }
 
-void Node::only_keys(std::initializer_list<std::string_view> allowed,
-                     bool allow_extensions) const {
+void Node::only_keys(std::initializer_list<std::string_view> allowed, bool allow_extensions) const {
   expect_object();
   for (const auto& [key, value] : value_->items()) {
     bool known = allow_extensions && key.starts_with("x-");

@@ -6,11 +6,10 @@
 
 #include <cstddef>
 #include <initializer_list>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
-
-#include <nlohmann/json.hpp>
 
 namespace teamtask::io::detail {
 
@@ -57,10 +56,10 @@ class Node {
   void only_keys(std::initializer_list<std::string_view> allowed,
                  bool allow_extensions = false) const;
 
-  double as_number() const;              ///< any JSON number
-  int as_int() const;                    ///< a JSON integer in int range
-  long long as_int64() const;            ///< a JSON integer in long long range
-  std::string as_string() const;         ///< a JSON string
+  double as_number() const;                         ///< any JSON number
+  int as_int() const;                               ///< a JSON integer in int range
+  long long as_int64() const;                       ///< a JSON integer in long long range
+  std::string as_string() const;                    ///< a JSON string
   std::optional<double> as_number_or_null() const;  ///< missing or null -> nullopt
 
   /// Throws "<origin>: <path>: expected <expected>, got <description of the value>"

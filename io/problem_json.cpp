@@ -264,8 +264,8 @@ std::string problem_to_json(const Problem& problem) {
   root["fuel_model"] = fuel_name(d.fuel_model);
   // Written whenever it differs from the default, so decimals survive a round trip.
   if (d.distance != DistanceRule{}) {
-    root["distance"] = Json{{"round", rounding_name(d.distance.round)},
-                            {"decimals", d.distance.decimals}};
+    root["distance"] =
+        Json{{"round", rounding_name(d.distance.round)}, {"decimals", d.distance.decimals}};
   }
   Json agents = Json::array();
   for (const Agent& a : d.agents) agents.push_back(agent_json(a));

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <string>
 
+#include "data_equal.hpp"
 #include "io/json_io.hpp"
 #include "model/error.hpp"
-#include "data_equal.hpp"
 
 namespace teamtask {
 namespace {
@@ -66,7 +66,9 @@ TEST(ProblemJson, SortsByIdButNamesErrorsInFileOrder) {
       {"id": 3, "type": "t", "value": 2, "start": 0, "end": 1,
       "duration": 0, "x": 0, "y": 0, "z": 0, "discount": 0})";
   const Problem p = io::parse_problem(doc("", R"({"id": 0, "type": "quad", "avail": 0, "x": 0,
-      "y": 0, "z": 0, "velocity": 10, "fuel": 0.01})", two_tasks), "x.json");
+      "y": 0, "z": 0, "velocity": 10, "fuel": 0.01})",
+                                          two_tasks),
+                                      "x.json");
   EXPECT_EQ(p.task(0).id, 3);
   EXPECT_EQ(p.task(1).id, 7);
   EXPECT_EQ(p.task_index(7), 1);
@@ -79,15 +81,19 @@ TEST(ProblemJson, SortsByIdButNamesErrorsInFileOrder) {
       {"id": 3, "type": "t", "value": 1, "start": 2, "end": 1,
       "duration": 0, "x": 0, "y": 0, "z": 0, "discount": 0})";
   EXPECT_NE(error_of(doc("", R"({"id": 0, "type": "quad", "avail": 0, "x": 0, "y": 0, "z": 0,
-      "velocity": 10, "fuel": 0.01})", dup)).find("x.json: tasks[1].end: expected end >= start"),
+      "velocity": 10, "fuel": 0.01})",
+                         dup))
+                .find("x.json: tasks[1].end: expected end >= start"),
             std::string::npos);
 }
 
 TEST(ProblemJson, MessagesHaveTheDocumentedForm) {
   EXPECT_EQ(error_of(doc("", R"({"id": 0, "type": "quad", "avail": 0, "x": 0, "y": 0, "z": 0,
-      "fuel": 0.01})")), "x.json: agents[0].velocity: expected a number (field is missing)");
+      "fuel": 0.01})")),
+            "x.json: agents[0].velocity: expected a number (field is missing)");
   EXPECT_EQ(error_of(doc("", R"({"id": 0, "type": "quad", "avail": 0, "x": 0, "y": 0, "z": 0,
-      "velocity": true, "fuel": 0.01})")), "x.json: agents[0].velocity: expected a number, got boolean");
+      "velocity": true, "fuel": 0.01})")),
+            "x.json: agents[0].velocity: expected a number, got boolean");
   EXPECT_EQ(error_of(doc(R"(, "max_bundle_x": 1)")),
             "x.json: max_bundle_x: expected one of the keys format, name, max_bundle, fuel_model, "
             "distance, agents, tasks, compatibility, network or an \"x-\" extension, got unknown "
@@ -153,7 +159,8 @@ TEST(ProblemJson, OptionalAgentAndTaskFields) {
       "velocity": 10, "fuel": 0.01, "return_by": [1]})")),
             "x.json: agents[0].return_by: expected a number or null, got array");
   EXPECT_EQ(error_of(doc("", R"({"id": 0, "type": "quad", "avail": 0, "x": 0, "y": 0, "z": 0,
-      "velocity": 10, "fuel": 0.01})", R"({"id": 0, "type": "track", "value": 100, "start": 0,
+      "velocity": 10, "fuel": 0.01})",
+                         R"({"id": 0, "type": "track", "value": 100, "start": 0,
       "end": 300, "duration": 10, "x": 5, "y": 5, "z": 0, "discount": 0.01, "vz": 1})")),
             "x.json: tasks[0].vx: expected a number, since vz is given (field is missing)");
 }
@@ -210,17 +217,40 @@ TEST(ProblemJson, RoundTripKeepsEveryFeatureAndEveryBit) {
   d.fuel_model = FuelModel::path;
   d.distance = DistanceRule{.round = Rounding::floor, .decimals = 1};
   d.network = Network{.kind = Network::Kind::range, .range = 1.0 / 3.0, .edges = {}};
-  d.agents.push_back(Agent{.id = 4, .type = "car", .avail = 0.1, .start = {1e-300, -0.0, 2e300},
-                           .velocity = 123456789.123456789, .fuel = 0.0,
-                           .return_by = 9007199254740993.0, .return_to = Point{1, 2, 3}});
-  d.agents.push_back(Agent{.id = 1, .type = "quad", .avail = 0, .start = {},
-                           .velocity = 1.0 / 7.0, .fuel = 5e-324,
-                           .return_by = std::nullopt, .return_to = std::nullopt});
-  d.tasks.push_back(Task{.id = 9, .type = "track", .value = 0.3, .start = -1.5, .end = 1e9,
-                         .duration = 0, .pos = {0.1, 0.2, 0.30000000000000004}, .discount = 0,
+  d.agents.push_back(Agent{.id = 4,
+                           .type = "car",
+                           .avail = 0.1,
+                           .start = {1e-300, -0.0, 2e300},
+                           .velocity = 123456789.123456789,
+                           .fuel = 0.0,
+                           .return_by = 9007199254740993.0,
+                           .return_to = Point{1, 2, 3}});
+  d.agents.push_back(Agent{.id = 1,
+                           .type = "quad",
+                           .avail = 0,
+                           .start = {},
+                           .velocity = 1.0 / 7.0,
+                           .fuel = 5e-324,
+                           .return_by = std::nullopt,
+                           .return_to = std::nullopt});
+  d.tasks.push_back(Task{.id = 9,
+                         .type = "track",
+                         .value = 0.3,
+                         .start = -1.5,
+                         .end = 1e9,
+                         .duration = 0,
+                         .pos = {0.1, 0.2, 0.30000000000000004},
+                         .discount = 0,
                          .vel = Point{-1, 0.5, 1e-9}});
-  d.tasks.push_back(Task{.id = 2, .type = "rescue", .value = 1e15 + 0.5, .start = 0, .end = 0,
-                         .duration = 2.5, .pos = {}, .discount = 0.001, .vel = std::nullopt});
+  d.tasks.push_back(Task{.id = 2,
+                         .type = "rescue",
+                         .value = 1e15 + 0.5,
+                         .start = 0,
+                         .end = 0,
+                         .duration = 2.5,
+                         .pos = {},
+                         .discount = 0.001,
+                         .vel = std::nullopt});
   d.extensions = {{"x-generator", R"({"family":"uniform","seed":7})"}};
   const Problem p(d);
   const std::string text = io::problem_to_json(p);

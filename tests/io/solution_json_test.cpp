@@ -135,7 +135,8 @@ TEST(SolutionJson, StructureAndTypeErrors) {
   EXPECT_EQ(error_of(doc(R"([{"id": 0, "path": [1], "times": [1], "cost": 3}])")),
             "s.json: agents[0].cost: expected one of the keys id, path, times, got unknown key "
             "\"cost\"");
-  EXPECT_EQ(error_of(doc(R"({"id": 0})")), "s.json: agents: expected an array of agents, got object");
+  EXPECT_EQ(error_of(doc(R"({"id": 0})")),
+            "s.json: agents: expected an array of agents, got object");
   EXPECT_EQ(error_of(R"({"format": "teamtask-solution/1", "instance": "i", "method": "m",
       "objective": 1, "agents": [], "status": "done"})"),
             "s.json: status: expected one of \"converged\", \"not_converged\", \"optimal\", "
