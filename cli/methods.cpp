@@ -1,6 +1,9 @@
 #include "cli/methods.hpp"
 
 #include "solvers/sga/sga.hpp"
+#ifdef TEAMTASK_HAVE_cbba
+#include "solvers/cbba/cbba.hpp"
+#endif
 
 namespace teamtask::cli {
 
@@ -18,6 +21,15 @@ const std::vector<MethodInfo>& methods() {
     m.push_back({.name = "sga",
                  .summary = "sequential greedy assignment (centralized reference, SPEC 3)",
                  .run = [](const Problem& p, const MethodOptions&) { return sga::solve(p); }});
+#ifdef TEAMTASK_HAVE_cbba
+    m.push_back({.name = "cbba",
+                 .summary = "consensus-based bundle algorithm (decentralized, SPEC 3)",
+                 .run = [](const Problem& p, const MethodOptions& o) {
+                   return cbba::solve(p, {.threads = o.threads,
+                                          .max_rounds = o.max_rounds,
+                                          .bid_warping = o.bid_warping});
+                 }});
+#endif
     return m;
   }();
   return registry;
