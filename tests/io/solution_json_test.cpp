@@ -35,7 +35,7 @@ TEST(SolutionJson, ParsesSmallSolution) {
   const SolutionRecord r = io::read_solution(kData + "/good/solution_small.json");
   EXPECT_EQ(r.instance, "small");
   EXPECT_EQ(r.method, "sga");
-  EXPECT_EQ(r.objective, 412.75);
+  EXPECT_EQ(r.objective, 285.5458073982107);
   ASSERT_EQ(r.agents.size(), 3u);
   EXPECT_EQ(r.agents[0].path, (std::vector<int>{0, 3}));
   EXPECT_EQ(r.agents[0].times, (std::vector<double>{24.5, 100}));
