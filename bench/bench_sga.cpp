@@ -14,13 +14,9 @@ void BM_Sga(benchmark::State& state) {
        .tasks = static_cast<int>(state.range(1)),
        .seed = 1,
        .max_bundle = static_cast<int>(state.range(2))});
-  double objective = 0.0;
   for (auto _ : state) {
-    const auto s = teamtask::sga::solve(p);
-    objective = s.objective;
-    benchmark::DoNotOptimize(objective);
+    benchmark::DoNotOptimize(teamtask::sga::solve(p));
   }
-  state.counters["objective"] = objective;
 }
 BENCHMARK(BM_Sga)
     ->Args({10, 100, 5})

@@ -31,7 +31,13 @@ struct DistanceRule {
   int decimals = 0;                 ///< digits kept after the decimal point (0..9)
 
   /// The rounded distance: floor(d * 10^k) / 10^k or round-half-away(d * 10^k) / 10^k.
-  double apply(double d) const;
+  double apply(double d) const {
+    if (round == Rounding::none) return d;
+    constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9};
+    const double scale = kPow10[decimals];
+    const double scaled = d * scale;
+    return (round == Rounding::floor ? std::floor(scaled) : std::round(scaled)) / scale;
+  }
   friend bool operator==(const DistanceRule&, const DistanceRule&) = default;
 };
 

@@ -44,53 +44,79 @@ void PathState::rebuild_gaps() {
   }
 }
 
-Insertion PathState::best_insertion(TaskIndex j) const {
+Insertion PathState::gap_insertion(TaskIndex j, int n) const {
+  const Task& task = problem_->task(j);
+  // Travel times are >= 0, so the window [lo, hi] lies inside this one: a
+  // test without square roots that rejects exactly a subset of what the full
+  // test rejects (floating +, - and max/min are monotone).
+  if (std::max(task.start, prev_finish_[n]) >
+      std::min(task.end, next_time_[n] - task.duration) + kTimeTolerance) {
+    return {};
+  }
+  return gap_insertion(j, n, problem_->distance(prev_pos_[n], task.pos));
+}
+
+Insertion PathState::gap_insertion(TaskIndex j, int n, double d_in) const {
   const Task& task = problem_->task(j);
   const Agent& a = problem_->agent(agent_);
   const int m = size();
-  const bool path_fuel = problem_->fuel_model() == FuelModel::path;
-  const bool returns = a.return_by.has_value();
-  const double latest = task.end + kTimeTolerance;
+  const double lo = std::max(task.start, prev_finish_[n] + d_in / velocity_);
+  if (lo > task.end + kTimeTolerance) return {};
+  const bool bounded_after = n < m || a.return_by.has_value();
+  double d_out = 0.0;
+  double hi = task.end;
+  if (bounded_after) {
+    d_out = problem_->distance(task.pos, next_pos_[n]);
+    hi = std::min(hi, next_time_[n] - task.duration - d_out / velocity_);
+  }
+  if (lo > hi + kTimeTolerance) return {};
+  const double fuel =
+      problem_->fuel_model() == FuelModel::constant
+          ? a.fuel * problem_->distance(a.start, task.pos)
+          : a.fuel * (d_in + (bounded_after ? d_out : 0.0) - replaced_leg_[n]);
+  return Insertion{.position = n, .time = lo, .marginal = reward(task, lo) - fuel};
+}
 
+Insertion PathState::best_insertion(TaskIndex j) const {
+  const Task& task = problem_->task(j);
+  const bool constant_fuel = problem_->fuel_model() == FuelModel::constant;
+  const double latest = task.end + kTimeTolerance;
   Insertion best;
   double best_lo = std::numeric_limits<double>::infinity();
-  for (int n = 0; n <= m; ++n) {
+  for (int n = 0; n <= size(); ++n) {
     // prev_finish_ is non-decreasing along the path: once it passes the
     // window end no later gap can be feasible either.
     if (prev_finish_[n] > latest) break;
     const double d_in = problem_->distance(prev_pos_[n], task.pos);
-    const double lo = std::max(task.start, prev_finish_[n] + d_in / velocity_);
-    if (lo > latest) continue;
-    const bool bounded_after = n < m || returns;
-    double d_out = 0.0;
-    double hi = task.end;
-    if (bounded_after) {
-      d_out = problem_->distance(task.pos, next_pos_[n]);
-      hi = std::min(hi, next_time_[n] - task.duration - d_out / velocity_);
-    }
-    if (lo > hi + kTimeTolerance) continue;
-    if (!path_fuel) {
-      // Constant fuel: the marginal fuel is the same for every gap, so the
-      // gap with the highest reward wins (first on ties). The reward never
-      // increases with time, so a gap whose lo is not earlier than the best
-      // one's cannot win and needs no exp().
-      if (lo < best_lo) {
-        const double r = reward(task, lo);
-        if (best.position == kNone || r > best.marginal) {
-          best = Insertion{.position = n, .time = lo, .marginal = r};
-        }
-        best_lo = lo;
-      }
+    // Constant fuel: the marginal fuel is the same for every gap and the
+    // reward never increases with time, so a gap whose earliest start is not
+    // before the best one's cannot score strictly more: skip it without exp().
+    if (constant_fuel && !(std::max(task.start, prev_finish_[n] + d_in / velocity_) < best_lo)) {
       continue;
     }
-    const double added = d_in + (bounded_after ? d_out : 0.0) - replaced_leg_[n];
-    const double marginal = reward(task, lo) - a.fuel * added;
-    if (marginal > best.marginal) {
-      best = Insertion{.position = n, .time = lo, .marginal = marginal};
-    }
+    const Insertion here = gap_insertion(j, n, d_in);
+    if (!here.feasible()) continue;
+    best_lo = std::min(best_lo, here.time);
+    if (here.marginal > best.marginal || !best.feasible()) best = here;
   }
-  if (!path_fuel && best.position != kNone) {
-    best.marginal -= a.fuel * problem_->distance(a.start, task.pos);
+  return best;
+}
+
+Insertion PathState::refresh_after_insert(TaskIndex k, const Insertion& before,
+                                          int inserted_at) const {
+  // Gaps other than the split one keep their windows and marginals exactly
+  // (times never move); the old best survives unless it was the split gap,
+  // shifted by one when it lay after it.
+  if (before.feasible() && before.position == inserted_at) return best_insertion(k);
+  Insertion best = before;
+  if (best.feasible() && best.position > inserted_at) ++best.position;
+  for (const int n : {inserted_at, inserted_at + 1}) {
+    const Insertion here = gap_insertion(k, n);
+    if (!here.feasible()) continue;
+    if (!best.feasible() || here.marginal > best.marginal ||
+        (here.marginal == best.marginal && here.position < best.position)) {
+      best = here;
+    }
   }
   return best;
 }

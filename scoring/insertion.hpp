@@ -42,6 +42,15 @@ class PathState {
   /// compatibility, L_t or whether j is already in the path: callers do.
   Insertion best_insertion(TaskIndex j) const;
 
+  /// The SPEC 3 window and marginal score of task j at gap n alone
+  /// (infeasible Insertion when the gap cannot take it).
+  Insertion gap_insertion(TaskIndex j, int n) const;
+
+  /// best_insertion(k) after `insert(.., inserted_at, ..)`, given `before`,
+  /// the best insertion of k just before that insert. O(1) unless the old
+  /// best gap was the one split. Equal to best_insertion(k) by construction.
+  Insertion refresh_after_insert(TaskIndex k, const Insertion& before, int inserted_at) const;
+
   /// Inserts j at `position` with start time `time` (from best_insertion).
   void insert(TaskIndex j, int position, double time);
   /// Removes j from the path; the other tasks keep their times.
@@ -51,6 +60,8 @@ class PathState {
 
  private:
   void rebuild_gaps();
+  /// gap_insertion with the leg length d(prev, j) already computed.
+  Insertion gap_insertion(TaskIndex j, int n, double d_in) const;
 
   const Problem* problem_;
   AgentIndex agent_;

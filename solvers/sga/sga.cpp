@@ -16,35 +16,64 @@ struct Candidate {
   TaskIndex task;
 };
 
-/// Candidates of one agent in SGA's order: score descending, task ascending.
-/// Scores of agent i only change when i's own path changes; other agents'
-/// assignments only remove tasks, which `next` skips lazily.
-struct AgentCandidates {
-  std::vector<Candidate> sorted;
-  std::size_t cursor = 0;
+/// Heap order: the top is the highest score, ties to the lowest task.
+bool heap_less(const Candidate& a, const Candidate& b) {
+  return a.score < b.score || (a.score == b.score && a.task > b.task);
+}
+
+/// One agent's view: its path, the best insertion of every task into it, and
+/// a max-heap of positive candidates. The insertions only change when this
+/// agent's own path changes (other agents' assignments only remove tasks,
+/// which `next` skips lazily), and then refresh_after_insert updates them in
+/// O(1) per task unless the task's best gap was the one split.
+struct AgentView {
+  scoring::PathState path;
+  std::vector<scoring::Insertion> best;  ///< by task index; infeasible when incompatible
+  std::vector<Candidate> heap;
+
+  AgentView(const Problem& problem, AgentIndex i)
+      : path(problem, i), best(static_cast<std::size_t>(problem.num_tasks())) {
+    for (TaskIndex j = 0; j < problem.num_tasks(); ++j) {
+      if (problem.compatible(i, j)) best[j] = path.best_insertion(j);
+    }
+  }
+
+  void rebuild_heap(const Problem& problem, const std::vector<char>& assigned) {
+    heap.clear();
+    if (path.size() >= problem.max_bundle()) return;
+    for (TaskIndex j = 0; j < problem.num_tasks(); ++j) {
+      if (!assigned[j] && best[j].feasible() && best[j].marginal > 0.0) {
+        heap.push_back({best[j].marginal, j});
+      }
+    }
+    std::make_heap(heap.begin(), heap.end(), heap_less);
+  }
 
   /// Best candidate whose task is still unassigned, or nullptr.
   const Candidate* next(const std::vector<char>& assigned) {
-    while (cursor < sorted.size() && assigned[sorted[cursor].task]) ++cursor;
-    return cursor < sorted.size() ? &sorted[cursor] : nullptr;
+    while (!heap.empty() && assigned[heap.front().task]) {
+      std::pop_heap(heap.begin(), heap.end(), heap_less);
+      heap.pop_back();
+    }
+    return heap.empty() ? nullptr : &heap.front();
+  }
+
+  void take(const Problem& problem, TaskIndex j, const std::vector<char>& assigned) {
+    const scoring::Insertion ins = best[j];
+    path.insert(j, ins.position, ins.time);
+    best[j] = {};
+    if (path.size() < problem.max_bundle()) {
+      for (TaskIndex k = 0; k < problem.num_tasks(); ++k) {
+        // Infeasible tasks are refreshed too: with rounded distances the
+        // triangle inequality can fail, so a new gap may open a window.
+        if (!assigned[k] && problem.compatible(path.agent(), k)) {
+          best[k] = path.refresh_after_insert(k, best[k], ins.position);
+        }
+      }
+    }
+    rebuild_heap(problem, assigned);
   }
 };
-
-void rescore(const Problem& problem, const scoring::PathState& path,
-             const std::vector<char>& assigned, AgentCandidates& out) {
-  out.sorted.clear();
-  out.cursor = 0;
-  if (path.size() >= problem.max_bundle()) return;
-  const AgentIndex i = path.agent();
-  for (TaskIndex j = 0; j < problem.num_tasks(); ++j) {
-    if (assigned[j] || !problem.compatible(i, j)) continue;
-    const scoring::Insertion ins = path.best_insertion(j);
-    if (ins.feasible() && ins.marginal > 0.0) out.sorted.push_back({ins.marginal, j});
-  }
-  std::sort(out.sorted.begin(), out.sorted.end(), [](const Candidate& a, const Candidate& b) {
-    return a.score > b.score || (a.score == b.score && a.task < b.task);
-  });
-}
 
 }  // namespace
 
@@ -52,21 +81,22 @@ Solution solve(const Problem& problem, const Options& /*options*/) {
   require_static_targets(problem, "sga");
   const auto started = std::chrono::steady_clock::now();
   const int na = problem.num_agents();
-  std::vector<scoring::PathState> paths;
-  paths.reserve(na);
-  for (AgentIndex i = 0; i < na; ++i) paths.emplace_back(problem, i);
+  std::vector<AgentView> views;
+  views.reserve(na);
   std::vector<char> assigned(problem.num_tasks(), 0);
-  std::vector<AgentCandidates> candidates(na);
-  for (AgentIndex i = 0; i < na; ++i) rescore(problem, paths[i], assigned, candidates[i]);
+  for (AgentIndex i = 0; i < na; ++i) {
+    views.emplace_back(problem, i);
+    views.back().rebuild_heap(problem, assigned);
+  }
 
   long long iterations = 0;
   while (true) {
-    // Highest score; ties to the lowest agent, then (within an agent's sorted
-    // list) the lowest task.
+    // Highest score; ties to the lowest agent, then (within an agent's heap)
+    // the lowest task.
     AgentIndex best_agent = kNone;
     const Candidate* best = nullptr;
     for (AgentIndex i = 0; i < na; ++i) {
-      const Candidate* c = candidates[i].next(assigned);
+      const Candidate* c = views[i].next(assigned);
       if (c != nullptr && (best == nullptr || c->score > best->score)) {
         best = c;
         best_agent = i;
@@ -74,18 +104,17 @@ Solution solve(const Problem& problem, const Options& /*options*/) {
     }
     if (best == nullptr) break;  // every remaining score is <= 0 or infeasible
     const TaskIndex j = best->task;
-    const scoring::Insertion ins = paths[best_agent].best_insertion(j);
-    paths[best_agent].insert(j, ins.position, ins.time);
     assigned[j] = 1;
+    views[best_agent].take(problem, j, assigned);
     ++iterations;
-    rescore(problem, paths[best_agent], assigned, candidates[best_agent]);
   }
 
   Solution solution{.instance = problem.name(), .method = "sga", .status = Status::converged};
   solution.plans.resize(na);
   for (AgentIndex i = 0; i < na; ++i) {
-    solution.plans[i].path.assign(paths[i].tasks().begin(), paths[i].tasks().end());
-    solution.plans[i].times.assign(paths[i].times().begin(), paths[i].times().end());
+    const scoring::PathState& path = views[i].path;
+    solution.plans[i].path.assign(path.tasks().begin(), path.tasks().end());
+    solution.plans[i].times.assign(path.times().begin(), path.times().end());
   }
   solution.objective = scoring::objective(problem, solution.plans);
   solution.stats.runtime_s =

@@ -146,3 +146,37 @@ TEST(Insertion, RemoveKeepsOtherTimes) {
 
 }  // namespace
 }  // namespace teamtask::scoring
+
+namespace teamtask::scoring {
+namespace {
+
+// refresh_after_insert must equal a fresh best_insertion after every insert,
+// bit for bit, including on rounded distances (no triangle inequality).
+TEST(Insertion, RefreshAfterInsertEqualsFreshQuery) {
+  for (unsigned seed = 1; seed <= 30; ++seed) {
+    for (const FuelModel fuel : {FuelModel::constant, FuelModel::path}) {
+      const Problem p = testing::random_problem(seed, 1, 40, 12, fuel, seed % 2 == 1,
+                                                DistanceRule{Rounding::floor, 0});
+      PathState s(p, 0);
+      std::vector<Insertion> cached(p.num_tasks());
+      for (TaskIndex k = 0; k < p.num_tasks(); ++k) cached[k] = s.best_insertion(k);
+      for (TaskIndex j = 0; j < p.num_tasks() && s.size() < p.max_bundle(); ++j) {
+        if (!cached[j].feasible()) continue;
+        s.insert(j, cached[j].position, cached[j].time);
+        const int at = cached[j].position;
+        for (TaskIndex k = 0; k < p.num_tasks(); ++k) {
+          if (s.contains(k)) continue;
+          const Insertion refreshed = s.refresh_after_insert(k, cached[k], at);
+          const Insertion fresh = s.best_insertion(k);
+          ASSERT_EQ(refreshed.position, fresh.position) << "seed " << seed << " task " << k;
+          ASSERT_EQ(refreshed.time, fresh.time);
+          ASSERT_EQ(refreshed.marginal, fresh.marginal);
+          cached[k] = refreshed;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace teamtask::scoring
