@@ -38,11 +38,15 @@ print(f"{sys.argv[2]},{sys.argv[3]},{sys.argv[4]},{s['status']},{s['objective']:
       f"{s['stats']['runtime_s']:.6f},{sys.argv[5]}")
 PY
       done_jobs=$((done_jobs + 1))
-      printf '\r[%d/%d] %s %s            ' "$done_jobs" "$total" "$name" "$method" >&2
+      if [ -t 2 ]; then
+        printf '\r[%d/%d] %s %s            ' "$done_jobs" "$total" "$name" "$method" >&2
+      else
+        printf '[%d/%d] %s %s\n' "$done_jobs" "$total" "$name" "$method" >&2
+      fi
     done
   done
 done
-echo >&2
+[ -t 2 ] && echo >&2
 mv "$tmp" "$results"
 
 # Summary: mean objective, mean runtime and verification per family and method.
