@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/method_flags.hpp"
 #include "cli/methods.hpp"
 #include "io/json_io.hpp"
 #include "model/error.hpp"
@@ -51,19 +52,7 @@ void add_solve(CLI::App& app) {
   cmd->add_option("--method,-m", args->method, "Method: " + method_names())->required();
   cmd->add_option("--out,-o", args->out,
                   "Solution file to write (teamtask-solution/1); default: print to stdout");
-  cmd->add_option("--time-limit", args->options.time_limit_s,
-                  "Wall-clock limit of exact methods in seconds")
-      ->default_val(60.0);
-  cmd->add_option("--threads", args->options.threads,
-                  "Worker threads; results are identical for any value")
-      ->default_val(1);
-  cmd->add_option("--max-rounds", args->options.max_rounds,
-                  "Round limit of CBBA/CNP (0: the method's default)")
-      ->default_val(0);
-  cmd->add_flag("--bid-warping", args->options.bid_warping,
-                "CBBA: bid min(c_ij, previous bid) so that the 'path' fuel model converges");
-  cmd->add_option("--seed", args->options.seed, "Random seed of stochastic methods")
-      ->default_val(1);
+  add_method_flags(*cmd, args->options);
   cmd->callback([args] { run_solve(*args); });
 }
 

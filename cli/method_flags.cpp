@@ -1,0 +1,57 @@
+#include "cli/method_flags.hpp"
+
+#include <algorithm>
+#include <vector>
+
+#include "model/error.hpp"
+
+namespace teamtask::cli {
+
+void add_method_flags(CLI::App& cmd, MethodOptions& options) {
+  cmd.add_option("--time-limit", options.time_limit_s,
+                 "Wall-clock limit of exact methods in seconds")
+      ->default_val(60.0);
+  cmd.add_option("--threads", options.threads,
+                 "Worker threads; results are identical for any value")
+      ->default_val(1);
+  cmd.add_option("--max-rounds", options.max_rounds,
+                 "Round limit of CBBA/CNP (0: the method's default)")
+      ->default_val(0);
+  cmd.add_flag("--bid-warping", options.bid_warping,
+               "CBBA: bid min(c_ij, previous bid) so that the 'path' fuel model converges");
+  cmd.add_option("--seed", options.seed, "Random seed of stochastic methods")->default_val(1);
+}
+
+MethodOptions parse_method_options(const std::map<std::string, std::string>& flags,
+                                   const std::string& context) {
+  MethodOptions options;
+  CLI::App parser{"method options"};
+  add_method_flags(parser, options);
+  std::vector<std::string> args;
+  for (const auto& [key, value] : flags) {
+    const CLI::Option* opt = parser.get_option_no_throw("--" + key);
+    if (opt == nullptr) throw InputError(context + ": unknown method option '" + key + "'");
+    args.push_back("--" + key);
+    if (opt->get_expected_min() > 0) {
+      args.push_back(value);
+    } else if (value != "true" && value != "1") {
+      if (value == "false" || value == "0") {
+        args.pop_back();
+      } else {
+        throw InputError(context + ": option '" + key + "' is a flag: expected true or false");
+      }
+    }
+  }
+  std::reverse(args.begin(), args.end());  // CLI11 parses a reversed vector
+  try {
+    parser.parse(args);
+  } catch (const CLI::ParseError& e) {
+    throw InputError(context + ": " + e.what());
+  }
+  if (const auto problems = options.validate(); !problems.empty()) {
+    throw InputError(context + ": " + problems.front());
+  }
+  return options;
+}
+
+}  // namespace teamtask::cli
