@@ -4,6 +4,9 @@
 #ifdef TEAMTASK_HAVE_cbba
 #include "solvers/cbba/cbba.hpp"
 #endif
+#ifdef TEAMTASK_HAVE_exact
+#include "solvers/exact/exact.hpp"
+#endif
 
 namespace teamtask::cli {
 
@@ -28,6 +31,25 @@ const std::vector<MethodInfo>& methods() {
                    return cbba::solve(p, {.threads = o.threads,
                                           .max_rounds = o.max_rounds,
                                           .bid_warping = o.bid_warping});
+                 }});
+#endif
+#ifdef TEAMTASK_HAVE_exact
+    m.push_back({.name = "exact",
+                 .summary = "proved optimum (column generation + CBC set packing); "
+                            "'feasible' with a proved bound at --time-limit",
+                 .run = [](const Problem& p, const MethodOptions& o) {
+                   return exact::solve(p, {.time_limit_s = o.time_limit_s, .threads = o.threads});
+                 }});
+    m.push_back({.name = "lp-bound",
+                 .summary = "upper bound from the LP relaxation of the column formulation "
+                            "(status bound_only) with a feasible solution",
+                 .run = [](const Problem& p, const MethodOptions& o) {
+                   return exact::lp_bound(p, {.time_limit_s = o.time_limit_s, .threads = o.threads});
+                 }});
+    m.push_back({.name = "assignment",
+                 .summary = "optimal assignment for max_bundle = 1 by min-cost flow (LEMON)",
+                 .run = [](const Problem& p, const MethodOptions& o) {
+                   return exact::assignment(p, {.time_limit_s = o.time_limit_s, .threads = o.threads});
                  }});
 #endif
     return m;

@@ -1,0 +1,53 @@
+#pragma once
+// Per-agent data of the labeling algorithms: travel times and fuel of every
+// leg for one agent, with the facts that make pruning safe (triangle
+// inequality of the rounded travel times, smallest incoming leg per task).
+
+#include <vector>
+
+#include "model/problem.hpp"
+
+namespace teamtask::exact {
+
+/// Everything the labeling needs to extend paths of one agent; index = TaskIndex.
+struct AgentGraph {
+  AgentIndex agent = kNone;
+  int max_bundle = 1;                 ///< L_t
+  int num_tasks = 0;                  ///< N_t of the problem
+  std::vector<TaskIndex> tasks;       ///< usable tasks, ascending
+  std::vector<char> usable;           ///< per task: compatible and possibly on a feasible path
+  double avail = 0.0;                 ///< agent's avail
+  bool has_return = false;            ///< return_by is set
+  double return_by = 0.0;             ///< deadline at home when has_return
+  bool path_fuel = false;             ///< FuelModel::path
+  std::vector<double> start_time;     ///< per task: window start
+  std::vector<double> end_time;       ///< per task: window end
+  std::vector<double> duration;       ///< per task: duration
+  std::vector<double> value;          ///< per task: value
+  std::vector<double> discount;       ///< per task: discount
+  std::vector<double> travel_from_start;  ///< per task: travel time start -> task
+  std::vector<double> travel_home;        ///< per task: travel time task -> home
+  std::vector<double> travel;             ///< row-major N_t x N_t: task -> task travel time
+  std::vector<double> task_fuel;          ///< fuel * d(start, j): the task's fuel (constant) or the first leg's (path)
+  std::vector<double> leg_fuel;           ///< path model: row-major fuel * d(j, k); empty otherwise
+  std::vector<double> home_fuel;          ///< path model with return: fuel * d(j, home); zeros otherwise
+  std::vector<double> min_in_travel;      ///< per task k: min over compatible m != k of travel(m, k)
+  std::vector<double> min_in_fuel;        ///< per task k: path model min over m != k of leg_fuel(m, k); 0 otherwise
+  /// travel(o,m) + duration(m) + travel(m,d) >= travel(o,d) - tolerance for every
+  /// origin o (start or task), compatible task m and destination d (task or home):
+  /// then "cannot reach d directly in time" means "cannot reach d at all".
+  bool triangle = false;
+
+  double tt(TaskIndex j, TaskIndex k) const { return travel[static_cast<std::size_t>(j) * num_tasks + k]; }
+  double leg(TaskIndex j, TaskIndex k) const {
+    return path_fuel ? leg_fuel[static_cast<std::size_t>(j) * num_tasks + k] : 0.0;
+  }
+  /// Reward of task k started at t.
+  double reward(TaskIndex k, double t) const;
+};
+
+/// Builds the graph of agent i. O(N_t^2) legs, O(N_t^3) for the triangle test
+/// (skipped, i.e. triangle = false, above 400 tasks).
+AgentGraph build_agent_graph(const Problem& problem, AgentIndex i);
+
+}  // namespace teamtask::exact

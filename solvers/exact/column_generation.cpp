@@ -1,0 +1,147 @@
+#include "solvers/exact/column_generation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <thread>
+
+#include "solvers/exact/labeling.hpp"
+#include "solvers/exact/master.hpp"
+
+namespace teamtask::exact {
+namespace {
+
+/// Reduced costs below this count as zero.
+constexpr double kReducedCostTolerance = 1e-7;
+
+struct AgentPricing {
+  std::vector<Column> columns;
+  double upper = -std::numeric_limits<double>::infinity();
+  long long labels = 0;
+};
+
+AgentPricing price_pool(const std::vector<Column>& pool, const std::vector<double>& pi, double mu,
+                        int max_columns) {
+  AgentPricing out;
+  std::vector<std::pair<double, int>> found;
+  for (int k = 0; k < static_cast<int>(pool.size()); ++k) {
+    const Column& c = pool[static_cast<std::size_t>(k)];
+    double a = c.score;
+    for (const TaskIndex j : c.order) a -= pi[static_cast<std::size_t>(j)];
+    out.upper = std::max(out.upper, a);
+    if (a > mu + kReducedCostTolerance) found.emplace_back(a, k);
+  }
+  const auto cut = std::min<std::size_t>(found.size(), static_cast<std::size_t>(max_columns));
+  std::partial_sort(found.begin(), found.begin() + static_cast<std::ptrdiff_t>(cut), found.end(),
+                    [](const auto& x, const auto& y) {
+                      return x.first > y.first || (x.first == y.first && x.second < y.second);
+                    });
+  for (std::size_t r = 0; r < cut; ++r) {
+    out.columns.push_back(pool[static_cast<std::size_t>(found[r].second)]);
+  }
+  return out;
+}
+
+/// Runs f(i) for every agent, on up to `threads` threads.
+template <class F>
+void for_agents(int agents, int threads, F&& f) {
+  if (threads <= 1 || agents <= 1) {
+    for (int i = 0; i < agents; ++i) f(i);
+    return;
+  }
+  std::vector<std::thread> workers;
+  const int n = std::min(threads, agents);
+  for (int w = 0; w < n; ++w) {
+    workers.emplace_back([&, w] {
+      for (int i = w; i < agents; i += n) f(i);
+    });
+  }
+  for (std::thread& t : workers) t.join();
+}
+
+std::pair<int, std::vector<TaskIndex>> key_of(const Column& c) {
+  std::vector<TaskIndex> set = c.order;
+  std::sort(set.begin(), set.end());
+  return {c.agent, set};
+}
+
+}  // namespace
+
+RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& graphs,
+                      const std::vector<Column>& initial,
+                      const std::vector<std::vector<Column>>* pool, const Deadline& deadline,
+                      const RootOptions& options) {
+  const int na = problem.num_agents();
+  const int nt = problem.num_tasks();
+  RootResult result;
+  result.bound = std::numeric_limits<double>::infinity();
+  MasterLp lp(nt, na);
+  std::set<std::pair<int, std::vector<TaskIndex>>> known;
+  std::vector<Column> fresh;
+  for (const Column& c : initial) {
+    if (known.insert(key_of(c)).second) fresh.push_back(c);
+  }
+  lp.add(fresh);
+  for (result.rounds = 0; result.rounds < options.max_rounds; ++result.rounds) {
+    lp.solve();
+    result.lp_value = lp.objective();
+    const std::vector<double> pi = lp.task_duals();
+    const std::vector<double> mu = lp.agent_duals();
+    std::vector<AgentPricing> priced(static_cast<std::size_t>(na));
+    std::vector<char> complete(static_cast<std::size_t>(na), 1);
+    for_agents(na, options.threads, [&](int i) {
+      const auto ui = static_cast<std::size_t>(i);
+      if (pool != nullptr) {
+        priced[ui] = price_pool((*pool)[ui], pi, mu[ui], options.columns_per_agent);
+        return;
+      }
+      PricingResult r = price(graphs[ui], pi, mu[ui], options.columns_per_agent, deadline,
+                              options.label_budget);
+      complete[ui] = r.complete ? 1 : 0;
+      priced[ui].upper = r.upper_bound;
+      priced[ui].labels = r.labels;
+      for (std::size_t c = 0; c < r.columns.size(); ++c) {
+        if (r.adjusted[c] > mu[ui] + kReducedCostTolerance) {
+          priced[ui].columns.push_back(std::move(r.columns[c]));
+        }
+      }
+    });
+    double bound = 0.0;
+    std::vector<double> term(static_cast<std::size_t>(na));
+    for (int j = 0; j < nt; ++j) bound += pi[static_cast<std::size_t>(j)];
+    bool all_complete = true;
+    for (int i = 0; i < na; ++i) {
+      const auto ui = static_cast<std::size_t>(i);
+      term[ui] = std::max(mu[ui], priced[ui].upper);
+      bound += term[ui];
+      result.labels += priced[ui].labels;
+      all_complete = all_complete && complete[ui] != 0;
+    }
+    if (bound < result.bound) {
+      result.bound = bound;
+      result.pi = pi;
+      result.term = term;
+    }
+    fresh.clear();
+    for (AgentPricing& p : priced) {
+      for (Column& c : p.columns) {
+        if (known.insert(key_of(c)).second) fresh.push_back(std::move(c));
+      }
+    }
+    lp.add(fresh);
+    if (fresh.empty()) {
+      result.converged = all_complete;
+      ++result.rounds;
+      break;
+    }
+    if (deadline.expired()) {
+      ++result.rounds;
+      break;
+    }
+  }
+  result.columns = lp.columns();
+  return result;
+}
+
+}  // namespace teamtask::exact

@@ -1,0 +1,47 @@
+#pragma once
+// Root column generation over the set-packing master (master.hpp): Clp
+// solves the restricted master, each agent's pricing (labeling.hpp, or a
+// scan of a fully enumerated column pool) returns its best columns for the
+// duals. Every round yields the Lagrangian bound
+//   L(pi, mu) = sum_j pi_j + sum_i max(mu_i, U_i(pi))
+// where U_i(pi) bounds agent i's best score minus pi over its tasks: for any
+// pi, mu >= 0 and any conflict-free solution x, value(x) <= L(pi, mu), so the
+// bound holds even when pricing was cut short (U_i from open labels); with
+// exact pricing at convergence it equals the LP optimum.
+
+#include <vector>
+
+#include "model/problem.hpp"
+#include "solvers/exact/agent_graph.hpp"
+#include "solvers/exact/column.hpp"
+#include "solvers/exact/deadline.hpp"
+
+namespace teamtask::exact {
+
+struct RootOptions {
+  int columns_per_agent = 8;          ///< columns added per agent and round
+  long long label_budget = 4'000'000;  ///< labels per pricing call
+  int threads = 1;                     ///< agents priced in parallel (results do not depend on it)
+  int max_rounds = 10'000;             ///< safety cap on rounds
+};
+
+struct RootResult {
+  std::vector<Column> columns;   ///< every column of the restricted master
+  double lp_value = 0.0;         ///< last restricted master LP value
+  double bound = 0.0;            ///< best Lagrangian bound L found
+  std::vector<double> pi;        ///< task duals of the best bound
+  std::vector<double> term;      ///< per agent max(mu_i, U_i) of the best bound
+  bool converged = false;        ///< exact pricing found no improving column
+  int rounds = 0;
+  long long labels = 0;          ///< labels created by pricing
+};
+
+/// Column generation from `initial` columns. `pool`, when given, holds every
+/// column of each agent (by agent index) and replaces the labeling. Stops at
+/// convergence or the deadline; the bound is valid in both cases.
+RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& graphs,
+                      const std::vector<Column>& initial,
+                      const std::vector<std::vector<Column>>* pool, const Deadline& deadline,
+                      const RootOptions& options);
+
+}  // namespace teamtask::exact

@@ -1,0 +1,231 @@
+// `exact`: the orchestration of the phases (docs/exact.md).
+//   0. incumbent from SGA;
+//   1. full enumeration of every agent's columns when it fits the budget;
+//   2. root column generation (pool scan or labeling pricing) -> bound L;
+//   3. master MIP over the generated columns -> better incumbent z;
+//   4. the columns that could still be in a solution better than z: those with
+//      adjusted score >= z - (L - term_i) (Lagrangian argument, see
+//      column_generation.hpp), from the pool or by gap-restricted enumeration;
+//   5. master MIP over them: its optimum, or z, is the optimum when step 4
+//      was complete.
+
+#include "solvers/exact/exact.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <stdexcept>
+
+#include "solvers/exact/column_generation.hpp"
+#include "solvers/exact/labeling.hpp"
+#include "solvers/exact/master.hpp"
+#include "solvers/exact/phases.hpp"
+#include "solvers/exact/solution_build.hpp"
+#include "solvers/sga/sga.hpp"
+
+namespace teamtask::exact {
+
+std::vector<std::string> Options::validate() const {
+  std::vector<std::string> problems;
+  if (!(time_limit_s > 0.0)) problems.emplace_back("time limit must be > 0");
+  if (threads < 1) problems.emplace_back("threads must be >= 1");
+  if (enumeration_budget < 0) problems.emplace_back("enumeration budget must be >= 0");
+  if (gap_enumeration_budget < 0) problems.emplace_back("gap enumeration budget must be >= 0");
+  return problems;
+}
+
+namespace {
+/// Below this many seconds left the final MIP is not started.
+constexpr double kMinMipSeconds = 0.02;
+/// Columns kept for the final MIP when the gap enumeration was cut short.
+constexpr std::size_t kIncompleteMipColumns = 20'000;
+}  // namespace
+
+namespace detail {
+
+void keep_best(std::vector<Column>& columns, const std::vector<double>& pi, std::size_t keep) {
+  if (columns.size() <= keep) return;
+  std::vector<std::pair<double, std::size_t>> order;
+  order.reserve(columns.size());
+  for (std::size_t k = 0; k < columns.size(); ++k) {
+    double a = columns[k].score;
+    for (const TaskIndex j : columns[k].order) a -= pi[static_cast<std::size_t>(j)];
+    order.emplace_back(-a, k);
+  }
+  std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(keep), order.end());
+  order.resize(keep);
+  std::sort(order.begin(), order.end(), [](const auto& x, const auto& y) { return x.second < y.second; });
+  std::vector<Column> kept;
+  kept.reserve(keep);
+  for (const auto& entry : order) kept.push_back(std::move(columns[entry.second]));
+  columns = std::move(kept);
+}
+
+void check(const Options& options) {
+  const std::vector<std::string> problems = options.validate();
+  if (!problems.empty()) throw std::invalid_argument("exact options: " + problems.front());
+}
+
+Deadline make_deadline(const Options& options) {
+  // Keep a margin for building the solution and writing it.
+  const double margin = std::min(0.1, 0.05 * options.time_limit_s);
+  return Deadline(options.time_limit_s - margin);
+}
+
+Context start(const Problem& problem, const Options& /*options*/) {
+  Context ctx;
+  ctx.incumbent = sga::solve(problem);
+  ctx.incumbent_columns = to_columns(problem, ctx.incumbent);
+  ctx.graphs.reserve(static_cast<std::size_t>(problem.num_agents()));
+  for (AgentIndex i = 0; i < problem.num_agents(); ++i) {
+    ctx.graphs.push_back(build_agent_graph(problem, i));
+  }
+  return ctx;
+}
+
+bool enumerate_pool(Context& ctx, const Options& options, const Deadline& deadline) {
+  const Deadline share = deadline.share(0.3);
+  long long left = options.enumeration_budget;
+  ctx.pool.assign(ctx.graphs.size(), {});
+  const std::vector<double> zero(ctx.graphs.empty() ? 0 : static_cast<std::size_t>(ctx.graphs[0].num_tasks), 0.0);
+  for (std::size_t i = 0; i < ctx.graphs.size(); ++i) {
+    EnumerationResult r = enumerate(ctx.graphs[i], zero, -std::numeric_limits<double>::infinity(),
+                                    share, left);
+    ctx.labels += r.labels;
+    left -= r.labels;
+    if (!r.complete || left <= 0) {
+      ctx.pool.clear();
+      return false;
+    }
+    ctx.pool[i] = std::move(r.columns);
+  }
+  ctx.have_pool = true;
+  return true;
+}
+
+RootResult root(const Problem& problem, Context& ctx, const Options& options,
+                const Deadline& deadline) {
+  RootOptions ro{.threads = options.threads};
+  RootResult r = solve_root(problem, ctx.graphs, ctx.incumbent_columns,
+                            ctx.have_pool ? &ctx.pool : nullptr, deadline, ro);
+  ctx.labels += r.labels;
+  return r;
+}
+
+void improve(const Problem& problem, Context& ctx, const std::vector<Column>& columns,
+             double seconds, const std::string& method) {
+  std::vector<Column> all = ctx.incumbent_columns;
+  std::vector<int> start(all.size());
+  for (std::size_t k = 0; k < all.size(); ++k) start[k] = static_cast<int>(k);
+  all.insert(all.end(), columns.begin(), columns.end());
+  const MipResult mip = solve_master_mip(problem.num_tasks(), problem.num_agents(), all,
+                                         {.seconds = seconds, .start = start});
+  ctx.last_mip = mip;
+  ctx.last_mip_valid = true;
+  if (mip.objective > ctx.incumbent.objective + tolerance(ctx.incumbent.objective)) {
+    std::vector<Column> chosen;
+    for (const int k : mip.chosen) chosen.push_back(all[static_cast<std::size_t>(k)]);
+    Solution s = to_solution(problem, chosen, method);
+    if (s.objective > ctx.incumbent.objective) {
+      ctx.incumbent = std::move(s);
+      ctx.incumbent_columns = to_columns(problem, ctx.incumbent);
+    }
+  }
+}
+
+}  // namespace detail
+
+Solution solve(const Problem& problem, const Options& options) {
+  require_static_targets(problem, "exact");
+  detail::check(options);
+  const Deadline deadline = detail::make_deadline(options);
+  detail::Context ctx = detail::start(problem, options);
+  const int na = problem.num_agents();
+
+  detail::enumerate_pool(ctx, options, deadline);
+  const double t_pool = deadline.elapsed();
+  const RootResult root = detail::root(problem, ctx, options, deadline.share(0.5));
+  const double t_root = deadline.elapsed();
+  if (deadline.remaining() > kMinMipSeconds) {
+    detail::improve(problem, ctx, root.columns, deadline.share(0.2).remaining(), "exact");
+  }
+  const double t_mip = deadline.elapsed();
+
+  double bound = root.bound;
+  double t_gap = t_mip;
+  bool complete = false;
+  long long gap_columns = 0;
+  const double z = ctx.incumbent.objective;
+  if (bound <= z + detail::tolerance(z)) {
+    complete = true;  // the LP bound already proves the incumbent
+  } else if (!deadline.expired()) {
+    // Columns that can still appear in a solution better than z.
+    std::vector<Column> candidates;
+    complete = true;
+    const Deadline share = deadline.share(0.6);
+    for (int i = 0; i < na && complete; ++i) {
+      const auto ui = static_cast<std::size_t>(i);
+      const double thr = z - (root.bound - root.term[ui]) - detail::tolerance(root.bound);
+      if (ctx.have_pool) {
+        for (const Column& c : ctx.pool[ui]) {
+          double a = c.score;
+          for (const TaskIndex j : c.order) a -= root.pi[static_cast<std::size_t>(j)];
+          if (a >= thr) candidates.push_back(c);
+        }
+      } else {
+        EnumerationResult r = enumerate(ctx.graphs[ui], root.pi, thr, share,
+                                        options.gap_enumeration_budget);
+        ctx.labels += r.labels;
+        complete = r.complete;
+        candidates.insert(candidates.end(), std::make_move_iterator(r.columns.begin()),
+                          std::make_move_iterator(r.columns.end()));
+      }
+    }
+    if (!complete) {
+      // Still useful for a better incumbent: the most promising columns and
+      // what the root generated.
+      detail::keep_best(candidates, root.pi, kIncompleteMipColumns);
+      candidates.insert(candidates.end(), root.columns.begin(), root.columns.end());
+    }
+    gap_columns = static_cast<long long>(candidates.size());
+    t_gap = deadline.elapsed();
+    if (deadline.remaining() > kMinMipSeconds) {
+      detail::improve(problem, ctx, candidates, deadline.remaining(), "exact");
+    } else {
+      complete = false;
+    }
+    if (complete) {
+      bound = std::min(bound, std::max(z, ctx.last_mip.bound));
+      if (!ctx.last_mip.optimal) complete = false;
+    }
+  }
+
+  Solution out = ctx.incumbent;
+  out.method = "exact";
+  const double tol = detail::tolerance(out.objective);
+  if (complete || bound <= out.objective + tol) {
+    out.status = Status::optimal;
+    out.bound = out.objective;
+  } else {
+    out.status = Status::feasible;
+    out.bound = std::max(bound, out.objective);
+  }
+  out.stats.runtime_s = deadline.elapsed();
+  out.stats.extra["time_enumeration_s"] = t_pool;
+  out.stats.extra["time_root_s"] = t_root - t_pool;
+  out.stats.extra["time_first_mip_s"] = t_mip - t_root;
+  out.stats.extra["time_gap_enumeration_s"] = t_gap - t_mip;
+  out.stats.extra["time_final_mip_s"] = deadline.elapsed() - t_gap;
+  out.stats.extra["lp_bound"] = root.bound;
+  out.stats.extra["cg_rounds"] = root.rounds;
+  out.stats.extra["root_columns"] = static_cast<double>(root.columns.size());
+  out.stats.extra["gap_columns"] = static_cast<double>(gap_columns);
+  out.stats.extra["labels"] = static_cast<double>(ctx.labels);
+  out.stats.extra["full_enumeration"] = ctx.have_pool ? 1.0 : 0.0;
+  out.options["time_limit_s"] = std::to_string(options.time_limit_s);
+  out.options["threads"] = std::to_string(options.threads);
+  return out;
+}
+
+}  // namespace teamtask::exact

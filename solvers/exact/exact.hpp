@@ -1,0 +1,53 @@
+#pragma once
+// Proved optima and upper bounds of SPEC 2 (issue 4), see docs/exact.md.
+//
+// Formulation: set packing over columns, a column being one agent's task set
+// (<= L_t compatible tasks) executed in its best order at the earliest times,
+// scored exactly. Columns come from a full enumeration when it is small, else
+// from column generation with labeling pricing followed by an enumeration of
+// the columns whose reduced cost leaves them a chance to beat the incumbent;
+// the master MIP is solved by CBC.
+
+#include "model/problem.hpp"
+#include "model/solution.hpp"
+
+namespace teamtask::exact {
+
+struct Options {
+  double time_limit_s = 60.0;  ///< wall-clock limit of the whole solve (s), > 0
+  int threads = 1;             ///< pricing threads (results do not depend on it), >= 1
+  /// Labels allowed for the full enumeration of all columns (all agents), whose
+  /// pool then replaces the labeling pricing; above it (and with 0) the solver
+  /// prices columns by labeling. Pricing is faster beyond tiny instances.
+  long long enumeration_budget = 50'000;
+  /// Labels allowed per agent when enumerating the columns within the gap.
+  long long gap_enumeration_budget = 4'000'000;
+  /// Problems with the options (empty: valid).
+  std::vector<std::string> validate() const;
+};
+
+/// `exact`: status `optimal` with bound = objective, or, when the time limit
+/// stops it, `feasible` with the best solution found (at least SGA's) and the
+/// best proved bound. stats.extra: columns, labels, cg_rounds, lp_bound.
+/// Throws UnsupportedError for moving targets, std::invalid_argument for bad options.
+Solution solve(const Problem& problem, const Options& options = {});
+
+/// `lp-bound`: status `bound_only`; bound = the LP relaxation of the column
+/// formulation (Lagrangian bound when pricing is cut short by the time limit),
+/// objective = the better of SGA and the master MIP over the generated columns.
+Solution lp_bound(const Problem& problem, const Options& options = {});
+
+/// `assignment` (L_t = 1 only): the optimal assignment by min-cost flow
+/// (LEMON NetworkSimplex) when LEMON is available, else by the CBC master.
+/// Status `optimal`. Throws UnsupportedError when max_bundle != 1 or targets move.
+Solution assignment(const Problem& problem, const Options& options = {});
+
+/// The L_t = 1 optimum by LEMON's NetworkSimplex (min-cost flow). Throws
+/// UnsupportedError when max_bundle != 1 or LEMON was not found at build time.
+Solution assignment_flow(const Problem& problem);
+/// The L_t = 1 optimum by the CBC set-packing master over single-task columns.
+Solution assignment_cbc(const Problem& problem, const Options& options = {});
+/// Was LEMON found at build time?
+bool have_flow_assignment();
+
+}  // namespace teamtask::exact

@@ -1,0 +1,52 @@
+#pragma once
+// Labeling algorithms over one agent's elementary paths (at most L_t tasks,
+// time windows, return deadline), with task prices pi subtracted: the
+// adjusted score of a path is its score minus the sum of pi over its tasks.
+//
+// - price(): the best adjusted paths (pricing of the column generation, an
+//   elementary longest path with time windows). Dominance on (tasks visited or
+//   unreachable, count, finish time, adjusted score) per last task, as in
+//   Feillet, Dejax, Gendreau & Gueguen (2004); completion bounds prune labels.
+// - enumerate(): every task set whose best order reaches a threshold, each with
+//   its best order and earliest times (dominance only among labels with the
+//   same set and last task, on finish time and score).
+// Both stop at the deadline or label budget and then say so; price() still
+// returns a valid upper bound.
+
+#include <limits>
+#include <span>
+#include <vector>
+
+#include "solvers/exact/agent_graph.hpp"
+#include "solvers/exact/column.hpp"
+#include "solvers/exact/deadline.hpp"
+
+namespace teamtask::exact {
+
+struct PricingResult {
+  std::vector<Column> columns;  ///< paths with adjusted score > floor, best first
+  std::vector<double> adjusted;  ///< adjusted score of each column
+  /// Upper bound U on the adjusted score of every path of the agent, valid in
+  /// the form max(floor, best path) <= max(floor, U); exact when complete.
+  double upper_bound = -std::numeric_limits<double>::infinity();
+  bool complete = true;  ///< false when the deadline or the label budget stopped it
+  long long labels = 0;  ///< labels created
+};
+
+/// At most `max_columns` best paths of agent g.agent with adjusted score
+/// > floor (floor: e.g. the dual of the agent's convexity row).
+PricingResult price(const AgentGraph& g, std::span<const double> pi, double floor,
+                    int max_columns, const Deadline& deadline, long long label_budget);
+
+struct EnumerationResult {
+  std::vector<Column> columns;  ///< one per task set: best order, exact score
+  bool complete = true;         ///< false when stopped by the deadline or budget
+  long long labels = 0;
+};
+
+/// Every task set of agent g.agent whose best order has score > 0 and adjusted
+/// score >= threshold (threshold = -infinity with pi = 0: all columns).
+EnumerationResult enumerate(const AgentGraph& g, std::span<const double> pi, double threshold,
+                            const Deadline& deadline, long long label_budget);
+
+}  // namespace teamtask::exact

@@ -1,0 +1,150 @@
+#pragma once
+// Internal to the labeling algorithms: labels, bit sets, extension and
+// completion bounds shared by price() and enumerate().
+
+#include <algorithm>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "solvers/exact/agent_graph.hpp"
+#include "solvers/exact/column.hpp"
+
+namespace teamtask::exact::detail {
+
+/// A partial path: its last task, when it is free there, its score so far.
+struct Label {
+  int parent = kNone;       ///< label index of the prefix, kNone for a first task
+  TaskIndex last = kNone;   ///< last task of the path
+  int count = 0;            ///< tasks on the path
+  double time = 0.0;        ///< start time of `last`
+  double ready = 0.0;       ///< finish time of `last`
+  double score = 0.0;       ///< rewards - fuel so far (no return leg)
+  double adjusted = 0.0;    ///< score - sum of pi over the path
+  double bound = 0.0;       ///< adjusted + completion bound
+  bool alive = true;        ///< not dominated
+  bool extended = false;    ///< children generated (or pruned by bound)
+};
+
+/// Fixed-width bit sets stored back to back, one per label.
+class BitStore {
+ public:
+  explicit BitStore(int bits) : words_((bits + 63) / 64) {}
+  int words() const { return words_; }
+  std::uint64_t* add() {
+    data_.resize(data_.size() + static_cast<std::size_t>(words_), 0);
+    return data_.data() + data_.size() - words_;
+  }
+  std::uint64_t* at(int label) { return data_.data() + static_cast<std::size_t>(label) * words_; }
+  const std::uint64_t* at(int label) const {
+    return data_.data() + static_cast<std::size_t>(label) * words_;
+  }
+  static bool test(const std::uint64_t* s, int k) { return ((s[k >> 6] >> (k & 63)) & 1U) != 0; }
+  static void set(std::uint64_t* s, int k) { s[k >> 6] |= std::uint64_t{1} << (k & 63); }
+  bool subset(const std::uint64_t* a, const std::uint64_t* b) const {
+    for (int w = 0; w < words_; ++w) {
+      if ((a[w] & ~b[w]) != 0) return false;
+    }
+    return true;
+  }
+  bool equal(const std::uint64_t* a, const std::uint64_t* b) const {
+    return std::equal(a, a + words_, b);
+  }
+  std::uint64_t hash(const std::uint64_t* a) const {
+    std::uint64_t h = 0x9e3779b97f4a7c15ULL;
+    for (int w = 0; w < words_; ++w) h = (h ^ a[w]) * 0x100000001b3ULL + (h >> 29);
+    return h;
+  }
+
+ private:
+  int words_;
+  std::vector<std::uint64_t> data_;
+};
+
+/// The label reached by appending task k to `from` (nullptr: the agent's
+/// start), or false when k cannot be started in its window or the agent could
+/// no longer return home in time.
+inline bool extend(const AgentGraph& g, std::span<const double> pi, const Label* from, int from_index,
+                   TaskIndex k, Label& out) {
+  const double travel = from == nullptr ? g.travel_from_start[k] : g.tt(from->last, k);
+  const double ready = from == nullptr ? g.avail : from->ready;
+  const double t = std::max(g.start_time[k], ready + travel);
+  if (t > g.end_time[k] + kTimeTolerance) return false;
+  const double finish = t + g.duration[k];
+  if (g.has_return) {
+    const double back = g.triangle ? g.travel_home[k] : 0.0;
+    if (finish + back > g.return_by + kTimeTolerance) return false;
+  }
+  const double fuel = (!g.path_fuel || from == nullptr) ? g.task_fuel[k] : g.leg(from->last, k);
+  const double gain = g.reward(k, t) - fuel;
+  out.parent = from_index;
+  out.last = k;
+  out.count = from == nullptr ? 1 : from->count + 1;
+  out.time = t;
+  out.ready = finish;
+  out.score = (from == nullptr ? 0.0 : from->score) + gain;
+  out.adjusted = (from == nullptr ? 0.0 : from->adjusted) + gain - pi[k];
+  out.alive = true;
+  out.extended = false;
+  return true;
+}
+
+/// Closing the path at `l`: feasible when home is reached by return_by.
+inline bool can_close(const AgentGraph& g, const Label& l) {
+  return !g.has_return || l.ready + g.travel_home[l.last] <= g.return_by + kTimeTolerance;
+}
+/// Fuel of the return leg (path model with return_by), else 0.
+inline double closing_fuel(const AgentGraph& g, const Label& l) { return g.home_fuel[l.last]; }
+
+/// Lower bound on the start time of task m if it follows `l` (possibly after others).
+inline double earliest_next(const AgentGraph& g, const Label& l, TaskIndex m) {
+  const double travel = g.triangle ? g.tt(l.last, m) : g.min_in_travel[m];
+  return std::max(g.start_time[m], l.ready + travel);
+}
+
+/// Is m out of reach after `l` (window missed or no return possible)?
+inline bool unreachable(const AgentGraph& g, const Label& l, TaskIndex m, double t) {
+  if (t > g.end_time[m] + kTimeTolerance) return true;
+  if (g.has_return) {
+    const double back = g.triangle ? g.travel_home[m] : 0.0;
+    if (t + g.duration[m] + back > g.return_by + kTimeTolerance) return true;
+  }
+  (void)l;
+  return false;
+}
+
+/// Upper bound of the gain of task m after `l` starting no earlier than t.
+inline double gain_bound(const AgentGraph& g, std::span<const double> pi, TaskIndex m, double t) {
+  const double fuel = g.path_fuel ? g.min_in_fuel[m] : g.task_fuel[m];
+  return g.reward(m, t) - fuel - pi[m];
+}
+
+/// Sum of the `slots` largest values of `gains` (all positive).
+inline double top_sum(std::vector<double>& gains, int slots) {
+  if (slots <= 0) return 0.0;
+  if (static_cast<int>(gains.size()) > slots) {
+    std::nth_element(gains.begin(), gains.begin() + (slots - 1), gains.end(),
+                     [](double a, double b) { return a > b; });
+    gains.resize(static_cast<std::size_t>(slots));
+  }
+  double sum = 0.0;
+  for (const double v : gains) sum += v;
+  return sum;
+}
+
+/// The column of the path ending at label `end` (times and score from the labels).
+inline Column make_column(const AgentGraph& g, const std::vector<Label>& labels, int end) {
+  Column c;
+  c.agent = g.agent;
+  for (int l = end; l != kNone; l = labels[static_cast<std::size_t>(l)].parent) {
+    c.order.push_back(labels[static_cast<std::size_t>(l)].last);
+    c.times.push_back(labels[static_cast<std::size_t>(l)].time);
+  }
+  std::reverse(c.order.begin(), c.order.end());
+  std::reverse(c.times.begin(), c.times.end());
+  const Label& last = labels[static_cast<std::size_t>(end)];
+  c.score = last.score - closing_fuel(g, last);
+  return c;
+}
+
+}  // namespace teamtask::exact::detail

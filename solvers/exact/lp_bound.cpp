@@ -1,0 +1,37 @@
+// `lp-bound`: the LP relaxation of the column formulation by column
+// generation (column_generation.hpp), with a feasible solution from the
+// master MIP over the generated columns (or SGA's when better).
+
+#include "solvers/exact/exact.hpp"
+#include "solvers/exact/phases.hpp"
+#include "solvers/exact/solution_build.hpp"
+
+namespace teamtask::exact {
+
+Solution lp_bound(const Problem& problem, const Options& options) {
+  require_static_targets(problem, "lp-bound");
+  detail::check(options);
+  const Deadline deadline = detail::make_deadline(options);
+  detail::Context ctx = detail::start(problem, options);
+  detail::enumerate_pool(ctx, options, deadline);
+  const RootResult root = detail::root(problem, ctx, options, deadline.share(0.85));
+  if (deadline.remaining() > 0.02) {
+    detail::improve(problem, ctx, root.columns, deadline.remaining(), "lp-bound");
+  }
+
+  Solution out = ctx.incumbent;
+  out.method = "lp-bound";
+  out.status = Status::bound_only;
+  out.bound = std::max(root.bound, out.objective);
+  out.stats.runtime_s = deadline.elapsed();
+  out.stats.extra["lp_value"] = root.lp_value;
+  out.stats.extra["cg_rounds"] = root.rounds;
+  out.stats.extra["converged"] = root.converged ? 1.0 : 0.0;
+  out.stats.extra["root_columns"] = static_cast<double>(root.columns.size());
+  out.stats.extra["labels"] = static_cast<double>(ctx.labels);
+  out.options["time_limit_s"] = std::to_string(options.time_limit_s);
+  out.options["threads"] = std::to_string(options.threads);
+  return out;
+}
+
+}  // namespace teamtask::exact

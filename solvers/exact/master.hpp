@@ -1,0 +1,67 @@
+#pragma once
+// The set-packing master over columns (one agent's task set each):
+//   max sum_k score_k x_k
+//   s.t. sum_{k contains j} x_k <= 1   for every task j
+//        sum_{k of agent i} x_k <= 1   for every agent i
+// as an LP over Clp (column generation) and as a MIP over CBC. Small adapters
+// of our own: the rest of the solver never sees COIN pointers or logs.
+
+#include <memory>
+#include <vector>
+
+#include "solvers/exact/column.hpp"
+
+namespace teamtask::exact {
+
+/// The restricted master LP; columns are appended, the basis is kept warm.
+class MasterLp {
+ public:
+  MasterLp(int num_tasks, int num_agents);
+  ~MasterLp();
+  MasterLp(const MasterLp&) = delete;
+  MasterLp& operator=(const MasterLp&) = delete;
+
+  /// Appends a column (x_k in [0, 1]).
+  void add(const Column& column);
+  /// Appends columns in one batch.
+  void add(const std::vector<Column>& columns);
+  /// Re-optimises; false when Clp did not reach optimality.
+  bool solve();
+  int size() const { return static_cast<int>(columns_.size()); }
+  const std::vector<Column>& columns() const { return columns_; }
+  /// Value of the LP (maximisation) after solve().
+  double objective() const;
+  /// Duals of the task rows (>= 0, clipped) after solve().
+  std::vector<double> task_duals() const;
+  /// Duals of the agent rows (>= 0, clipped) after solve().
+  std::vector<double> agent_duals() const;
+  /// x_k after solve().
+  std::vector<double> values() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  int num_tasks_;
+  int num_agents_;
+  std::vector<Column> columns_;
+};
+
+/// Result of the master MIP.
+struct MipResult {
+  std::vector<int> chosen;  ///< indices of the columns with x_k = 1
+  double objective = 0.0;   ///< value of `chosen`
+  double bound = 0.0;       ///< proved upper bound on the MIP over these columns
+  bool optimal = false;     ///< proved optimal within the time limit
+};
+
+struct MipOptions {
+  double seconds = 60.0;        ///< wall-clock limit
+  std::vector<int> start;       ///< a feasible set of column indices to start from
+};
+
+/// Solves the set-packing MIP over `columns` with CbcModel::branchAndBound over
+/// OsiClpSolverInterface, clique and probing cuts, logs silenced. Re-entrant.
+MipResult solve_master_mip(int num_tasks, int num_agents, const std::vector<Column>& columns,
+                           const MipOptions& options);
+
+}  // namespace teamtask::exact

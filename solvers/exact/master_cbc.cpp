@@ -1,0 +1,105 @@
+#include <cmath>
+
+#include "CbcModel.hpp"
+#include "CglClique.hpp"
+#include "CglProbing.hpp"
+#include "CoinPackedMatrix.hpp"
+#include "OsiClpSolverInterface.hpp"
+#include "solvers/exact/master.hpp"
+
+namespace teamtask::exact {
+namespace {
+
+/// The master as an OsiClpSolverInterface: binaries, minimise -score.
+void load(OsiClpSolverInterface& solver, int num_tasks, int num_agents,
+          const std::vector<Column>& columns) {
+  const int rows = num_tasks + num_agents;
+  std::vector<CoinBigIndex> starts{0};
+  std::vector<int> indices;
+  std::vector<double> obj, lower(columns.size(), 0.0), upper(columns.size(), 1.0);
+  for (const Column& c : columns) {
+    indices.insert(indices.end(), c.order.begin(), c.order.end());
+    indices.push_back(num_tasks + c.agent);
+    starts.push_back(static_cast<CoinBigIndex>(indices.size()));
+    obj.push_back(-c.score);
+  }
+  const std::vector<double> ones(indices.size(), 1.0);
+  // Built in one go: appending columns one by one is quadratic in CoinUtils.
+  const CoinPackedMatrix matrix(true, rows, static_cast<int>(columns.size()),
+                                static_cast<CoinBigIndex>(indices.size()), ones.data(),
+                                indices.data(), starts.data(), nullptr);
+  const std::vector<double> row_lower(static_cast<std::size_t>(rows), -COIN_DBL_MAX);
+  const std::vector<double> row_upper(static_cast<std::size_t>(rows), 1.0);
+  solver.loadProblem(matrix, lower.data(), upper.data(), obj.data(), row_lower.data(),
+                     row_upper.data());
+  for (int k = 0; k < static_cast<int>(columns.size()); ++k) solver.setInteger(k);
+}
+
+void silence(OsiClpSolverInterface& solver) {
+  solver.messageHandler()->setLogLevel(0);
+  solver.getModelPtr()->setLogLevel(0);
+  solver.setHintParam(OsiDoReducePrint, true, OsiHintTry);
+}
+
+}  // namespace
+
+MipResult solve_master_mip(int num_tasks, int num_agents, const std::vector<Column>& columns,
+                           const MipOptions& options) {
+  MipResult result;
+  double start_value = 0.0;
+  for (const int k : options.start) start_value += columns[static_cast<std::size_t>(k)].score;
+  result.chosen = options.start;
+  result.objective = start_value;
+  if (columns.empty()) {
+    result.bound = 0.0;
+    result.optimal = true;
+    return result;
+  }
+  OsiClpSolverInterface solver;
+  silence(solver);
+  load(solver, num_tasks, num_agents, columns);
+
+  CbcModel model(solver);
+  model.setLogLevel(0);
+  model.messageHandler()->setLogLevel(0);
+  silence(*dynamic_cast<OsiClpSolverInterface*>(model.solver()));
+  CglProbing probing;
+  probing.setUsingObjective(1);
+  probing.setMaxPass(3);
+  probing.setMaxProbe(100);
+  probing.setMaxLook(50);
+  CglClique clique;
+  clique.setStarCliqueReport(false);
+  clique.setRowCliqueReport(false);
+  model.addCutGenerator(&clique, -1, "Clique");
+  model.addCutGenerator(&probing, -1, "Probing");
+  model.setUseElapsedTime(true);
+  model.setMaximumSeconds(std::max(0.01, options.seconds));
+  {  // the start (possibly empty, value 0) is the first incumbent
+    std::vector<double> x(columns.size(), 0.0);
+    for (const int k : options.start) x[static_cast<std::size_t>(k)] = 1.0;
+    model.setBestSolution(x.data(), static_cast<int>(x.size()), -start_value, true);
+  }
+  model.branchAndBound();
+
+  const double* best = model.bestSolution();
+  if (best != nullptr && -model.getObjValue() > start_value) {
+    result.chosen.clear();
+    result.objective = 0.0;
+    for (int k = 0; k < static_cast<int>(columns.size()); ++k) {
+      if (best[k] > 0.5) {
+        result.chosen.push_back(k);
+        result.objective += columns[static_cast<std::size_t>(k)].score;
+      }
+    }
+  }
+  result.optimal = model.isProvenOptimal();
+  const double possible = -model.getBestPossibleObjValue();
+  result.bound = result.optimal ? std::max(result.objective, possible) : possible;
+  if (!std::isfinite(result.bound) || result.bound < result.objective) {
+    result.bound = std::max(result.bound, result.objective);
+  }
+  return result;
+}
+
+}  // namespace teamtask::exact

@@ -1,0 +1,79 @@
+#include <algorithm>
+
+#include "ClpSimplex.hpp"
+#include "solvers/exact/master.hpp"
+
+namespace teamtask::exact {
+
+struct MasterLp::Impl {
+  ClpSimplex lp;
+};
+
+MasterLp::MasterLp(int num_tasks, int num_agents)
+    : impl_(std::make_unique<Impl>()), num_tasks_(num_tasks), num_agents_(num_agents) {
+  ClpSimplex& lp = impl_->lp;
+  lp.setLogLevel(0);
+  lp.messageHandler()->setLogLevel(0);
+  lp.setOptimizationDirection(1.0);  // minimise -score
+  lp.resize(num_tasks + num_agents, 0);
+  for (int r = 0; r < num_tasks + num_agents; ++r) {
+    lp.setRowLower(r, -COIN_DBL_MAX);
+    lp.setRowUpper(r, 1.0);
+  }
+}
+
+MasterLp::~MasterLp() = default;
+
+void MasterLp::add(const Column& column) { add(std::vector<Column>{column}); }
+
+void MasterLp::add(const std::vector<Column>& columns) {
+  if (columns.empty()) return;
+  std::vector<CoinBigIndex> starts{0};
+  std::vector<int> rows;
+  std::vector<double> obj, lower(columns.size(), 0.0), upper(columns.size(), 1.0);
+  for (const Column& c : columns) {
+    rows.insert(rows.end(), c.order.begin(), c.order.end());
+    rows.push_back(num_tasks_ + c.agent);
+    starts.push_back(static_cast<CoinBigIndex>(rows.size()));
+    obj.push_back(-c.score);
+  }
+  const std::vector<double> ones(rows.size(), 1.0);
+  impl_->lp.addColumns(static_cast<int>(columns.size()), lower.data(), upper.data(), obj.data(),
+                       starts.data(), rows.data(), ones.data());
+  columns_.insert(columns_.end(), columns.begin(), columns.end());
+}
+
+bool MasterLp::solve() {
+  ClpSimplex& lp = impl_->lp;
+  if (columns_.empty()) return true;
+  lp.primal(1);  // warm start from the current basis
+  if (lp.status() != 0) lp.dual();
+  return lp.status() == 0;
+}
+
+double MasterLp::objective() const { return columns_.empty() ? 0.0 : -impl_->lp.objectiveValue(); }
+
+std::vector<double> MasterLp::task_duals() const {
+  std::vector<double> pi(static_cast<std::size_t>(num_tasks_), 0.0);
+  if (columns_.empty()) return pi;
+  const double* dual = impl_->lp.dualRowSolution();
+  for (int j = 0; j < num_tasks_; ++j) pi[static_cast<std::size_t>(j)] = std::max(0.0, -dual[j]);
+  return pi;
+}
+
+std::vector<double> MasterLp::agent_duals() const {
+  std::vector<double> mu(static_cast<std::size_t>(num_agents_), 0.0);
+  if (columns_.empty()) return mu;
+  const double* dual = impl_->lp.dualRowSolution();
+  for (int i = 0; i < num_agents_; ++i) {
+    mu[static_cast<std::size_t>(i)] = std::max(0.0, -dual[num_tasks_ + i]);
+  }
+  return mu;
+}
+
+std::vector<double> MasterLp::values() const {
+  const double* x = impl_->lp.primalColumnSolution();
+  return std::vector<double>(x, x + columns_.size());
+}
+
+}  // namespace teamtask::exact

@@ -1,0 +1,46 @@
+#pragma once
+// Internal: the phases shared by `exact` and `lp-bound` (exact.cpp).
+
+#include <string>
+#include <vector>
+
+#include "model/solution.hpp"
+#include "solvers/exact/agent_graph.hpp"
+#include "solvers/exact/column_generation.hpp"
+#include "solvers/exact/deadline.hpp"
+#include "solvers/exact/exact.hpp"
+#include "solvers/exact/master.hpp"
+
+namespace teamtask::exact::detail {
+
+/// Solver state of one solve: the incumbent, per-agent graphs, the pool.
+struct Context {
+  Solution incumbent;                      ///< best solution so far (SGA first)
+  std::vector<Column> incumbent_columns;   ///< its non-empty plans as columns
+  std::vector<AgentGraph> graphs;          ///< per agent index
+  std::vector<std::vector<Column>> pool;   ///< all columns per agent, when have_pool
+  bool have_pool = false;
+  long long labels = 0;                    ///< labels created so far
+  MipResult last_mip;                      ///< result of the last improve()
+  bool last_mip_valid = false;
+};
+
+/// Keeps the `keep` columns of best adjusted score (score - pi), in their order.
+void keep_best(std::vector<Column>& columns, const std::vector<double>& pi, std::size_t keep);
+/// Throws std::invalid_argument when the options are not valid.
+void check(const Options& options);
+/// The solve's deadline (time limit minus a margin for output).
+Deadline make_deadline(const Options& options);
+/// SGA incumbent and per-agent graphs.
+Context start(const Problem& problem, const Options& options);
+/// Enumerates every column of every agent within options.enumeration_budget
+/// labels and 30% of the time left; false (and no pool) when it does not fit.
+bool enumerate_pool(Context& ctx, const Options& options, const Deadline& deadline);
+/// Root column generation (pool pricing when ctx has a pool).
+RootResult root(const Problem& problem, Context& ctx, const Options& options,
+                const Deadline& deadline);
+/// Master MIP over the incumbent's columns plus `columns`; keeps the better solution.
+void improve(const Problem& problem, Context& ctx, const std::vector<Column>& columns,
+             double seconds, const std::string& method);
+
+}  // namespace teamtask::exact::detail
