@@ -50,10 +50,11 @@ void AgentState::set_belief(TaskIndex j, AgentIndex winner, double bid) {
   log_.push_back(j);
 }
 
-void AgentState::push_bundle(TaskIndex j, double bid, int position, double time) {
+void AgentState::push_bundle(TaskIndex j, double score, double bid, int position, double time) {
   assert(static_cast<int>(bundle_.size()) < static_cast<int>(levels.size()));
   bundle_.push_back(j);
   bundle_bids_.push_back(bid);
+  bundle_scores_.push_back(score);
   path_.insert(j, position, time);
 }
 
@@ -63,6 +64,7 @@ void AgentState::truncate_bundle(int n) {
     path_.remove(bundle_.back());
     bundle_.pop_back();
     bundle_bids_.pop_back();
+    bundle_scores_.pop_back();
   }
   if (valid_levels > n + 1) valid_levels = n + 1;
 }

@@ -37,6 +37,8 @@ class AgentState {
   const std::vector<TaskIndex>& bundle() const { return bundle_; }
   /// The bid placed for bundle()[n] (what y_i held when it was added).
   const std::vector<double>& bundle_bids() const { return bundle_bids_; }
+  /// c_ij of bundle()[n] when it was selected (= the bid unless warped).
+  const std::vector<double>& bundle_scores() const { return bundle_scores_; }
   /// p_i and tau_i: tasks in execution order with fixed start times.
   const scoring::PathState& path() const { return path_; }
   /// z_i[j]: who agent i believes wins task j, kNone for nobody. Index: task.
@@ -53,7 +55,7 @@ class AgentState {
 
   /// Appends j to the bundle and inserts it into the path (eq. 2.5); the
   /// caller sets (z_ij, y_ij) = (i, bid).
-  void push_bundle(TaskIndex j, double bid, int position, double time);
+  void push_bundle(TaskIndex j, double score, double bid, int position, double time);
   /// Truncates the bundle to its first `n` tasks (eq. 2.8) and removes them
   /// from the path; z and y are the caller's business (eq. 2.7).
   void truncate_bundle(int n);
@@ -89,6 +91,7 @@ class AgentState {
   AgentIndex self_;
   std::vector<TaskIndex> bundle_;
   std::vector<double> bundle_bids_;
+  std::vector<double> bundle_scores_;
   scoring::PathState path_;
   std::vector<AgentIndex> z_;   ///< [task]
   std::vector<double> y_;       ///< [task]

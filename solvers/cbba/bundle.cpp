@@ -60,7 +60,7 @@ int build_bundle(const Problem& problem, AgentState& agent, bool bid_warping) {
     if (best == kNone) break;
     const scoring::Insertion ins = agent.path().best_insertion(best);
     assert(ins.feasible() && ins.marginal == best_score);
-    agent.push_bundle(best, best_bid, ins.position, ins.time);
+    agent.push_bundle(best, best_score, best_bid, ins.position, ins.time);
     agent.set_belief(best, i, best_bid);
     ++added;
   }

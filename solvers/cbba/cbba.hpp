@@ -23,6 +23,10 @@ struct Options {
   long long max_rounds = 0;  ///< round limit; 0 = default_max_rounds(problem)
   bool bid_warping = false;  ///< bid min(c_ij, previous bid in the bundle) (SPEC 3)
   ConsensusScan scan = ConsensusScan::sparse;  ///< consensus implementation (same result)
+  /// Also release bundle choices that a changed belief made stale
+  /// (release_stale, docs/cbba.md). Needed for the SPEC 3 fact CBBA == SGA;
+  /// false runs the seed's release rule alone.
+  bool release_stale = true;
   /// Every problem with the options, one sentence each (empty: valid).
   std::vector<std::string> validate() const;
 };

@@ -23,3 +23,46 @@ int release_outbid(AgentState& agent) {
 }
 
 }  // namespace teamtask::cbba
+
+#include <algorithm>
+
+#include "solvers/cbba/bid_rule.hpp"
+
+namespace teamtask::cbba {
+
+int release_stale(AgentState& agent, long long since, bool bid_warping) {
+  const AgentIndex i = agent.self();
+  const int size = static_cast<int>(agent.bundle().size());
+  if (size == 0) return 0;
+  const std::vector<TaskIndex>& bundle = agent.bundle();
+  int first_stale = size;
+  for (long long e = std::max(since, agent.log_begin()); e < agent.events(); ++e) {
+    const TaskIndex j = agent.logged(e);
+    if (agent.z()[j] == i) continue;  // in the bundle
+    const AgentIndex zj = agent.z()[j];
+    const double yj = agent.y()[j];
+    for (int n = 0; n < first_stale; ++n) {
+      const std::vector<Candidate>& level = agent.levels[static_cast<std::size_t>(n)];
+      const auto it = std::lower_bound(level.begin(), level.end(), j,
+                                       [](const Candidate& c, TaskIndex t) { return c.task < t; });
+      if (it == level.end() || it->task != j) continue;  // not possible at depth n
+      const double c = it->score;
+      const double chosen = agent.bundle_scores()[static_cast<std::size_t>(n)];
+      if (!(c > chosen || (c == chosen && j < bundle[static_cast<std::size_t>(n)]))) continue;
+      const double bid = (bid_warping && n > 0)
+                             ? std::min(c, agent.bundle_bids()[static_cast<std::size_t>(n - 1)])
+                             : c;
+      if (bid > 0.0 && beats(bid, i, yj, zj)) {
+        first_stale = n;
+        break;
+      }
+    }
+    if (first_stale == 0) break;
+  }
+  if (first_stale == size) return 0;
+  for (int n = first_stale; n < size; ++n) agent.set_belief(bundle[static_cast<std::size_t>(n)], kNone, 0.0);
+  agent.truncate_bundle(first_stale);
+  return size - first_stale;
+}
+
+}  // namespace teamtask::cbba

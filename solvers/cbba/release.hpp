@@ -15,3 +15,20 @@ namespace teamtask::cbba {
 int release_outbid(AgentState& agent);
 
 }  // namespace teamtask::cbba
+
+namespace teamtask::cbba {
+
+/// Release of stale choices (docs/cbba.md, "Stale choices"; not in the seed):
+/// bundle position n holds the task that building picked at depth n against
+/// the beliefs of that time. When a belief changed since event `since` makes
+/// another task j (not in the bundle) now the pick at depth n (winnable:
+/// bid > 0 beating (y_ij, z_ij); higher c_ij at depth n, or equal and lower
+/// task), position n and every later one are released; all of them carry
+/// the agent's own bid, so z = none, y = 0 (as eq. 2.7). Without this an
+/// agent can keep a choice made against a winning bid that was withdrawn a
+/// round later, and CBBA settles on a fixed point that is not SGA's.
+/// Uses the per-depth bid cache (AgentState::levels). Returns the number of
+/// tasks released.
+int release_stale(AgentState& agent, long long since, bool bid_warping);
+
+}  // namespace teamtask::cbba

@@ -52,7 +52,7 @@ struct Agent {
 /// The consensus phase of one agent in `round`: its neighbours' messages in
 /// ascending sender id, then release (eq. 2.7-2.8).
 void consensus_phase(const Problem& problem, Agent& agent, const std::vector<Message>& outbox,
-                     Stamp round, ConsensusScan scan) {
+                     Stamp round, const Options& options) {
   AgentState& state = agent.state;
   const std::vector<AgentIndex>& neighbours = problem.neighbours(state.self());
   // Log entries older than every neighbour's mark are needed by nobody.
@@ -60,11 +60,13 @@ void consensus_phase(const Problem& problem, Agent& agent, const std::vector<Mes
     const long long oldest = *std::min_element(agent.memory.mark.begin(), agent.memory.mark.end());
     if (oldest >= 0) state.trim_log(std::min(oldest, outbox[state.self()].published_events));
   }
+  const long long since = state.events();
   for (std::size_t slot = 0; slot < neighbours.size(); ++slot) {
-    receive(state, agent.memory, static_cast<int>(slot), outbox[neighbours[slot]], round, scan,
-            agent.counters);
+    receive(state, agent.memory, static_cast<int>(slot), outbox[neighbours[slot]], round,
+            options.scan, agent.counters);
   }
   release_outbid(state);
+  if (options.release_stale) release_stale(state, since, options.bid_warping);
   if (state.complete_since == kNever &&
       std::all_of(state.s().begin(), state.s().end(), [](Stamp x) { return x > 0; })) {
     state.complete_since = round;
@@ -116,7 +118,7 @@ Solution solve(const Problem& problem, const Options& options) {
     // Phase 2: message delivery and release, per receiver.
     pool.parallel_for(na, [&](int i) {
       Agent& agent = agents[static_cast<std::size_t>(i)];
-      consensus_phase(problem, agent, outbox, round, options.scan);
+      consensus_phase(problem, agent, outbox, round, options);
       changed[static_cast<std::size_t>(i)] = agent.state.events() != agent.round_start;
     });
     if (std::none_of(changed.begin(), changed.end(), [](char c) { return c != 0; })) {
@@ -149,6 +151,7 @@ Solution solve(const Problem& problem, const Options& options) {
   solution.stats.extra["diameter"] = static_cast<double>(problem.network_diameter());
   solution.options["bid_warping"] = options.bid_warping ? "true" : "false";
   solution.options["max_rounds"] = std::to_string(max_rounds);
+  solution.options["release_stale"] = options.release_stale ? "true" : "false";
   solution.options["scan"] = options.scan == ConsensusScan::sparse ? "sparse" : "exhaustive";
   solution.stats.runtime_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

@@ -1,0 +1,153 @@
+// Bundle building (seed 2.4, eq. 2.2-2.5) on hand-made states.
+
+#include <gtest/gtest.h>
+
+#include "solvers/cbba/agent_state.hpp"
+#include "solvers/cbba/bundle.hpp"
+#include "tests/solvers/cbba/fixtures.hpp"
+
+namespace teamtask::cbba {
+namespace {
+
+using V = std::vector<TaskIndex>;
+using T = std::vector<double>;
+
+V path_of(const AgentState& a) { return {a.path().tasks().begin(), a.path().tasks().end()}; }
+T times_of(const AgentState& a) { return {a.path().times().begin(), a.path().times().end()}; }
+
+TEST(Bundle, AddsHighestScoreFirstWithFixedTimes) {
+  const Problem p = testing::line_problem(2);
+  AgentState a(p, 0);
+  EXPECT_EQ(build_bundle(p, a, false), 4);
+  EXPECT_EQ(a.bundle(), (V{0, 1, 2, 3}));
+  EXPECT_EQ(a.bundle_bids(), (T{100, 90, 80, 70}));
+  EXPECT_EQ(times_of(a), (T{10, 20, 30, 40}));
+  for (TaskIndex j = 0; j < 4; ++j) {
+    EXPECT_EQ(a.z()[j], 0);
+    EXPECT_EQ(a.y()[j], 100.0 - 10.0 * j);
+  }
+}
+
+TEST(Bundle, BundleOrderDiffersFromPathOrder) {
+  // Task 3 is worth most: added first, flown last.
+  const Problem p = testing::line_problem(2, 4, {}, [](Problem::Data& d) { d.tasks[3].value = 500; });
+  AgentState a(p, 0);
+  build_bundle(p, a, false);
+  EXPECT_EQ(a.bundle().front(), 3);
+  EXPECT_EQ(path_of(a).back(), 3);
+  EXPECT_EQ(times_of(a).back(), 40.0);
+}
+
+TEST(Bundle, StopsAtMaxBundle) {
+  const Problem p = testing::line_problem(2, 2);
+  AgentState a(p, 0);
+  EXPECT_EQ(build_bundle(p, a, false), 2);
+  EXPECT_EQ(a.bundle(), (V{0, 1}));
+  EXPECT_EQ(build_bundle(p, a, false), 0);  // full
+}
+
+TEST(Bundle, SkipsTasksWonByHigherBids) {
+  const Problem p = testing::line_problem(2);
+  AgentState a(p, 0);
+  a.set_belief(0, 1, 150.0);
+  a.set_belief(2, 1, 80.5);
+  EXPECT_EQ(build_bundle(p, a, false), 2);  // nothing else is winnable
+  EXPECT_EQ(a.bundle(), (V{1, 3}));
+  EXPECT_EQ(a.z()[0], 1);
+  EXPECT_EQ(a.z()[2], 1);
+}
+
+TEST(Bundle, EqualBidWinsAgainstHigherIndexOnly) {
+  const Problem p = testing::line_problem(3, 1, {}, [](Problem::Data& d) {
+    d.agents[1].start = {0, 0, 0};  // agent 1 scores exactly like agent 0
+  });
+  AgentState a0(p, 0);
+  a0.set_belief(0, 1, 100.0);  // agent 1 bid the same 100
+  build_bundle(p, a0, false);
+  EXPECT_EQ(a0.bundle(), (V{0}));  // the lower index wins the tie
+  AgentState a1(p, 1);
+  a1.set_belief(0, 0, 100.0);
+  build_bundle(p, a1, false);
+  EXPECT_EQ(a1.bundle(), (V{1}));  // beaten on the tie: takes the next task
+}
+
+TEST(Bundle, EqualScoresGoToTheLowestTask) {
+  const Problem p = testing::line_problem(1, 1, {}, [](Problem::Data& d) {
+    for (Task& t : d.tasks) t.value = 50;
+  });
+  AgentState a(p, 0);
+  build_bundle(p, a, false);
+  EXPECT_EQ(a.bundle(), (V{0}));
+}
+
+TEST(Bundle, NeverAddsNonPositiveOrInfeasibleTasks) {
+  const Problem p = testing::line_problem(1, 4, {}, [](Problem::Data& d) {
+    d.agents[0].fuel = 3.0;          // task j costs 30 (j + 1): only tasks 0, 1 pay
+    d.tasks[1].end = 5;              // ... and task 1 cannot be reached by t = 5
+  });
+  AgentState a(p, 0);
+  build_bundle(p, a, false);
+  EXPECT_EQ(a.bundle(), (V{0}));
+  EXPECT_EQ(a.bundle_bids(), (T{70}));
+}
+
+TEST(Bundle, LevelsShrinkAsThePathGrows) {
+  const Problem p = testing::line_problem(1, 4, {}, [](Problem::Data& d) {
+    d.tasks[3].pos = {5, 0, 0};  // reachable at t = 5 <= 8 on its own ...
+    d.tasks[3].end = 8;
+    d.tasks[3].duration = 3;     // ... but not before or after task 0 (t = 10)
+  });
+  AgentState a(p, 0);
+  build_bundle(p, a, false);
+  // Level 0 has all four; task 3 is infeasible once task 0 occupies t = 10
+  // and never appears again.
+  EXPECT_EQ(a.levels[0].size(), 4u);
+  EXPECT_EQ(a.levels[1].size(), 2u);  // tasks 1, 2
+  EXPECT_EQ(a.bundle(), (V{0, 1, 2}));
+}
+
+// Path fuel: task A (x = 100, value 150) costs 100, c = 50; task B (x = 110,
+// value 80) alone costs 110 (c < 0) but after A only 10 more (c = 70 > 50).
+Problem growing_gain_problem() {
+  Problem::Data d{.name = "growing", .max_bundle = 2, .fuel_model = FuelModel::path};
+  d.agents.push_back(Agent{.id = 0, .type = "u", .velocity = 1, .fuel = 1});
+  d.agents.push_back(Agent{.id = 1, .type = "u", .start = {0, 1e5, 0}, .velocity = 1});
+  d.tasks.push_back(Task{.id = 0, .type = "t", .value = 150, .end = 1000, .pos = {100, 0, 0}});
+  d.tasks.push_back(Task{.id = 1, .type = "t", .value = 80, .end = 1000, .pos = {110, 0, 0}});
+  return Problem(std::move(d));
+}
+
+TEST(Bundle, WithoutWarpingTheBidIsTheMarginal) {
+  const Problem p = growing_gain_problem();
+  AgentState a(p, 0);
+  build_bundle(p, a, false);
+  EXPECT_EQ(a.bundle(), (V{0, 1}));
+  EXPECT_DOUBLE_EQ(a.y()[0], 50.0);
+  EXPECT_DOUBLE_EQ(a.y()[1], 70.0);  // gains grow under the path model
+}
+
+TEST(Bundle, BidWarpingCapsAtThePreviousBid) {
+  const Problem p = growing_gain_problem();
+  AgentState a(p, 0);
+  build_bundle(p, a, true);
+  EXPECT_EQ(a.bundle(), (V{0, 1}));
+  EXPECT_DOUBLE_EQ(a.y()[0], 50.0);
+  EXPECT_DOUBLE_EQ(a.y()[1], 50.0);  // min(70, 50)
+}
+
+TEST(Bundle, WarpedBidMustStillBeatTheWinner) {
+  const Problem p = growing_gain_problem();
+  AgentState a(p, 0);
+  // Agent 1 holds task 1 at 60: the true marginal 70 would win, the warped
+  // bid 50 does not.
+  a.set_belief(1, 1, 60.0);
+  build_bundle(p, a, true);
+  EXPECT_EQ(a.bundle(), (V{0}));
+  AgentState b(p, 0);
+  b.set_belief(1, 1, 60.0);
+  build_bundle(p, b, false);
+  EXPECT_EQ(b.bundle(), (V{0, 1}));
+}
+
+}  // namespace
+}  // namespace teamtask::cbba

@@ -1,0 +1,189 @@
+// CBBA end to end: the path model with and without bid warping, thread
+// determinism, refusals, the round limit and the statistics.
+
+#include <gtest/gtest.h>
+
+#include "instances/generate.hpp"
+#include "model/error.hpp"
+#include "solvers/cbba/cbba.hpp"
+#include "solvers/sga/sga.hpp"
+#include "tests/solvers/cbba/fixtures.hpp"
+#include "verify/check.hpp"
+
+namespace teamtask::cbba {
+namespace {
+
+using instances::Family;
+using instances::NetworkShape;
+
+Problem path_instance(Family family, NetworkShape shape, std::uint64_t seed, int agents, int tasks) {
+  return instances::generate({.family = family,
+                              .agents = agents,
+                              .tasks = family == Family::tethered ? agents : tasks,
+                              .seed = seed,
+                              .network = shape,
+                              .fuel_model = FuelModel::path});
+}
+
+bool conflict_free(const Problem& p, const Solution& s) {
+  std::vector<int> owners(static_cast<std::size_t>(p.num_tasks()), 0);
+  for (const AgentPlan& plan : s.plans) {
+    for (TaskIndex j : plan.path) {
+      if (++owners[static_cast<std::size_t>(j)] > 1) return false;
+    }
+  }
+  return true;
+}
+
+TEST(CbbaPathModel, BidWarpingConvergesConflictFreeAndChecks) {
+  for (const Family f : {Family::uniform, Family::clustered, Family::tight_windows,
+                         Family::heterogeneous, Family::return_deadline}) {
+    for (const NetworkShape shape : {NetworkShape::full, NetworkShape::line, NetworkShape::tree}) {
+      for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+        const Problem p = path_instance(f, shape, seed, 6, 30);
+        const Solution s = solve(p, {.bid_warping = true});
+        ASSERT_EQ(s.status, Status::converged) << p.name();
+        EXPECT_TRUE(conflict_free(p, s)) << p.name();
+        const auto report = verify::check(p, to_record(p, s));
+        EXPECT_TRUE(report.ok()) << p.name() << ": " << report.violation->message;
+      }
+    }
+  }
+}
+
+TEST(CbbaPathModel, WithoutWarpingConvergedMeansConflictFree) {
+  int converged = 0;
+  for (const Family f : {Family::uniform, Family::clustered, Family::tight_windows,
+                         Family::return_deadline}) {
+    for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+      const Problem p = path_instance(f, NetworkShape::ring, seed, 6, 30);
+      const Solution s = solve(p, {.max_rounds = 300});
+      if (s.status == Status::converged) {
+        ++converged;
+        EXPECT_TRUE(conflict_free(p, s)) << p.name();
+        EXPECT_TRUE(verify::check(p, to_record(p, s)).ok()) << p.name();
+      } else {
+        EXPECT_EQ(s.status, Status::not_converged) << p.name();
+        EXPECT_EQ(*s.stats.rounds, 300) << p.name();
+      }
+    }
+  }
+  EXPECT_GT(converged, 0);
+}
+
+TEST(CbbaThreads, SameResultForAnyThreadCount) {
+  for (const Family f : {Family::uniform, Family::heterogeneous, Family::return_deadline}) {
+    for (const FuelModel fuel : {FuelModel::constant, FuelModel::path}) {
+      const Problem p = instances::generate({.family = f,
+                                             .agents = 20,
+                                             .tasks = 120,
+                                             .seed = 7,
+                                             .network = NetworkShape::ring,
+                                             .fuel_model = fuel});
+      const Solution one = solve(p, {.threads = 1, .bid_warping = true});
+      for (const int t : {2, 3}) {
+        const Solution many = solve(p, {.threads = t, .bid_warping = true});
+        EXPECT_EQ(many.plans, one.plans) << p.name() << " threads " << t;
+        EXPECT_EQ(many.objective, one.objective);
+        EXPECT_EQ(many.stats.rounds, one.stats.rounds);
+        EXPECT_EQ(many.stats.messages, one.stats.messages);
+        EXPECT_EQ(many.stats.extra.at("decisions"), one.stats.extra.at("decisions"));
+      }
+    }
+  }
+}
+
+TEST(CbbaCbaa, TetheredFamilyIsOneTaskPerUav) {
+  for (const NetworkShape shape : {NetworkShape::full, NetworkShape::line, NetworkShape::star}) {
+    const Problem p = instances::generate(
+        {.family = Family::tethered, .agents = 7, .tasks = 7, .seed = 3, .network = shape});
+    ASSERT_EQ(p.max_bundle(), 1);
+    const Solution s = solve(p);
+    EXPECT_EQ(s.status, Status::converged);
+    for (const AgentPlan& plan : s.plans) EXPECT_LE(plan.path.size(), 1u);
+    EXPECT_EQ(s.plans, sga::solve(p).plans);
+  }
+}
+
+TEST(CbbaRefuses, DisconnectedNetworkNamingTheInstance) {
+  const Problem p = testing::line_problem(3, 2, {{0, 1}});
+  try {
+    solve(p);
+    FAIL() << "expected UnsupportedError";
+  } catch (const UnsupportedError& e) {
+    EXPECT_NE(std::string(e.what()).find("cbba-line"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("disconnected"), std::string::npos) << e.what();
+  }
+}
+
+TEST(CbbaRefuses, MovingTargets) {
+  const Problem p = testing::line_problem(2, 2, {}, [](Problem::Data& d) {
+    d.tasks[0].vel = Point{1, 0, 0};
+  });
+  EXPECT_THROW(solve(p), UnsupportedError);
+}
+
+TEST(CbbaRefuses, InvalidOptions) {
+  const Problem p = testing::line_problem();
+  EXPECT_THROW(solve(p, {.threads = 0}), std::invalid_argument);
+  EXPECT_THROW(solve(p, {.max_rounds = -1}), std::invalid_argument);
+}
+
+TEST(CbbaRounds, LimitGivesNotConverged) {
+  const Problem p = instances::generate(
+      {.family = Family::uniform, .agents = 8, .tasks = 40, .seed = 2, .network = NetworkShape::line});
+  const Solution full = solve(p);
+  ASSERT_EQ(full.status, Status::converged);
+  ASSERT_GT(*full.stats.rounds, 2);
+  const Solution cut = solve(p, {.max_rounds = 2});
+  EXPECT_EQ(cut.status, Status::not_converged);
+  EXPECT_EQ(*cut.stats.rounds, 2);
+  EXPECT_EQ(*cut.stats.messages, 2 * 7 * 2);  // 7 edges, both directions, 2 rounds
+}
+
+TEST(CbbaRounds, DefaultLimitIsGenerous) {
+  const Problem p = instances::generate(
+      {.family = Family::uniform, .agents = 10, .tasks = 500, .seed = 1, .network = NetworkShape::line});
+  // min(500, 5 * 10) * 9 hops * 4 + 10
+  EXPECT_EQ(default_max_rounds(p), std::max(1000LL, 4LL * std::min(500, p.max_bundle() * 10) * 9 + 10));
+  EXPECT_EQ(default_max_rounds(testing::line_problem()), 1000);
+}
+
+TEST(CbbaStats, MessagesAndBytesFollowTheSizeModel) {
+  const Problem p = testing::line_problem(3, 4, {{0, 1}, {1, 2}});
+  const Solution s = solve(p);
+  ASSERT_EQ(s.status, Status::converged);
+  const long long executed = static_cast<long long>(s.stats.extra.at("rounds_executed"));
+  EXPECT_EQ(executed, *s.stats.rounds + 1);  // the last round changed nothing
+  EXPECT_EQ(*s.stats.messages, 4 * executed);
+  EXPECT_EQ(message_bytes(p), 16 + 4 * 12 + 3 * 8);
+  EXPECT_EQ(*s.stats.bytes, *s.stats.messages * message_bytes(p));
+  EXPECT_GE(s.stats.runtime_s, 0.0);
+  EXPECT_EQ(s.method, "cbba");
+  EXPECT_EQ(s.instance, "cbba-line");
+  // Agent 0 does everything; the others cannot reach any task.
+  EXPECT_EQ(s.plans[0].path, (std::vector<TaskIndex>{0, 1, 2, 3}));
+}
+
+TEST(CbbaStats, NoTasksConvergesInTheFirstRound) {
+  Problem::Data d{.name = "empty", .max_bundle = 2};
+  d.agents.push_back(Agent{.id = 0, .type = "u", .velocity = 1});
+  d.agents.push_back(Agent{.id = 1, .type = "u", .velocity = 1});
+  const Problem p(std::move(d));
+  const Solution s = solve(p);
+  EXPECT_EQ(s.status, Status::converged);
+  EXPECT_EQ(*s.stats.rounds, 0);
+  EXPECT_EQ(*s.stats.messages, 2);
+  EXPECT_EQ(s.objective, 0.0);
+}
+
+TEST(CbbaStats, SingleAgentEqualsSga) {
+  const Problem p = instances::generate({.family = Family::uniform, .agents = 1, .tasks = 30, .seed = 4});
+  const Solution s = solve(p);
+  EXPECT_EQ(s.status, Status::converged);
+  EXPECT_EQ(s.plans, sga::solve(p).plans);
+  EXPECT_EQ(*s.stats.messages, 0);
+}
+
+}  // namespace
+}  // namespace teamtask::cbba
