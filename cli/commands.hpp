@@ -16,6 +16,7 @@ void add_generate(CLI::App& app);
 void add_import(CLI::App& app);
 void add_solve(CLI::App& app);
 void add_verify(CLI::App& app);
+void add_gap(CLI::App& app);
 void add_methods(CLI::App& app);
 
 }  // namespace teamtask::cli

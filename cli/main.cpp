@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   teamtask::cli::add_import(app);
   teamtask::cli::add_solve(app);
   teamtask::cli::add_verify(app);
+  teamtask::cli::add_gap(app);
   teamtask::cli::add_methods(app);
   try {
     app.parse(argc, argv);
