@@ -44,6 +44,7 @@ add_subdirectory(io)
 add_subdirectory(scoring)
 add_subdirectory(instances)
 add_subdirectory(verify)
+add_subdirectory(report)
 add_subdirectory(solvers)
 add_subdirectory(cli)
 

@@ -11,6 +11,10 @@ foreach(method cbba exact cnp)
   endif()
 endforeach()
 
+# `teamtask report DIR` (report/ reads CSV files only).
+target_sources(teamtask_cli_lib PRIVATE cmd_report.cpp)
+target_link_libraries(teamtask_cli_lib PRIVATE teamtask_report)
+
 add_executable(teamtask main.cpp)
 teamtask_target(teamtask)
 target_link_libraries(teamtask PRIVATE teamtask_cli_lib)

@@ -18,5 +18,6 @@ void add_solve(CLI::App& app);
 void add_verify(CLI::App& app);
 void add_gap(CLI::App& app);
 void add_methods(CLI::App& app);
+void add_report(CLI::App& app);
 
 }  // namespace teamtask::cli

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   teamtask::cli::add_verify(app);
   teamtask::cli::add_gap(app);
   teamtask::cli::add_methods(app);
+  teamtask::cli::add_report(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,117 @@
+// Orchestration: read the CSV files, compute, render, write atomically.
+
+#include "report/report.hpp"
+
+#include <filesystem>
+
+#include "io/json_io.hpp"
+#include "model/error.hpp"
+#include "report/plots.hpp"
+
+namespace teamtask::report {
+namespace {
+
+namespace fs = std::filesystem;
+
+void add_plot(Section& section, std::optional<PlotSpec> plot, const std::string& missing) {
+  if (!plot) {
+    section.omitted.push_back(missing);
+    return;
+  }
+  std::string svg = render_svg(*plot);
+  section.plots.push_back({.spec = std::move(*plot), .svg = std::move(svg)});
+}
+
+Section results_section(const std::vector<ResultRow>& rows) {
+  const ResultsSummary summary = summarise(rows);
+  Section s{.title = "Results",
+            .intro = "Every number below is computed from results.csv. A gap is measured "
+                     "against the instance's reference: a proved optimum (reference_kind = "
+                     "optimum, the true optimality gap) or, when no optimum was proved, the "
+                     "best proved upper bound (reference_kind = bound, an over-estimate of "
+                     "the gap). The tables 'Gap by reference' and 'References per family' say "
+                     "which is which."};
+  s.tables = {method_table(summary), reference_gap_table(summary), family_table(summary),
+              reference_table(summary)};
+  if (!summary.cbba_rounds.empty()) s.tables.push_back(rounds_table(summary));
+  add_plot(s, plot_gap_distribution(rows, summary), "No gap distribution: no row has a gap.");
+  add_plot(s, plot_gap_vs_size(rows, summary), "No gap-vs-size plot: no row has a gap.");
+  add_plot(s, plot_runtime_vs_size(rows, summary),
+           "No runtime plot: no row has a positive runtime.");
+  add_plot(s, plot_cbba_rounds(rows, summary),
+           "No CBBA rounds plot: no cbba row has rounds and a diameter.");
+  add_plot(s, plot_messages(summary), "No messages plot: no row reports messages.");
+  return s;
+}
+
+Section scaling_section(const std::vector<ScalingRow>& rows) {
+  const std::vector<ScalingSummary> summary = summarise_scaling(rows);
+  Section s{.title = "Scaling",
+            .intro = "From scaling.csv (teamtask bench scaling): runtime and peak memory as "
+                     "the instance grows, with 1 thread and with more. Size is N_a N_t, the "
+                     "number of agent-task pairs."};
+  s.tables = {scaling_table(summary)};
+  add_plot(s, plot_scaling_runtime(rows, summary),
+           "No scaling runtime plot: no run has a positive runtime.");
+  add_plot(s, plot_scaling_memory(rows, summary),
+           "No scaling memory plot: no run reports peak_rss_kb.");
+  return s;
+}
+
+}  // namespace
+
+ReportContent build_report(const std::string& title, const std::vector<ResultRow>& results,
+                           const std::optional<std::vector<ScalingRow>>& scaling,
+                           const std::string& source) {
+  ReportContent content{.title = title, .source = source};
+  content.sections.push_back(results_section(results));
+  if (scaling) content.sections.push_back(scaling_section(*scaling));
+  return content;
+}
+
+ReportFiles write_report(const ReportOptions& options) {
+  const fs::path dir(options.dir);
+  const fs::path results_file = dir / "results.csv";
+  if (!fs::is_regular_file(results_file)) {
+    throw InputError(results_file.string() +
+                     ": not found; run `teamtask campaign ... --out " + options.dir +
+                     "` first, or name the folder that holds results.csv");
+  }
+  const std::vector<ResultRow> results = read_results(results_file.string());
+  std::string source = "Computed from " + results_file.string() + " (" +
+                       std::to_string(results.size()) + " rows)";
+  std::optional<std::vector<ScalingRow>> scaling;
+  const fs::path scaling_file = dir / "scaling.csv";
+  if (fs::is_regular_file(scaling_file)) {
+    scaling = read_scaling(scaling_file.string());
+    source += " and " + scaling_file.string() + " (" + std::to_string(scaling->size()) + " rows)";
+  }
+  source += ".";
+  const std::string title =
+      options.title.empty() ? "teamtask report: " + dir.filename().string() : options.title;
+  const ReportContent content = build_report(title, results, scaling, source);
+
+  ReportFiles files{.markdown = (dir / "report.md").string(),
+                    .html = (dir / "report.html").string(),
+                    .summary = summarise(results)};
+  const std::string plot_dir = "report_plots";
+  std::error_code error;
+  fs::create_directories(dir / plot_dir, error);
+  if (error) {
+    throw InputError((dir / plot_dir).string() + ": cannot create the folder: " +
+                     error.message());
+  }
+  for (const Section& section : content.sections) {
+    for (const RenderedPlot& plot : section.plots) {
+      const std::string file = (dir / plot_dir / (plot.spec.name + ".svg")).string();
+      io::write_file_atomic(file, plot.svg);
+      files.svgs.push_back(file);
+      ++files.plots;
+    }
+  }
+  io::write_file_atomic(files.markdown, render_markdown(content, plot_dir));
+  io::write_file_atomic(files.html, render_html(content));
+  return files;
+}
+
+}  // namespace teamtask::report

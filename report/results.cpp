@@ -1,0 +1,108 @@
+// Typed reading of results.csv and scaling.csv.
+
+#include "report/results.hpp"
+
+#include "io/json_io.hpp"
+#include "report/csv.hpp"
+
+namespace teamtask::report {
+
+const char* to_string(ReferenceKind kind) {
+  switch (kind) {
+    case ReferenceKind::optimum: return "optimum";
+    case ReferenceKind::bound: return "bound";
+    case ReferenceKind::none: return "none";
+  }
+  return "none";
+}
+
+std::string MethodKey::label() const {
+  return options.empty() ? method : method + "[" + options + "]";
+}
+
+std::vector<ResultRow> parse_results(const std::string& text, const std::string& origin) {
+  const CsvTable table = parse_csv(
+      text, origin,
+      {"instance", "family", "agents", "tasks", "max_bundle", "seed", "fuel_model", "network",
+       "diameter", "method", "options", "status", "objective", "bound", "reference",
+       "reference_kind", "gap", "runtime_s", "rounds", "messages", "bytes", "verified"});
+  std::vector<ResultRow> rows;
+  rows.reserve(table.cells.size());
+  for (std::size_t i = 0; i < table.cells.size(); ++i) {
+    const CsvRow csv(table, i);
+    ResultRow row{
+        .instance = csv.required_text("instance"),
+        .family = csv.required_text("family"),
+        .agents = csv.required_count("agents"),
+        .tasks = csv.required_count("tasks"),
+        .max_bundle = csv.required_count("max_bundle"),
+        .seed = csv.text("seed"),
+        .fuel_model = csv.text("fuel_model"),
+        .network = csv.text("network"),
+        .diameter = csv.number("diameter"),
+        .key = {.method = csv.required_text("method"), .options = csv.text("options")},
+        .status = csv.one_of("status", kStatuses),
+        .objective = csv.number("objective"),
+        .bound = csv.number("bound"),
+        .reference = csv.number("reference"),
+        .gap = csv.number("gap"),
+        .runtime_s = csv.number("runtime_s"),
+        .rounds = csv.number("rounds"),
+        .messages = csv.number("messages"),
+        .bytes = csv.number("bytes"),
+        .verified = csv.one_of("verified", {"yes", "no"}) == "yes",
+        .line = csv.line(),
+    };
+    const std::string& kind = csv.one_of("reference_kind", {"optimum", "bound", "none"});
+    row.reference_kind = kind == "optimum" ? ReferenceKind::optimum
+                         : kind == "bound" ? ReferenceKind::bound
+                                           : ReferenceKind::none;
+    if (row.gap && row.reference_kind == ReferenceKind::none) {
+      csv.fail("gap", "a gap needs a reference, but reference_kind is 'none'");
+    }
+    if (row.reference_kind != ReferenceKind::none && !row.reference) {
+      csv.fail("reference", "expected a number since reference_kind is '" + kind + "'");
+    }
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+std::vector<ResultRow> read_results(const std::string& file) {
+  return parse_results(io::read_file(file), file);
+}
+
+std::vector<ScalingRow> parse_scaling(const std::string& text, const std::string& origin) {
+  const CsvTable table =
+      parse_csv(text, origin,
+                {"method", "options", "agents", "tasks", "max_bundle", "threads", "seed",
+                 "runtime_s", "peak_rss_kb", "objective", "status", "rounds"});
+  std::vector<ScalingRow> rows;
+  rows.reserve(table.cells.size());
+  for (std::size_t i = 0; i < table.cells.size(); ++i) {
+    const CsvRow csv(table, i);
+    ScalingRow row{
+        .key = {.method = csv.required_text("method"), .options = csv.text("options")},
+        .agents = csv.required_count("agents"),
+        .tasks = csv.required_count("tasks"),
+        .max_bundle = csv.required_count("max_bundle"),
+        .threads = csv.required_count("threads"),
+        .seed = csv.text("seed"),
+        .runtime_s = csv.required_number("runtime_s"),
+        .peak_rss_kb = csv.number("peak_rss_kb"),
+        .objective = csv.number("objective"),
+        .status = csv.text("status"),
+        .rounds = csv.number("rounds"),
+        .line = csv.line(),
+    };
+    if (row.threads == 0) csv.fail("threads", "expected at least 1 thread, got 0");
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+std::vector<ScalingRow> read_scaling(const std::string& file) {
+  return parse_scaling(io::read_file(file), file);
+}
+
+}  // namespace teamtask::report

@@ -1,0 +1,89 @@
+#pragma once
+// The campaign's output files as typed rows (docs/report.md, "Inputs"):
+// DIR/results.csv, one row per (instance, method), and the optional
+// DIR/scaling.csv of `teamtask bench scaling`.
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace teamtask::report {
+
+/// What the `reference` of a row is.
+enum class ReferenceKind {
+  optimum,  ///< a proved optimum of the instance
+  bound,    ///< the best proved upper bound
+  none,     ///< no reference: the gap is empty
+};
+const char* to_string(ReferenceKind kind);
+
+/// A method with its options; rows are grouped by this pair.
+struct MethodKey {
+  std::string method;   ///< e.g. "cbba"
+  std::string options;  ///< "key=value;key=value" or empty
+  /// "method" or "method[options]".
+  std::string label() const;
+  auto operator<=>(const MethodKey&) const = default;
+};
+
+/// One line of results.csv. Empty fields are nullopt.
+struct ResultRow {
+  std::string instance;            ///< instance name
+  std::string family;              ///< generator family
+  long long agents = 0;            ///< N_a
+  long long tasks = 0;             ///< N_t
+  long long max_bundle = 0;        ///< L_t
+  std::string seed;                ///< as written (not used in arithmetic)
+  std::string fuel_model;          ///< scoring fuel model
+  std::string network;             ///< communication network shape
+  std::optional<double> diameter;  ///< D of the network (hops)
+  MethodKey key;                   ///< method and options
+  std::string status;              ///< converged, not_converged, optimal, ...
+  std::optional<double> objective;
+  std::optional<double> bound;
+  std::optional<double> reference;
+  ReferenceKind reference_kind = ReferenceKind::none;
+  std::optional<double> gap;        ///< (reference - objective) / reference
+  std::optional<double> runtime_s;  ///< wall-clock seconds of the solve
+  std::optional<double> rounds;     ///< communication rounds (decentralized methods)
+  std::optional<double> messages;   ///< messages sent
+  std::optional<double> bytes;      ///< bytes sent
+  bool verified = false;            ///< `teamtask verify` accepted the solution
+  std::size_t line = 0;             ///< line in results.csv, for messages
+};
+
+/// One line of scaling.csv.
+struct ScalingRow {
+  MethodKey key;
+  long long agents = 0;
+  long long tasks = 0;
+  long long max_bundle = 0;
+  long long threads = 0;
+  std::string seed;
+  double runtime_s = 0.0;
+  std::optional<double> peak_rss_kb;
+  std::optional<double> objective;
+  std::string status;
+  std::optional<double> rounds;
+  std::size_t line = 0;
+};
+
+/// The statuses results.csv may contain.
+inline const std::vector<std::string_view> kStatuses = {
+    "converged", "not_converged", "optimal", "feasible", "infeasible", "bound_only"};
+
+/// Parses results.csv text; `origin` names it in messages. Throws InputError
+/// "<origin>:<line>: column '<c>': <what>" for a missing column, a wrong
+/// field count, a malformed number or an unknown status/reference_kind/verified
+/// value, and when a gap is given without a reference.
+std::vector<ResultRow> parse_results(const std::string& text, const std::string& origin);
+/// Reads and parses a results.csv file. Throws InputError.
+std::vector<ResultRow> read_results(const std::string& file);
+
+/// Parses scaling.csv text. Throws InputError like parse_results.
+std::vector<ScalingRow> parse_scaling(const std::string& text, const std::string& origin);
+/// Reads and parses a scaling.csv file. Throws InputError.
+std::vector<ScalingRow> read_scaling(const std::string& file);
+
+}  // namespace teamtask::report
