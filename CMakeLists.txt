@@ -25,7 +25,8 @@ option(TEAMTASK_WERROR "Treat warnings as errors" OFF)
 add_library(teamtask_warnings INTERFACE)
 target_compile_options(teamtask_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
   -Wconversion -Wno-sign-conversion -Wno-missing-field-initializers
-  -Wno-restrict  # GCC 12 false positives in std::string concatenation (GCC bug 105329) -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual)
+  -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual
+  -Wno-restrict)  # GCC 12 false positives in std::string concatenation (GCC bug 105329)
 if(TEAMTASK_WERROR)
   target_compile_options(teamtask_warnings INTERFACE -Werror)
 endif()
