@@ -141,7 +141,12 @@ void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Messa
   }
 
   const BeliefView mine = view_of(receiver);
+  const AgentIndex* zi = receiver.z().data();
+  const double* yi = receiver.y().data();
   for (const TaskIndex j : memory.todo) {
+    // Equal rows never change anything (k/k, m/m update to the same value;
+    // i/i, none/none leave).
+    if (msg.z[j] == zi[j] && msg.y[j] == yi[j]) continue;
     ++counters.decisions;
     switch (decide(k, sender, i, mine, j)) {
       case Action::leave: break;
