@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 #include <system_error>
+#include <vector>
 
 extern char** environ;
 
@@ -58,13 +59,19 @@ std::string read_text(const fs::path& file) {
   return content.str();
 }
 
-std::string first_lines(const std::string& text, int count) {
-  std::string out;
+/// The last `count` non-blank lines of gnuplot's stderr (its message comes
+/// last, after the echoed command and a caret line), joined with " | ".
+std::string last_lines(const std::string& text, std::size_t count) {
+  std::vector<std::string> lines;
   std::istringstream in(text);
   std::string line;
-  while (count-- > 0 && std::getline(in, line)) {
+  while (std::getline(in, line)) {
+    if (line.find_first_not_of(" \t^") != std::string::npos) lines.push_back(line);
+  }
+  std::string out;
+  for (std::size_t i = lines.size() > count ? lines.size() - count : 0; i < lines.size(); ++i) {
     if (!out.empty()) out += " | ";
-    out += line;
+    out += lines[i];
   }
   return out;
 }
@@ -118,12 +125,12 @@ std::string render_svg(const PlotSpec& plot) {
                       "install gnuplot-nox)");
     }
     throw PlotError("gnuplot failed on plot '" + plot.name + "' (exit status " +
-                    std::to_string(code) + "): " + first_lines(read_text(errors), 3));
+                    std::to_string(code) + "): " + last_lines(read_text(errors), 2));
   }
   std::string svg = read_text(output);
   if (svg.find("</svg>") == std::string::npos) {
     throw PlotError("gnuplot wrote no SVG for plot '" + plot.name +
-                    "': " + first_lines(read_text(errors), 3));
+                    "': " + last_lines(read_text(errors), 2));
   }
   return svg;
 }

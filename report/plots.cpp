@@ -101,9 +101,10 @@ std::optional<PlotSpec> plot_gap_distribution(const std::vector<ResultRow>& rows
     plot.data.emplace_back(box_file, boxes.str());
     plot.data.emplace_back(point_file, points.str());
     const std::string colour = "lc rgb '" + series_colour(f) + "'";
-    plot_items.push_back("'" + box_file + "' using 1:3:2:6:5 with candlesticks " + colour +
-                         " fs solid 0.25 border whiskerbars title " +
-                         gnuplot_quote(summary.families[f]) + " noenhanced");
+    // gnuplot wants the title before "whiskerbars".
+    plot_items.push_back("'" + box_file + "' using 1:3:2:6:5 with candlesticks title " +
+                         gnuplot_quote(summary.families[f]) + " noenhanced whiskerbars " + colour +
+                         " fs solid 0.25 border");
     plot_items.push_back("'" + box_file + "' using 1:4:4:4:4 with candlesticks " + colour +
                          " lw 2 notitle");
     plot_items.push_back("'" + point_file + "' using 1:2 with points pt 7 ps 0.35 " + colour +
