@@ -19,5 +19,7 @@ void add_verify(CLI::App& app);
 void add_gap(CLI::App& app);
 void add_methods(CLI::App& app);
 void add_report(CLI::App& app);
+void add_campaign(CLI::App& app);
+void add_bench(CLI::App& app);
 
 }  // namespace teamtask::cli

@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
   teamtask::cli::add_gap(app);
   teamtask::cli::add_methods(app);
   teamtask::cli::add_report(app);
+  teamtask::cli::add_campaign(app);
+  teamtask::cli::add_bench(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

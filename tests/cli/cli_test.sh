@@ -94,6 +94,55 @@ PY
     expect 0 "$TEAMTASK" generate --family clustered --agents 3 --tasks 8 --seed 10 --count 4 --out "$work/set"
     [ "$(ls "$work/set" | wc -l)" -eq 4 ] || fail "expected 4 files"
     [ -e "$work/set/clustered-a3-t8-s13.json" ] || fail "seed naming" ;;
+  campaign_writes_results)
+    expect 0 "$TEAMTASK" campaign "$TEST_DATA/campaign/tiny.json" --out "$work/c" --quiet
+    rows=$(($(wc -l <"$work/c/results.csv") - 1))
+    [ "$rows" -eq 9 ] || fail "expected 9 result rows, got $rows"
+    [ "$(ls "$work/c/solutions" | wc -l)" -eq 9 ] || fail "expected 9 solution files"
+    for s in "$work"/c/solutions/*.json; do
+      inst="$work/c/instances/$(basename "$s" | sed 's/\.sga\.json$//').json"
+      expect 0 "$TEAMTASK" verify "$inst" "$s"
+    done
+    ! grep -q ",no$" "$work/c/results.csv" || fail "unverified row"
+    # A rerun skips every finished job and rewrites the same rows.
+    cut -d, -f18 --complement "$work/c/results.csv" >"$work/first.csv"
+    "$TEAMTASK" campaign "$TEST_DATA/campaign/tiny.json" --out "$work/c" >"$work/out" 2>&1 || fail "rerun"
+    grep -q "9 already done, 0 to run" "$work/out" || { cat "$work/out"; fail "rerun did not skip"; }
+    cut -d, -f18 --complement "$work/c/results.csv" | cmp -s - "$work/first.csv" || fail "rerun changed results" ;;
+  campaign_survives_kill)
+    config="$TEST_DATA/campaign/interrupt.json"
+    "$TEAMTASK" campaign "$config" --out "$work/full" --quiet || fail "uninterrupted run"
+    "$TEAMTASK" campaign "$config" --out "$work/cut" --quiet &
+    pid=$!
+    for _ in $(seq 1 500); do
+      [ "$(ls "$work/cut/solutions" 2>/dev/null | wc -l)" -ge 4 ] && break
+      sleep 0.01
+    done
+    kill -9 $pid 2>/dev/null; wait $pid 2>/dev/null
+    done_before=$(ls "$work/cut/solutions" | grep -vc '\.tmp\.' || true)
+    echo "killed with $done_before of 24 solutions on disk"
+    # Whatever is on disk is whole: results.csv parses row by row.
+    awk -F, 'NR > 1 && NF != 22 { exit 1 }' "$work/cut/results.csv" || fail "corrupt row after kill"
+    "$TEAMTASK" campaign "$config" --out "$work/cut" --quiet || fail "resumed run"
+    cut -d, -f18 --complement "$work/full/results.csv" >"$work/a.csv"
+    cut -d, -f18 --complement "$work/cut/results.csv" >"$work/b.csv"
+    cmp -s "$work/a.csv" "$work/b.csv" || { diff "$work/a.csv" "$work/b.csv" | head; fail "resumed results differ"; } ;;
+  campaign_mpi_equals_single)
+    [ -n "${MPIEXEC:-}" ] || { echo "no MPI in this build"; exit 0; }
+    expect 0 "$TEAMTASK" campaign "$TEST_DATA/campaign/tiny.json" --out "$work/one" --quiet
+    OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
+      expect 0 "$MPIEXEC" --oversubscribe -np 2 "$TEAMTASK" campaign "$TEST_DATA/campaign/tiny.json" --out "$work/two" --quiet
+    cut -d, -f18 --complement "$work/one/results.csv" >"$work/a.csv"
+    cut -d, -f18 --complement "$work/two/results.csv" >"$work/b.csv"
+    cmp -s "$work/a.csv" "$work/b.csv" || { diff "$work/a.csv" "$work/b.csv" | head; fail "2-rank results differ"; }
+    [ "$(ls "$work/two/solutions" | wc -l)" -eq 9 ] || fail "2-rank run wrote $(ls "$work/two/solutions" | wc -l) solutions" ;;
+  campaign_bad_config_exits_2)
+    expect 2 "$TEAMTASK" campaign "$TEST_DATA/campaign/bad_method.json" --out "$work/x"
+    grep -q "methods\[1\].method" "$work/out" || { cat "$work/out"; fail "path not named"; }
+    expect 2 "$TEAMTASK" campaign "$TEST_DATA/campaign/bad_option.json" --out "$work/x"
+    grep -q "frobnicate" "$work/out" || { cat "$work/out"; fail "option not named"; }
+    expect 2 "$TEAMTASK" campaign "$TEST_DATA/bad/malformed_json.json" --out "$work/x"
+    expect 2 "$TEAMTASK" campaign --preset nonsense --out "$work/x" ;;
   bad_fixture)
     fixture=$1; json_path=$2
     expect 2 "$TEAMTASK" solve "$TEST_DATA/bad/$fixture" --method sga --out "$work/s.json"

@@ -1,0 +1,186 @@
+#include "cli/campaign/config.hpp"
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+
+#include "io/json_io.hpp"
+#include "model/error.hpp"
+
+namespace teamtask::cli::campaign {
+namespace {
+
+using nlohmann::json;
+
+/// Reads one campaign document, naming `origin` and the JSON path in errors.
+class Reader {
+ public:
+  explicit Reader(std::string origin) : origin_(std::move(origin)) {}
+
+  [[noreturn]] void fail(const std::string& path, const std::string& what) const {
+    throw InputError(origin_ + ": " + path + ": expected " + what);
+  }
+
+  const json& member(const json& obj, const std::string& path, const char* key) const {
+    if (!obj.contains(key)) fail(path + "." + key, "a value (field is missing)");
+    return obj.at(key);
+  }
+
+  template <typename T>
+  std::vector<T> list(const json& obj, const std::string& path, const char* key,
+                      bool required) const {
+    std::vector<T> out;
+    if (!obj.contains(key)) {
+      if (required) fail(path + "." + key, "a list (field is missing)");
+      return out;
+    }
+    const json& v = obj.at(key);
+    const std::string here = path + "." + key;
+    // A single value stands for a one-element list.
+    const json items = v.is_array() ? v : json::array({v});
+    for (std::size_t k = 0; k < items.size(); ++k) {
+      const json& item = items[k];
+      const std::string at = here + "[" + std::to_string(k) + "]";
+      if constexpr (std::is_same_v<T, std::string>) {
+        if (!item.is_string()) fail(at, "a string");
+        out.push_back(item.get<std::string>());
+      } else {
+        if (!item.is_number_integer() || item.get<long long>() < 0) {
+          fail(at, "a non-negative integer");
+        }
+        out.push_back(static_cast<T>(item.get<long long>()));
+      }
+    }
+    return out;
+  }
+
+  /// One block per family listed in `family` (a name or a list of names).
+  std::vector<InstanceBlock> blocks(const json& b, const std::string& path) const {
+    if (!b.is_object()) fail(path, "an object");
+    std::vector<InstanceBlock> out;
+    for (const std::string& name : list<std::string>(b, path, "family", true)) {
+      const auto parsed = instances::parse_family(name);
+      if (!parsed) fail(path + ".family", "a family name, got '" + name + "'");
+      out.push_back(block(b, path, *parsed));
+    }
+    return out;
+  }
+
+  InstanceBlock block(const json& b, const std::string& path, instances::Family family) const {
+    for (const auto& [key, value] : b.items()) {
+      static const std::vector<std::string> known{"family",     "agents",      "tasks",
+                                                  "max_bundle", "seeds",       "fuel_model",
+                                                  "network",    "profile"};
+      if (std::find(known.begin(), known.end(), key) == known.end()) {
+        fail(path + "." + key, "one of family, agents, tasks, max_bundle, seeds, fuel_model, "
+                               "network, profile (unknown key)");
+      }
+    }
+    InstanceBlock out;
+    out.family = family;
+    out.agents = list<int>(b, path, "agents", true);
+    out.tasks = list<int>(b, path, "tasks", out.family != instances::Family::tethered);
+    out.max_bundle = list<int>(b, path, "max_bundle", false);
+    out.seeds = list<std::uint64_t>(b, path, "seeds", true);
+    if (b.contains("fuel_model")) {
+      out.fuel_models.clear();
+      for (const std::string& f : list<std::string>(b, path, "fuel_model", false)) {
+        if (f != "constant" && f != "path") fail(path + ".fuel_model", "constant or path");
+        out.fuel_models.push_back(f == "path" ? FuelModel::path : FuelModel::constant);
+      }
+    }
+    if (b.contains("network")) out.networks = list<std::string>(b, path, "network", false);
+    if (b.contains("profile")) {
+      const json& p = b.at("profile");
+      if (!p.is_string() || (p != "teamtask" && p != "mit")) fail(path + ".profile", "teamtask or mit");
+      out.profile = p == "mit" ? instances::Profile::mit : instances::Profile::teamtask;
+    }
+    return out;
+  }
+
+  MethodSpec method(const json& m, const std::string& path) const {
+    if (!m.is_object()) fail(path, "an object");
+    MethodSpec out;
+    const json& name = member(m, path, "method");
+    if (!name.is_string()) fail(path + ".method", "a method name");
+    out.method = name.get<std::string>();
+    if (m.contains("options")) {
+      const json& o = m.at("options");
+      if (!o.is_object()) fail(path + ".options", "an object of solve options");
+      for (const auto& [key, value] : o.items()) {
+        const std::string at = path + ".options." + key;
+        if (value.is_boolean()) {
+          out.options[key] = value.get<bool>() ? "true" : "false";
+        } else if (value.is_number() || value.is_string()) {
+          out.options[key] = value.is_string() ? value.get<std::string>() : value.dump();
+        } else {
+          fail(at, "a boolean, number or string");
+        }
+      }
+    }
+    if (m.contains("when")) {
+      const json& w = m.at("when");
+      const std::string at = path + ".when";
+      if (!w.is_object()) fail(at, "an object");
+      auto limit = [&](const char* key) -> std::optional<int> {
+        if (!w.contains(key)) return std::nullopt;
+        const auto v = list<int>(w, at, key, true);
+        if (v.size() != 1) fail(at + "." + key, "one integer");
+        return v.front();
+      };
+      out.when.max_agents = limit("max_agents");
+      out.when.max_tasks = limit("max_tasks");
+      out.when.max_bundle = limit("max_bundle");
+      out.when.families = list<std::string>(w, at, "families", false);
+    }
+    return out;
+  }
+
+ private:
+  std::string origin_;
+};
+
+}  // namespace
+
+std::string MethodSpec::label() const {
+  if (options.empty()) return method;
+  std::string text = method + "[";
+  bool first = true;
+  for (const auto& [key, value] : options) {
+    text += (first ? "" : ";") + key + "=" + value;
+    first = false;
+  }
+  return text + "]";
+}
+
+Config read_config(const std::string& file) { return parse_config(io::read_file(file), file); }
+
+Config parse_config(const std::string& text, const std::string& file) {
+  json doc;
+  try {
+    doc = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw InputError(file + ": invalid JSON at byte " + std::to_string(e.byte));
+  }
+  const Reader r(file);
+  if (!doc.is_object()) r.fail("$", "a JSON object");
+  if (!doc.contains("format") || doc.at("format") != "teamtask-campaign/1") {
+    r.fail("format", "\"teamtask-campaign/1\"");
+  }
+  Config config;
+  config.name = doc.value("name", std::string("campaign"));
+  const json& blocks = r.member(doc, "$", "instances");
+  if (!blocks.is_array() || blocks.empty()) r.fail("instances", "a non-empty list");
+  for (std::size_t k = 0; k < blocks.size(); ++k) {
+    for (InstanceBlock& b : r.blocks(blocks[k], "instances[" + std::to_string(k) + "]")) {
+      config.blocks.push_back(std::move(b));
+    }
+  }
+  const json& methods = r.member(doc, "$", "methods");
+  if (!methods.is_array() || methods.empty()) r.fail("methods", "a non-empty list");
+  for (std::size_t k = 0; k < methods.size(); ++k) {
+    config.methods.push_back(r.method(methods[k], "methods[" + std::to_string(k) + "]"));
+  }
+  return config;
+}
+
+}  // namespace teamtask::cli::campaign

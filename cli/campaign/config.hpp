@@ -1,0 +1,61 @@
+#pragma once
+// A campaign: instance families x sizes x seeds x methods (issue 7), read
+// from a `teamtask-campaign/1` JSON file or taken from a built-in preset.
+// docs/campaign.md documents the format.
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "instances/generate.hpp"
+
+namespace teamtask::cli::campaign {
+
+/// One block of instances: the cartesian product of its lists.
+struct InstanceBlock {
+  instances::Family family = instances::Family::uniform;
+  std::vector<int> agents;
+  std::vector<int> tasks;               ///< empty for tethered: tasks = agents
+  std::vector<int> max_bundle;          ///< empty: the family's default
+  std::vector<std::uint64_t> seeds;
+  std::vector<FuelModel> fuel_models{FuelModel::constant};
+  std::vector<std::string> networks{"full"};  ///< full | line | ring | star | tree | range:R
+  instances::Profile profile = instances::Profile::teamtask;
+};
+
+/// Which instances a method runs on (all limits inclusive; absent: no limit).
+struct MethodFilter {
+  std::optional<int> max_agents;
+  std::optional<int> max_tasks;
+  std::optional<int> max_bundle;
+  std::vector<std::string> families;  ///< empty: every family
+};
+
+struct MethodSpec {
+  std::string method;                          ///< registry name (sga, cbba, ...)
+  std::map<std::string, std::string> options;  ///< solve flags without dashes -> value
+  MethodFilter when;
+  /// "method" or "method[key=value;...]": the method column plus options.
+  std::string label() const;
+};
+
+struct Config {
+  std::string name;
+  std::vector<InstanceBlock> blocks;
+  std::vector<MethodSpec> methods;
+};
+
+/// Parses a campaign file; throws InputError naming the file and JSON path.
+Config read_config(const std::string& file);
+
+/// Parses campaign JSON text; `origin` names it in errors.
+Config parse_config(const std::string& text, const std::string& origin);
+
+/// A built-in preset: smoke, default or scaling. Throws InputError otherwise.
+Config preset(const std::string& name);
+std::vector<std::string> preset_names();
+/// The JSON text of a preset (what `campaign --print-preset` shows).
+std::string preset_text(const std::string& name);
+
+}  // namespace teamtask::cli::campaign

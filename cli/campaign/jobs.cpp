@@ -1,0 +1,220 @@
+#include "cli/campaign/jobs.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <filesystem>
+#include <map>
+
+#include "cli/method_flags.hpp"
+#include "io/json_io.hpp"
+#include "model/error.hpp"
+#include "verify/check.hpp"
+
+namespace teamtask::cli::campaign {
+namespace {
+
+std::string sanitize(const std::string& text) {
+  std::string out;
+  for (const char c : text) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '.') ? c : '_';
+  return out;
+}
+
+// "--network" text to generator options (full | line | ring | star | tree | range:R).
+void apply_network(const std::string& text, instances::GeneratorOptions& o) {
+  std::string shape = text;
+  if (const auto colon = text.find(':'); colon != std::string::npos) {
+    shape = text.substr(0, colon);
+    o.range = std::stod(text.substr(colon + 1));
+  }
+  const auto parsed = instances::parse_network_shape(shape);
+  if (!parsed) throw InputError("campaign: unknown network '" + text + "'");
+  o.network = *parsed;
+}
+
+bool admits(const MethodFilter& f, const InstanceEntry& e) {
+  const Problem& p = e.problem;
+  if (f.max_agents && p.num_agents() > *f.max_agents) return false;
+  if (f.max_tasks && p.num_tasks() > *f.max_tasks) return false;
+  if (f.max_bundle && p.max_bundle() > *f.max_bundle) return false;
+  return f.families.empty() ||
+         std::find(f.families.begin(), f.families.end(), e.family) != f.families.end();
+}
+
+std::string number(double v) {
+  char buffer[64];
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
+  return ec == std::errc{} ? std::string(buffer, end) : "nan";
+}
+
+template <typename T>
+std::string optional_text(const std::optional<T>& v) {
+  if (!v) return "";
+  if constexpr (std::is_floating_point_v<T>) {
+    return number(*v);
+  } else {
+    return std::to_string(*v);
+  }
+}
+
+}  // namespace
+
+std::vector<InstanceEntry> expand_instances(const Config& config, const std::string& out_dir) {
+  std::vector<InstanceEntry> out;
+  for (const InstanceBlock& b : config.blocks) {
+    const std::vector<int> bundles = b.max_bundle.empty() ? std::vector<int>{0} : b.max_bundle;
+    const std::vector<int> tasks_list = b.tasks.empty() ? std::vector<int>{-1} : b.tasks;
+    for (const int agents : b.agents) {
+      for (const int tasks : tasks_list) {
+        for (const int bundle : bundles) {
+          for (const FuelModel fuel : b.fuel_models) {
+            for (const std::string& network : b.networks) {
+              for (const std::uint64_t seed : b.seeds) {
+                instances::GeneratorOptions o{.family = b.family,
+                                              .agents = agents,
+                                              .tasks = tasks < 0 ? agents : tasks,
+                                              .seed = seed,
+                                              .profile = b.profile,
+                                              .fuel_model = fuel};
+                if (bundle > 0) o.max_bundle = bundle;
+                apply_network(network, o);
+                if (const auto problems = o.validate(); !problems.empty()) {
+                  throw InputError("campaign: " + problems.front());
+                }
+                const Problem generated = instances::generate(o);
+                const std::string fuel_name = fuel == FuelModel::path ? "path" : "constant";
+                const std::string name = generated.name() + "-L" +
+                                         std::to_string(generated.max_bundle()) + "-" +
+                                         fuel_name + "-" + sanitize(network);
+                Problem::Data data = generated.data();
+                data.name = name;
+                Problem problem(std::move(data));
+                const int diameter = problem.network_diameter();
+                out.push_back(InstanceEntry{
+                    .problem = std::move(problem),
+                    .name = name,
+                    .family = instances::to_string(b.family),
+                    .seed = seed,
+                    .fuel_model = fuel_name,
+                    .network = network,
+                    .diameter = diameter,
+                    .file = (std::filesystem::path(out_dir) / "instances" / (name + ".json")).string()});
+              }
+            }
+          }
+        }
+      }
+    }
+  }
+  // The same instance listed twice (overlapping blocks) is run once.
+  std::vector<InstanceEntry> unique;
+  for (InstanceEntry& e : out) {
+    const bool seen = std::any_of(unique.begin(), unique.end(),
+                                  [&](const InstanceEntry& u) { return u.name == e.name; });
+    if (!seen) unique.push_back(std::move(e));
+  }
+  return unique;
+}
+
+std::vector<MethodEntry> resolve_methods(const Config& config, bool skip_unknown,
+                                         std::vector<std::string>& skipped) {
+  std::vector<MethodEntry> out;
+  for (std::size_t k = 0; k < config.methods.size(); ++k) {
+    const MethodSpec& spec = config.methods[k];
+    const MethodInfo* info = find_method(spec.method);
+    if (info == nullptr) {
+      if (!skip_unknown) {
+        throw InputError("campaign: methods[" + std::to_string(k) + "].method: expected one of " +
+                         method_names() + ", got '" + spec.method + "'");
+      }
+      skipped.push_back(spec.label());
+      continue;
+    }
+    out.push_back(MethodEntry{
+        .spec = spec,
+        .info = info,
+        .options = parse_method_options(spec.options, "campaign: methods[" + std::to_string(k) + "].options")});
+  }
+  return out;
+}
+
+std::vector<Job> expand_jobs(const std::vector<InstanceEntry>& instances,
+                             const std::vector<MethodEntry>& methods, const std::string& out_dir) {
+  std::vector<Job> jobs;
+  for (std::size_t i = 0; i < instances.size(); ++i) {
+    for (std::size_t m = 0; m < methods.size(); ++m) {
+      if (!admits(methods[m].spec.when, instances[i])) continue;
+      const std::string file = instances[i].name + "." + sanitize(methods[m].spec.label()) + ".json";
+      jobs.push_back(Job{.instance = i,
+                         .method = m,
+                         .solution_file = (std::filesystem::path(out_dir) / "solutions" / file).string()});
+    }
+  }
+  return jobs;
+}
+
+Row make_row(const Job& /*job*/, std::size_t index, const InstanceEntry& instance,
+             const MethodEntry& method, const SolutionRecord& record) {
+  const Problem& p = instance.problem;
+  std::string options;
+  for (const auto& [key, value] : method.spec.options) {
+    options += (options.empty() ? "" : ";") + key + "=" + value;
+  }
+  return Row{.job = index,
+             .instance = instance.name,
+             .family = instance.family,
+             .fuel_model = instance.fuel_model,
+             .network = instance.network,
+             .method = method.spec.method,
+             .options = options,
+             .status = to_string(record.status),
+             .agents = p.num_agents(),
+             .tasks = p.num_tasks(),
+             .max_bundle = p.max_bundle(),
+             .diameter = instance.diameter,
+             .seed = instance.seed,
+             .objective = record.objective,
+             .bound = record.bound,
+             .runtime_s = record.stats.runtime_s,
+             .rounds = record.stats.rounds,
+             .messages = record.stats.messages,
+             .bytes = record.stats.bytes,
+             .verified = verify::check(p, record).ok()};
+}
+
+std::string results_csv(std::vector<Row> rows) {
+  std::sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.job < b.job; });
+  // Per instance: the best proved optimum, else the tightest proved bound.
+  struct Reference {
+    std::optional<double> optimum;
+    std::optional<double> bound;
+  };
+  std::map<std::string, Reference> refs;
+  for (const Row& r : rows) {
+    if (!r.verified) continue;
+    Reference& ref = refs[r.instance];
+    if (r.status == "optimal") ref.optimum = std::max(ref.optimum.value_or(r.objective), r.objective);
+    if (r.bound) ref.bound = std::min(ref.bound.value_or(*r.bound), *r.bound);
+  }
+  std::string csv =
+      "instance,family,agents,tasks,max_bundle,seed,fuel_model,network,diameter,method,options,"
+      "status,objective,bound,reference,reference_kind,gap,runtime_s,rounds,messages,bytes,"
+      "verified\n";
+  for (const Row& r : rows) {
+    const Reference& ref = refs[r.instance];
+    const std::optional<double> reference = ref.optimum ? ref.optimum : ref.bound;
+    const char* kind = ref.optimum ? "optimum" : (ref.bound ? "bound" : "none");
+    std::optional<double> gap;
+    if (reference && *reference > 0.0) gap = (*reference - r.objective) / *reference;
+    csv += r.instance + "," + r.family + "," + std::to_string(r.agents) + "," +
+           std::to_string(r.tasks) + "," + std::to_string(r.max_bundle) + "," +
+           std::to_string(r.seed) + "," + r.fuel_model + "," + r.network + "," +
+           std::to_string(r.diameter) + "," + r.method + "," + r.options + "," + r.status + "," +
+           number(r.objective) + "," + optional_text(r.bound) + "," + optional_text(reference) +
+           "," + kind + "," + optional_text(gap) + "," + number(r.runtime_s) + "," +
+           optional_text(r.rounds) + "," + optional_text(r.messages) + "," +
+           optional_text(r.bytes) + "," + (r.verified ? "yes" : "no") + "\n";
+  }
+  return csv;
+}
+
+}  // namespace teamtask::cli::campaign

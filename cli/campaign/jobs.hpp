@@ -1,0 +1,73 @@
+#pragma once
+// A campaign expanded into instances and (instance, method) jobs, and the
+// result rows of results.csv (docs/campaign.md lists the columns).
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cli/campaign/config.hpp"
+#include "cli/methods.hpp"
+#include "model/problem.hpp"
+#include "model/solution.hpp"
+
+namespace teamtask::cli::campaign {
+
+struct InstanceEntry {
+  Problem problem;         ///< generated and renamed to `name`
+  std::string name;        ///< unique in the campaign: generator name + L, fuel, network
+  std::string family;
+  std::uint64_t seed = 0;
+  std::string fuel_model;
+  std::string network;
+  int diameter = 0;        ///< hops; -1 when disconnected
+  std::string file;        ///< DIR/instances/<name>.json
+};
+
+struct MethodEntry {
+  MethodSpec spec;
+  const MethodInfo* info = nullptr;
+  MethodOptions options;
+};
+
+struct Job {
+  std::size_t instance = 0;  ///< index into the instance list
+  std::size_t method = 0;    ///< index into the method list
+  std::string solution_file;  ///< DIR/solutions/<instance>.<label>.json
+};
+
+/// One line of results.csv before the per-instance reference is known.
+struct Row {
+  std::size_t job = 0;  ///< position in the job list (the row order)
+  std::string instance, family, fuel_model, network, method, options, status;
+  int agents = 0, tasks = 0, max_bundle = 0, diameter = 0;
+  std::uint64_t seed = 0;
+  double objective = 0.0;
+  std::optional<double> bound;
+  double runtime_s = 0.0;
+  std::optional<long long> rounds, messages, bytes;
+  bool verified = false;
+};
+
+/// Every instance of `config` (generated, deterministic).
+std::vector<InstanceEntry> expand_instances(const Config& config, const std::string& out_dir);
+
+/// The methods of `config` found in this build. Unknown methods are an
+/// InputError unless `skip_unknown`, when they are left out and named in `skipped`.
+std::vector<MethodEntry> resolve_methods(const Config& config, bool skip_unknown,
+                                         std::vector<std::string>& skipped);
+
+/// Every (instance, method) pair whose filter admits the instance.
+std::vector<Job> expand_jobs(const std::vector<InstanceEntry>& instances,
+                             const std::vector<MethodEntry>& methods, const std::string& out_dir);
+
+/// The row of a finished job from its solution record (verified here with
+/// the independent checker).
+Row make_row(const Job& job, std::size_t index, const InstanceEntry& instance,
+             const MethodEntry& method, const SolutionRecord& record);
+
+/// results.csv text: the rows in job order, with reference, reference_kind
+/// and gap computed per instance (proved optimum, else the best bound).
+std::string results_csv(std::vector<Row> rows);
+
+}  // namespace teamtask::cli::campaign

@@ -1,0 +1,109 @@
+// The built-in campaigns. Each is an ordinary campaign document, so
+// `teamtask campaign --print-preset NAME > my.json` is a starting point for
+// one's own.
+
+#include <array>
+#include <utility>
+
+#include "cli/campaign/config.hpp"
+#include "model/error.hpp"
+
+namespace teamtask::cli::campaign {
+namespace {
+
+// All methods, a few tiny instances: well under a minute on 2 cores.
+constexpr const char* kSmoke = R"({
+  "format": "teamtask-campaign/1",
+  "name": "smoke",
+  "instances": [
+    {"family": "uniform", "agents": 3, "tasks": 8, "max_bundle": 3, "seeds": [1, 2]},
+    {"family": "heterogeneous", "agents": 3, "tasks": 8, "max_bundle": 3, "seeds": [1]},
+    {"family": "return", "agents": 3, "tasks": 8, "max_bundle": 3, "seeds": [1],
+     "fuel_model": "path", "network": "line"},
+    {"family": "tethered", "agents": 4, "seeds": [1]}
+  ],
+  "methods": [
+    {"method": "sga"},
+    {"method": "cbba"},
+    {"method": "cbba", "options": {"bid-warping": true}},
+    {"method": "cnp"},
+    {"method": "cnp", "options": {"subcontract": true}},
+    {"method": "exact", "options": {"time-limit": 10}},
+    {"method": "lp-bound", "options": {"time-limit": 10}},
+    {"method": "assignment", "when": {"max_bundle": 1}}
+  ]
+})";
+
+// The README's main job: every family and method at sizes where `exact`
+// proves optima, plus larger sizes held against `lp-bound`. About 10 minutes
+// on 2 cores.
+constexpr const char* kDefault = R"({
+  "format": "teamtask-campaign/1",
+  "name": "default",
+  "instances": [
+    {"family": ["uniform", "clustered", "tight-windows", "heterogeneous", "return"],
+     "agents": 4, "tasks": 12, "max_bundle": 3, "seeds": [1, 2, 3, 4]},
+    {"family": "uniform", "agents": 4, "tasks": 12, "max_bundle": 3, "seeds": [1, 2, 3, 4],
+     "fuel_model": "path", "network": ["line", "ring"]},
+    {"family": ["uniform", "clustered", "heterogeneous"],
+     "agents": 6, "tasks": 24, "max_bundle": 4, "seeds": [1, 2]},
+    {"family": "tethered", "agents": [6, 12], "seeds": [1, 2, 3]},
+    {"family": ["uniform", "clustered"], "agents": 20, "tasks": 100, "max_bundle": 5,
+     "seeds": [1, 2], "network": ["full", "tree"]}
+  ],
+  "methods": [
+    {"method": "sga"},
+    {"method": "cbba"},
+    {"method": "cbba", "options": {"bid-warping": true}},
+    {"method": "cnp"},
+    {"method": "cnp", "options": {"subcontract": true}},
+    {"method": "exact", "options": {"time-limit": 20}, "when": {"max_tasks": 24}},
+    {"method": "lp-bound", "options": {"time-limit": 30}},
+    {"method": "assignment", "when": {"max_bundle": 1}}
+  ]
+})";
+
+// Heuristics as the team and the task list grow.
+constexpr const char* kScaling = R"({
+  "format": "teamtask-campaign/1",
+  "name": "scaling",
+  "instances": [
+    {"family": "uniform", "agents": [10, 20, 40, 80], "tasks": [50, 200, 800], "max_bundle": 5,
+     "seeds": [1, 2]}
+  ],
+  "methods": [
+    {"method": "sga"},
+    {"method": "cbba"},
+    {"method": "cnp", "when": {"max_tasks": 200}},
+    {"method": "lp-bound", "options": {"time-limit": 30}, "when": {"max_tasks": 200}}
+  ]
+})";
+
+constexpr std::array<std::pair<const char*, const char*>, 3> kPresets{{
+    {"smoke", kSmoke},
+    {"default", kDefault},
+    {"scaling", kScaling},
+}};
+
+}  // namespace
+
+std::vector<std::string> preset_names() {
+  std::vector<std::string> names;
+  for (const auto& [name, text] : kPresets) names.emplace_back(name);
+  return names;
+}
+
+std::string preset_text(const std::string& name) {
+  for (const auto& [preset_name, text] : kPresets) {
+    if (name == preset_name) return text;
+  }
+  std::string known;
+  for (const auto& n : preset_names()) known += (known.empty() ? "" : ", ") + n;
+  throw InputError("--preset: expected one of " + known + ", got '" + name + "'");
+}
+
+Config preset(const std::string& name) {
+  return parse_config(preset_text(name), "preset '" + name + "'");
+}
+
+}  // namespace teamtask::cli::campaign

@@ -1,0 +1,249 @@
+#include "cli/campaign/runner.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <deque>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <thread>
+
+#include "cli/campaign/jobs.hpp"
+#include "cli/campaign/summary.hpp"
+#include "cli/campaign/transport.hpp"
+#include "io/json_io.hpp"
+#include "model/error.hpp"
+
+namespace teamtask::cli::campaign {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+/// Temporary files of an interrupted earlier run (io::write_file_atomic names).
+void remove_stale_temporaries(const fs::path& dir) {
+  if (!fs::exists(dir)) return;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().filename().string().find(".tmp.") != std::string::npos) fs::remove(entry.path());
+  }
+}
+
+void write_if_changed(const std::string& file, const std::string& content) {
+  if (fs::exists(file)) {
+    try {
+      if (io::read_file(file) == content) return;
+    } catch (const InputError&) {
+      // unreadable: rewrite it
+    }
+  }
+  io::write_file_atomic(file, content);
+}
+
+/// One-line progress: a rewritten line with an ETA on a terminal, plain
+/// lines otherwise.
+class Progress {
+ public:
+  Progress(std::size_t total, bool quiet)
+      : total_(total), quiet_(quiet), tty_(isatty(STDERR_FILENO) != 0), started_(Clock::now()) {}
+
+  void job_done(const std::string& what) {
+    ++done_;
+    if (quiet_) return;
+    const double elapsed = std::chrono::duration<double>(Clock::now() - started_).count();
+    const double eta = done_ == 0 ? 0.0 : elapsed / static_cast<double>(done_) *
+                                              static_cast<double>(total_ - done_);
+    char line[512];
+    std::snprintf(line, sizeof line, "[%zu/%zu] %3.0f%%  elapsed %s  eta %s  %s", done_, total_,
+                  total_ == 0 ? 100.0 : 100.0 * static_cast<double>(done_) / static_cast<double>(total_),
+                  duration(elapsed).c_str(), duration(eta).c_str(), what.c_str());
+    if (tty_) {
+      std::cerr << "\r\033[K" << line << std::flush;
+      if (done_ == total_) std::cerr << "\n";
+    } else {
+      std::cerr << line << "\n";
+    }
+  }
+
+ private:
+  static std::string duration(double s) {
+    char text[32];
+    if (s < 60) {
+      std::snprintf(text, sizeof text, "%.0fs", s);
+    } else {
+      std::snprintf(text, sizeof text, "%dm%02ds", static_cast<int>(s / 60), static_cast<int>(s) % 60);
+    }
+    return text;
+  }
+
+  std::size_t total_;
+  std::size_t done_ = 0;
+  bool quiet_;
+  bool tty_;
+  Clock::time_point started_;
+};
+
+/// Results produced by worker threads, consumed by the main thread.
+struct ResultQueue {
+  std::mutex mutex;
+  std::condition_variable ready;
+  std::deque<std::pair<std::size_t, std::string>> items;  ///< (job, solution JSON or "")
+  std::size_t finished_workers = 0;
+};
+
+std::string run_job(const Job& job, const InstanceEntry& instance, const MethodEntry& method) {
+  Solution solution = method.info->run(instance.problem, method.options);
+  for (const auto& [key, value] : method.spec.options) solution.options[key] = value;
+  return io::solution_to_json(to_record(instance.problem, solution));
+  (void)job;
+}
+
+}  // namespace
+
+int run_campaign(const Config& config, const RunOptions& options) {
+  Transport transport;
+  const bool writer = transport.rank() == 0;
+  const fs::path out(options.out_dir);
+  if (writer) {
+    fs::create_directories(out / "instances");
+    fs::create_directories(out / "solutions");
+    remove_stale_temporaries(out);
+    remove_stale_temporaries(out / "solutions");
+  }
+
+  const std::vector<InstanceEntry> instances = expand_instances(config, options.out_dir);
+  std::vector<std::string> skipped;
+  const std::vector<MethodEntry> methods =
+      resolve_methods(config, options.skip_unknown_methods, skipped);
+  const std::vector<Job> jobs = expand_jobs(instances, methods, options.out_dir);
+  if (writer) {
+    for (const std::string& label : skipped) {
+      std::cerr << "campaign: method " << label << " is not in this build; skipped\n";
+    }
+    for (const InstanceEntry& e : instances) write_if_changed(e.file, io::problem_to_json(e.problem));
+  }
+
+  // A job is finished when its solution file exists and parses.
+  std::map<std::size_t, Row> rows;
+  std::vector<std::size_t> pending;
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    const Job& job = jobs[k];
+    bool done = false;
+    if (fs::exists(job.solution_file)) {
+      try {
+        const SolutionRecord record = io::read_solution(job.solution_file);
+        if (writer) {
+          rows[k] = make_row(job, k, instances[job.instance], methods[job.method], record);
+        }
+        done = true;
+      } catch (const InputError&) {
+        // corrupt or foreign: run the job again
+      }
+    }
+    if (!done) pending.push_back(k);
+  }
+  transport.barrier();  // every rank has the same view of what is pending
+  if (writer && !options.quiet) {
+    std::cerr << "campaign " << config.name << ": " << instances.size() << " instances, "
+              << jobs.size() << " jobs, " << (jobs.size() - pending.size())
+              << " already done, " << pending.size() << " to run on " << transport.size()
+              << " process(es) x " << options.jobs << " thread(s)\n";
+  }
+  std::vector<std::size_t> mine;
+  for (std::size_t k = 0; k < pending.size(); ++k) {
+    if (static_cast<int>(k % static_cast<std::size_t>(transport.size())) == transport.rank()) {
+      mine.push_back(pending[k]);
+    }
+  }
+
+  Progress progress(pending.size(), options.quiet || !writer);
+  int failed = 0;
+  const std::string results_file = (out / "results.csv").string();
+  auto write_results = [&] {
+    std::vector<Row> all;
+    all.reserve(rows.size());
+    for (const auto& [k, row] : rows) all.push_back(row);
+    io::write_file_atomic(results_file, results_csv(std::move(all)));
+  };
+  const ResultSink sink = [&](std::size_t k, const std::string& json) {
+    const Job& job = jobs[k];
+    const std::string label = instances[job.instance].name + " " + methods[job.method].spec.label();
+    if (json.empty()) {  // the job failed; its message was printed where it ran
+      ++failed;
+      progress.job_done(label + "  FAILED");
+      return;
+    }
+    io::write_file_atomic(job.solution_file, json);
+    const SolutionRecord record = io::parse_solution(json, job.solution_file);
+    rows[k] = make_row(job, k, instances[job.instance], methods[job.method], record);
+    write_results();
+    progress.job_done(label + (rows[k].verified ? "" : "  NOT VERIFIED"));
+  };
+  if (writer) write_results();
+
+  // Worker threads solve; this thread delivers (rank 0 writes, others send).
+  ResultQueue queue;
+  std::atomic<std::size_t> next{0};
+  const int workers = std::max(1, std::min<int>(options.jobs, static_cast<int>(mine.size())));
+  std::vector<std::thread> threads;
+  for (int w = 0; w < workers; ++w) {
+    threads.emplace_back([&] {
+      while (true) {
+        const std::size_t slot = next.fetch_add(1);
+        if (slot >= mine.size()) break;
+        const std::size_t k = mine[slot];
+        const Job& job = jobs[k];
+        std::string json;
+        try {
+          json = run_job(job, instances[job.instance], methods[job.method]);
+        } catch (const std::exception& e) {
+          std::cerr << "\ncampaign: " << instances[job.instance].name << " "
+                    << methods[job.method].spec.label() << " failed: " << e.what() << "\n";
+        }
+        const std::lock_guard lock(queue.mutex);
+        queue.items.emplace_back(k, std::move(json));
+        queue.ready.notify_one();
+      }
+      const std::lock_guard lock(queue.mutex);
+      ++queue.finished_workers;
+      queue.ready.notify_one();
+    });
+  }
+  const std::size_t started_workers = mine.empty() ? 0 : static_cast<std::size_t>(workers);
+  while (true) {
+    std::deque<std::pair<std::size_t, std::string>> batch;
+    bool all_finished = false;
+    {
+      std::unique_lock lock(queue.mutex);
+      queue.ready.wait_for(lock, std::chrono::milliseconds(100),
+                           [&] { return !queue.items.empty() || queue.finished_workers == started_workers; });
+      batch.swap(queue.items);
+      all_finished = queue.finished_workers == started_workers;
+    }
+    for (const auto& [k, json] : batch) {
+      if (writer) {
+        sink(k, json);
+      } else {
+        transport.send(k, json);
+      }
+    }
+    if (writer) transport.poll(sink);
+    if (all_finished && batch.empty()) break;
+  }
+  for (std::thread& t : threads) t.join();
+  transport.finish(sink);
+  if (!writer) return 0;
+
+  write_results();
+  std::vector<Row> all;
+  for (const auto& [k, row] : rows) all.push_back(row);
+  if (!options.quiet) {
+    std::cout << summary_table(results_csv(all)) << "\nresults: " << results_file << "\n";
+  }
+  return failed;
+}
+
+}  // namespace teamtask::cli::campaign

@@ -1,0 +1,14 @@
+// Transport without MPI support: always a single process of rank 0.
+
+#include "cli/campaign/transport.hpp"
+
+namespace teamtask::cli::campaign {
+
+Transport::Transport() = default;
+Transport::~Transport() = default;
+void Transport::send(std::size_t /*job*/, const std::string& /*solution_json*/) {}
+void Transport::poll(const ResultSink& /*sink*/) {}
+void Transport::barrier() {}
+void Transport::finish(const ResultSink& /*sink*/) {}
+
+}  // namespace teamtask::cli::campaign

@@ -1,0 +1,27 @@
+// `teamtask bench scaling [--out DIR] [--quick]`
+
+#include <memory>
+
+#include "cli/bench/scaling.hpp"
+#include "cli/commands.hpp"
+
+namespace teamtask::cli {
+
+void add_bench(CLI::App& app) {
+  auto options = std::make_shared<bench::ScalingOptions>();
+  CLI::App* cmd = app.add_subcommand("bench", "Benchmarks of the methods");
+  cmd->require_subcommand(1);
+  CLI::App* scaling = cmd->add_subcommand(
+      "scaling",
+      "Runtime and peak memory of every method as N_a, N_t and L_t grow, 1 vs 2 threads; "
+      "writes DIR/scaling.csv (plotted by `teamtask report DIR`)");
+  scaling->add_option("--out,-o", options->out_dir, "Output folder")->default_val("out/scaling");
+  scaling->add_flag("--quick", options->quick, "A small grid that runs in seconds");
+  scaling->add_option("--time-limit", options->time_limit_s, "Limit of exact points (s)")
+      ->default_val(60.0);
+  scaling->callback([options] {
+    if (bench::run_scaling(*options) > 0) throw VerificationFailed{.exit_code = 1};
+  });
+}
+
+}  // namespace teamtask::cli
