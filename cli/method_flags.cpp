@@ -20,6 +20,18 @@ void add_method_flags(CLI::App& cmd, MethodOptions& options) {
   cmd.add_flag("--bid-warping", options.bid_warping,
                "CBBA: bid min(c_ij, previous bid) so that the 'path' fuel model converges");
   cmd.add_option("--seed", options.seed, "Random seed of stochastic methods")->default_val(1);
+  cmd.add_flag("--subcontract", options.subcontract,
+               "CNP: holders re-announce tasks another agent would do better, until no "
+               "re-award improves the objective");
+  cmd.add_option("--message-loss", options.message_loss,
+                 "CNP: probability in [0, 1) that one hop transmission is lost (seeded by --seed)")
+      ->default_val(0.0);
+  cmd.add_option("--fail", options.fail,
+                 "CNP: agent ID crashes after the initial allocation, or at protocol time T "
+                 "(ID@T); repeatable");
+  cmd.add_option("--announce-order", options.announce_order,
+                 "CNP recognition rule: nearest (default), round-robin, lowest-id")
+      ->default_val("nearest");
 }
 
 MethodOptions parse_method_options(const std::map<std::string, std::string>& flags,

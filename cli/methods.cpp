@@ -7,6 +7,12 @@
 #ifdef TEAMTASK_HAVE_exact
 #include "solvers/exact/exact.hpp"
 #endif
+#ifdef TEAMTASK_HAVE_cnp
+#include <stdexcept>
+
+#include "model/error.hpp"
+#include "solvers/cnp/cnp.hpp"
+#endif
 
 namespace teamtask::cli {
 
@@ -15,6 +21,9 @@ std::vector<std::string> MethodOptions::validate() const {
   if (!(time_limit_s > 0.0)) problems.emplace_back("--time-limit must be > 0");
   if (threads < 1) problems.emplace_back("--threads must be >= 1");
   if (max_rounds < 0) problems.emplace_back("--max-rounds must be >= 0");
+  if (!(message_loss >= 0.0 && message_loss < 1.0)) {
+    problems.emplace_back("--message-loss must be in [0, 1)");
+  }
   return problems;
 }
 
@@ -50,6 +59,31 @@ const std::vector<MethodInfo>& methods() {
                  .summary = "optimal assignment for max_bundle = 1 by min-cost flow (LEMON)",
                  .run = [](const Problem& p, const MethodOptions& o) {
                    return exact::assignment(p, {.time_limit_s = o.time_limit_s, .threads = o.threads});
+                 }});
+#endif
+#ifdef TEAMTASK_HAVE_cnp
+    m.push_back({.name = "cnp",
+                 .summary = "Contract Net Protocol (message-driven auctions; --subcontract, "
+                            "--message-loss, --fail, --announce-order)",
+                 .run = [](const Problem& p, const MethodOptions& o) {
+                   cnp::Options c{.subcontract = o.subcontract,
+                                  .message_loss = o.message_loss,
+                                  .seed = o.seed,
+                                  .max_rounds = o.max_rounds};
+                   const auto order = cnp::parse_announce_order(o.announce_order);
+                   if (!order) {
+                     throw InputError("--announce-order: expected nearest, round-robin or "
+                                      "lowest-id, got '" + o.announce_order + "'");
+                   }
+                   c.announce_order = *order;
+                   for (const std::string& f : o.fail) {
+                     try {
+                       c.failures.push_back(cnp::parse_fail_spec(f));
+                     } catch (const std::invalid_argument& e) {
+                       throw InputError(e.what());
+                     }
+                   }
+                   return cnp::solve(p, c);
                  }});
 #endif
     return m;

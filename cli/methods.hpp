@@ -18,6 +18,10 @@ struct MethodOptions {
   int max_rounds = 0;          ///< CBBA/CNP round limit; 0 = the method's default
   bool bid_warping = false;    ///< CBBA bid warping (SPEC 3)
   std::uint64_t seed = 1;      ///< random seed of stochastic methods (message loss...)
+  bool subcontract = false;    ///< CNP: sub-contracting passes (--subcontract)
+  double message_loss = 0.0;   ///< CNP: per-hop loss probability (--message-loss P)
+  std::vector<std::string> fail;  ///< CNP: crash specs "ID" or "ID@T" (--fail, repeatable)
+  std::string announce_order = "nearest";  ///< CNP recognition rule (--announce-order)
   /// Problems with the options (empty: valid).
   std::vector<std::string> validate() const;
 };

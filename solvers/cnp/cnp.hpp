@@ -1,0 +1,93 @@
+#pragma once
+// The Contract Net Protocol (seed ch. 1; Smith 1980; FIPA SC00029H) as a
+// message-driven simulation: every agent decides from its own state and the
+// messages it receives, over the instance's communication graph, with
+// deadlines, message loss, crash failures and sub-contracting.
+// docs/cnp.md describes the protocol as implemented.
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "model/problem.hpp"
+#include "model/solution.hpp"
+#include "solvers/cnp/messages.hpp"
+
+namespace teamtask::cnp {
+
+/// Recognition (seed 1.2.1): which agent manages (announces) each task.
+enum class AnnounceOrder {
+  nearest,      ///< the live agent nearest to the task's position (ties to the lowest id)
+  round_robin,  ///< task k (id order) to the k-th live agent, cyclically
+  lowest_id,    ///< the live agent with the lowest id manages every task (one auctioneer)
+};
+const char* to_string(AnnounceOrder order);
+std::optional<AnnounceOrder> parse_announce_order(const std::string& name);
+
+/// `--fail ID[@T]`: agent `agent_id` crashes at protocol time `time`, or when
+/// the initial allocation has settled when `time` is absent.
+struct FailSpec {
+  int agent_id = 0;
+  std::optional<long long> time;
+};
+/// Parses "ID" or "ID@T" (non-negative integers). Throws std::invalid_argument.
+FailSpec parse_fail_spec(const std::string& text);
+
+/// One hop event of the simulated network (for message-trace tests).
+struct TraceEvent {
+  enum class Kind {
+    send,     ///< first hop leaves the sender
+    relay,    ///< a later hop of a relayed message
+    deliver,  ///< reached a final receiver
+    lost,     ///< dropped by the loss model (or the test hook)
+    dropped,  ///< reached a crashed node or had no route
+  };
+  Kind kind = Kind::send;
+  long long time = 0;           ///< protocol time step of the event
+  AgentIndex hop_from = kNone;
+  AgentIndex hop_to = kNone;
+  Message message;
+};
+
+struct Options {
+  AnnounceOrder announce_order = AnnounceOrder::nearest;
+  bool subcontract = false;    ///< sub-contracting passes after the allocation (seed 1.2.5)
+  double message_loss = 0.0;   ///< probability that one hop transmission is lost, in [0, 1)
+  std::uint64_t seed = 1;      ///< seed of the loss draws
+  std::vector<FailSpec> failures;  ///< crash failures, by agent id
+  long long max_rounds = 0;    ///< protocol time step limit; 0 = default_max_rounds(problem)
+  /// Re-announcements of a task whose deadline passed with no acceptable bid
+  /// while some cfp or reply went missing (loss); then it stays unassigned.
+  int max_reannouncements = 3;
+  /// Steps from a crash until every live agent's failure detector reports it;
+  /// 0 = N_a + 1 (longer than any route, so the crashed agent's last messages
+  /// have all arrived or been dropped).
+  long long detect_delay = 0;
+  /// A sub-contract re-award must raise the objective by more than this.
+  double improvement_epsilon = 1e-6;
+  /// Test hook: a hop for which this returns true is lost.
+  std::function<bool(const Message&, AgentIndex hop_from, AgentIndex hop_to)> drop;
+  /// When set, every hop event is appended here.
+  std::vector<TraceEvent>* trace = nullptr;
+  /// Every problem with the options, one sentence each (empty: valid).
+  std::vector<std::string> validate() const;
+};
+
+/// Default step limit: 1000 + 40 * (N_t + 1) * (N_a + 2) * (D + 2), D the
+/// network diameter, times 4 with sub-contracting.
+long long default_max_rounds(const Problem& problem, const Options& options);
+
+/// Runs the protocol until it is quiescent (no message in flight, no open
+/// conversation, no pending crash): status `converged`; or until the step
+/// limit: status `not_converged` (the plans are then still conflict-free,
+/// see docs/cnp.md). Crashed agents end idle. Stats: rounds (protocol time
+/// steps), messages and bytes (every hop), extra: messages_<performative>,
+/// reannouncements, retransmissions, auctions, transfers, passes, lost.
+/// Throws UnsupportedError for moving targets or a disconnected network,
+/// InputError for a --fail id not in the instance, std::invalid_argument
+/// when options.validate() is not empty.
+Solution solve(const Problem& problem, const Options& options = {});
+
+}  // namespace teamtask::cnp
