@@ -2,7 +2,7 @@
 // report.html from DIR/results.csv (and DIR/scaling.csv), plus a compact
 // summary table on stdout.
 
-#include <cstdio>
+#include <algorithm>
 #include <iostream>
 #include <memory>
 
@@ -19,22 +19,36 @@ struct ReportArgs {
   std::string title;
 };
 
+/// Characters of UTF-8 text (the "no value" dash is one character, three bytes).
+std::size_t display_width(const std::string& text) {
+  std::size_t n = 0;
+  for (const char c : text) n += (static_cast<unsigned char>(c) & 0xC0) != 0x80 ? 1 : 0;
+  return n;
+}
+
+std::string pad_left(const std::string& text, std::size_t width) {
+  const std::size_t w = display_width(text);
+  return std::string(w < width ? width - w : 0, ' ') + text;
+}
+
+std::string pad_right(const std::string& text, std::size_t width) {
+  const std::size_t w = display_width(text);
+  return text + std::string(w < width ? width - w : 0, ' ');
+}
+
 void print_summary(const report::ReportFiles& files) {
   std::cout << "report: " << files.html << "\n        " << files.markdown << "\n";
   std::size_t width = 6;
   for (const report::MethodSummary& m : files.summary.methods) {
-    width = std::max(width, m.key.label().size());
+    width = std::max(width, display_width(m.key.label()));
   }
-  char line[512];
-  std::snprintf(line, sizeof line, "%-*s %6s %10s %10s %13s\n", static_cast<int>(width),
-                "method", "rows", "mean gap", "worst gap", "median time");
-  std::cout << line;
+  std::cout << pad_right("method", width) << pad_left("rows", 7) << pad_left("mean gap", 11)
+            << pad_left("worst gap", 11) << pad_left("median time", 14) << "\n";
   for (const report::MethodSummary& m : files.summary.methods) {
-    std::snprintf(line, sizeof line, "%-*s %6zu %10s %10s %13s\n", static_cast<int>(width),
-                  m.key.label().c_str(), m.rows, report::format_gap(m.mean_gap).c_str(),
-                  report::format_gap(m.worst_gap).c_str(),
-                  report::format_seconds(m.median_runtime).c_str());
-    std::cout << line;
+    std::cout << pad_right(m.key.label(), width) << pad_left(std::to_string(m.rows), 7)
+              << pad_left(report::format_gap(m.mean_gap), 11)
+              << pad_left(report::format_gap(m.worst_gap), 11)
+              << pad_left(report::format_seconds(m.median_runtime), 14) << "\n";
   }
 }
 

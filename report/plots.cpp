@@ -14,11 +14,12 @@
 namespace teamtask::report {
 namespace {
 
-/// Settings every plot shares: light grid, legend outside on the right.
+/// Settings every plot shares: light grid, legend below the graph (long
+/// method labels would otherwise squeeze it).
 constexpr const char* kCommon =
     "set grid lc rgb '#dddddd'\n"
     "set border lc rgb '#555555'\n"
-    "set key outside right top noenhanced box lc rgb '#cccccc'\n";
+    "set key below center horizontal noenhanced box lc rgb '#cccccc' spacing 1.1\n";
 
 /// Deterministic jitter in [-0.5, 0.5): the fractional part of k times the
 /// golden ratio (no random generator, so the report is reproducible).
@@ -52,7 +53,7 @@ std::string log_tics() {
 std::string series_colour(std::size_t index) {
   static constexpr std::array<const char*, 10> kColours = {
       "#0072b2", "#e69f00", "#009e73", "#cc79a7", "#56b4e9",
-      "#d55e00", "#f0e442", "#000000", "#999999", "#882255"};
+      "#d55e00", "#882255", "#000000", "#999999", "#44aa99"};
   return kColours[index % kColours.size()];
 }
 
@@ -112,9 +113,9 @@ std::optional<PlotSpec> plot_gap_distribution(const std::vector<ResultRow>& rows
   }
   for (const std::size_t m : methods) labels.push_back(summary.methods[m].key.label());
   std::string script = kCommon;
-  script += "set key title 'family'\n";
+  script += "set key title 'family:' left\n";
   script += category_tics(labels);
-  script += "set ylabel 'gap (%)'\nset yrange [0:*]\n";
+  script += "set ylabel 'gap (%)'\nset yrange [*<0:*]\n";
   script += "set boxwidth " + data_number(slot * 0.8) + " absolute\n";
   script += "plot " + plot_items.front();
   for (std::size_t i = 1; i < plot_items.size(); ++i) script += ", \\\n     " + plot_items[i];
@@ -155,7 +156,7 @@ std::optional<PlotSpec> plot_gap_vs_size(const std::vector<ResultRow>& rows,
   }
   if (items.empty()) return std::nullopt;
   plot.script = std::string(kCommon) +
-                "set xlabel 'number of tasks N_t'\nset ylabel 'gap (%)'\nset yrange [0:*]\n"
+                "set xlabel 'number of tasks N_t'\nset ylabel 'gap (%)'\nset yrange [*<0:*]\n"
                 "set offsets graph 0.03, graph 0.03, 0, 0\n" + items + "\n";
   return plot;
 }
@@ -194,9 +195,13 @@ std::optional<PlotSpec> loglog_plot(std::string name, std::string title, std::st
     }
   }
   if (items.empty()) return std::nullopt;
-  plot.script = std::string(kCommon) + log_tics() + "set xlabel " + gnuplot_quote(xlabel) +
-                "\nset ylabel " + gnuplot_quote(ylabel) +
-                "\nset offsets graph 0.03, graph 0.03, graph 0.03, graph 0.03\n" + items + "\n";
+  // Power laws rise to the right, so the top-left corner is free for a short
+  // legend; a long one goes below in two columns.
+  const std::string key = series.size() <= 7
+                              ? "set key inside left top vertical Left reverse opaque\n"
+                              : "set key below horizontal maxcols 2 samplen 1 font ',10'\n";
+  plot.script = std::string(kCommon) + log_tics() + key + "set xlabel " + gnuplot_quote(xlabel) +
+                "\nset ylabel " + gnuplot_quote(ylabel) + "\n" + items + "\n";
   return plot;
 }
 
@@ -254,7 +259,6 @@ std::optional<PlotSpec> plot_cbba_rounds(const std::vector<ResultRow>& rows,
   std::string script = std::string(kCommon) + log_tics() +
                        "set xlabel 'bound min(N_t, L_t N_a) D (rounds)'\n"
                        "set ylabel 'rounds to converge'\n"
-                       "set offsets graph 0.03, graph 0.03, graph 0.03, graph 0.03\n"
                        "plot 'diagonal.dat' using 1:2 with lines lw 1.5 dt 2 lc rgb '#555555' "
                        "title 'y = x (the bound)'";
   for (const std::string& item : items) script += ", \\\n     " + item;
