@@ -2,8 +2,8 @@
 
 #include "report/gnuplot.hpp"
 
-#include <spawn.h>
 #include <fcntl.h>
+#include <spawn.h>
 #include <sys/wait.h>
 
 #include <cerrno>
@@ -99,8 +99,7 @@ std::string render_svg(const PlotSpec& plot) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 2, errors.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
-                                   0600);
+  posix_spawn_file_actions_addopen(&actions, 2, errors.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
   std::string program = "gnuplot";
   std::string script_arg = script.string();
   char* argv[] = {program.data(), script_arg.data(), nullptr};
@@ -121,8 +120,9 @@ std::string render_svg(const PlotSpec& plot) {
   if (!ok) {
     const int code = WIFEXITED(wait_status) ? WEXITSTATUS(wait_status) : -1;
     if (code == 127) {
-      throw PlotError("gnuplot: cannot run 'gnuplot' (not found); install it (Debian: apt-get "
-                      "install gnuplot-nox)");
+      throw PlotError(
+          "gnuplot: cannot run 'gnuplot' (not found); install it (Debian: apt-get "
+          "install gnuplot-nox)");
     }
     throw PlotError("gnuplot failed on plot '" + plot.name + "' (exit status " +
                     std::to_string(code) + "): " + last_lines(read_text(errors), 2));

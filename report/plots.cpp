@@ -68,9 +68,10 @@ std::optional<PlotSpec> plot_gap_distribution(const std::vector<ResultRow>& rows
   const double slot = 0.8 / static_cast<double>(families);
   PlotSpec plot{.name = "gap_distribution",
                 .title = "Gap per method and family",
-                .caption = "One box per method and family: the box spans the quartiles, the "
-                           "thick line is the median, the whiskers reach the smallest and "
-                           "largest gap; each point is one instance."};
+                .caption =
+                    "One box per method and family: the box spans the quartiles, the "
+                    "thick line is the median, the whiskers reach the smallest and "
+                    "largest gap; each point is one instance."};
   std::vector<std::string> labels;
   std::vector<std::string> plot_items;
   std::size_t point_index = 0;
@@ -88,8 +89,8 @@ std::optional<PlotSpec> plot_gap_distribution(const std::vector<ResultRow>& rows
       const std::optional<BoxStats> box = box_stats(gaps);
       if (!box) continue;
       const double x = static_cast<double>(c) + offset;
-      boxes << data_number(x) << ' ' << data_number(box->min) << ' ' << data_number(box->q1)
-            << ' ' << data_number(box->median) << ' ' << data_number(box->q3) << ' '
+      boxes << data_number(x) << ' ' << data_number(box->min) << ' ' << data_number(box->q1) << ' '
+            << data_number(box->median) << ' ' << data_number(box->q3) << ' '
             << data_number(box->max) << '\n';
       for (const double g : gaps) {
         points << data_number(x + 0.6 * slot * jitter(++point_index)) << ' ' << data_number(g)
@@ -127,8 +128,9 @@ std::optional<PlotSpec> plot_gap_vs_size(const std::vector<ResultRow>& rows,
                                          const ResultsSummary& summary) {
   PlotSpec plot{.name = "gap_vs_size",
                 .title = "Gap against the number of tasks",
-                .caption = "Each point is one instance; the line joins the mean gap of the "
-                           "method at each N_t."};
+                .caption =
+                    "Each point is one instance; the line joins the mean gap of the "
+                    "method at each N_t."};
   std::string items;
   for (std::size_t m = 0; m < summary.methods.size(); ++m) {
     const MethodSummary& method = summary.methods[m];
@@ -151,19 +153,19 @@ std::optional<PlotSpec> plot_gap_vs_size(const std::vector<ResultRow>& rows,
     items += std::string(items.empty() ? "plot " : ", \\\n     ") + "'" + stem +
              "_points.dat' using 1:2 with points pt 7 ps 0.45 lc rgb '#70" + colour +
              "' notitle, '" + stem + "_means.dat' using 1:2 with linespoints lw 2 pt 7 ps 0.8 " +
-             "lc rgb '#" + colour + "' title " + gnuplot_quote(method.key.label()) +
-             " noenhanced";
+             "lc rgb '#" + colour + "' title " + gnuplot_quote(method.key.label()) + " noenhanced";
   }
   if (items.empty()) return std::nullopt;
   plot.script = std::string(kCommon) +
                 "set xlabel 'number of tasks N_t'\nset ylabel 'gap (%)'\nset yrange [*<0:*]\n"
-                "set offsets graph 0.03, graph 0.03, 0, 0\n" + items + "\n";
+                "set offsets graph 0.03, graph 0.03, 0, 0\n" +
+                items + "\n";
   return plot;
 }
 
 std::optional<PlotSpec> loglog_plot(std::string name, std::string title, std::string caption,
-                     const std::string& xlabel, const std::string& ylabel,
-                     const std::vector<LogLogSeries>& series) {
+                                    const std::string& xlabel, const std::string& ylabel,
+                                    const std::vector<LogLogSeries>& series) {
   PlotSpec plot{.name = std::move(name), .title = std::move(title), .caption = std::move(caption)};
   std::string items;
   for (std::size_t s = 0; s < series.size(); ++s) {
@@ -230,8 +232,9 @@ std::optional<PlotSpec> plot_cbba_rounds(const std::vector<ResultRow>& rows,
   std::vector<std::string> items;
   PlotSpec plot{.name = "cbba_rounds",
                 .title = "CBBA rounds against the bound min(N_t, L_t N_a) D",
-                .caption = "Each point is one CBBA run; points on or below the line y = x "
-                           "converged within the bound of Choi, Brunet and How (2009)."};
+                .caption =
+                    "Each point is one CBBA run; points on or below the line y = x "
+                    "converged within the bound of Choi, Brunet and How (2009)."};
   double lo = 0.0, hi = 0.0;
   bool first = true;
   for (std::size_t m = 0; m < summary.methods.size(); ++m) {
@@ -250,8 +253,8 @@ std::optional<PlotSpec> plot_cbba_rounds(const std::vector<ResultRow>& rows,
     if (points.str().empty()) continue;
     const std::string file = "cbba" + std::to_string(m) + ".dat";
     plot.data.emplace_back(file, points.str());
-    items.push_back("'" + file + "' using 1:2 with points pt 7 ps 0.6 lc rgb '" +
-                    series_colour(m) + "' title " + gnuplot_quote(key.label()) + " noenhanced");
+    items.push_back("'" + file + "' using 1:2 with points pt 7 ps 0.6 lc rgb '" + series_colour(m) +
+                    "' title " + gnuplot_quote(key.label()) + " noenhanced");
   }
   if (items.empty()) return std::nullopt;
   plot.data.emplace_back("diagonal.dat", data_number(lo) + ' ' + data_number(lo) + '\n' +
@@ -280,8 +283,9 @@ std::optional<PlotSpec> plot_messages(const ResultsSummary& summary) {
   if (labels.empty()) return std::nullopt;
   PlotSpec plot{.name = "messages",
                 .title = "Messages per task",
-                .caption = "Mean over instances of messages / N_t for each method that "
-                           "reports messages; the value is written above each bar."};
+                .caption =
+                    "Mean over instances of messages / N_t for each method that "
+                    "reports messages; the value is written above each bar."};
   plot.data.emplace_back("bars.dat", bars.str());
   plot.script = std::string(kCommon) + "set key off\n" + category_tics(labels) +
                 "set ylabel 'messages per task (mean)'\nset yrange [0:*]\n"

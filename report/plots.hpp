@@ -36,17 +36,17 @@ std::optional<PlotSpec> plot_messages(const ResultsSummary& summary);
 /// Shared by the scaling plots: one series of (x, y) points, drawn with its
 /// least-squares power-law line, on log-log axes.
 struct LogLogSeries {
-  std::string title;              ///< legend entry (the fitted exponent is appended)
-  std::string colour;             ///< "#rrggbb"
-  int dash = 1;                   ///< gnuplot dashtype
-  int point = 7;                  ///< gnuplot pointtype
-  std::vector<double> x, y;       ///< positive values only
+  std::string title;         ///< legend entry (the fitted exponent is appended)
+  std::string colour;        ///< "#rrggbb"
+  int dash = 1;              ///< gnuplot dashtype
+  int point = 7;             ///< gnuplot pointtype
+  std::vector<double> x, y;  ///< positive values only
 };
 /// A log-log scatter of `series`, each with its fitted line and "(b = ...)" in
 /// the legend when at least two distinct x values exist; nullopt when every
 /// series is empty.
 std::optional<PlotSpec> loglog_plot(std::string name, std::string title, std::string caption,
-                     const std::string& xlabel, const std::string& ylabel,
-                     const std::vector<LogLogSeries>& series);
+                                    const std::string& xlabel, const std::string& ylabel,
+                                    const std::vector<LogLogSeries>& series);
 
 }  // namespace teamtask::report

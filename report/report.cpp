@@ -25,12 +25,13 @@ void add_plot(Section& section, std::optional<PlotSpec> plot, const std::string&
 Section results_section(const std::vector<ResultRow>& rows) {
   const ResultsSummary summary = summarise(rows);
   Section s{.title = "Results",
-            .intro = "Every number below is computed from results.csv. A gap is measured "
-                     "against the instance's reference: a proved optimum (reference_kind = "
-                     "optimum, the true optimality gap) or, when no optimum was proved, the "
-                     "best proved upper bound (reference_kind = bound, an over-estimate of "
-                     "the gap). The tables 'Gap by reference' and 'References per family' say "
-                     "which is which."};
+            .intro =
+                "Every number below is computed from results.csv. A gap is measured "
+                "against the instance's reference: a proved optimum (reference_kind = "
+                "optimum, the true optimality gap) or, when no optimum was proved, the "
+                "best proved upper bound (reference_kind = bound, an over-estimate of "
+                "the gap). The tables 'Gap by reference' and 'References per family' say "
+                "which is which."};
   s.tables = {method_table(summary), reference_gap_table(summary), family_table(summary),
               reference_table(summary)};
   if (!summary.cbba_rounds.empty()) s.tables.push_back(rounds_table(summary));
@@ -47,9 +48,10 @@ Section results_section(const std::vector<ResultRow>& rows) {
 Section scaling_section(const std::vector<ScalingRow>& rows) {
   const std::vector<ScalingSummary> summary = summarise_scaling(rows);
   Section s{.title = "Scaling",
-            .intro = "From scaling.csv (teamtask bench scaling): runtime and peak memory as "
-                     "the instance grows, with 1 thread and with more. Size is N_a N_t, the "
-                     "number of agent-task pairs."};
+            .intro =
+                "From scaling.csv (teamtask bench scaling): runtime and peak memory as "
+                "the instance grows, with 1 thread and with more. Size is N_a N_t, the "
+                "number of agent-task pairs."};
   s.tables = {scaling_table(summary)};
   add_plot(s, plot_scaling_runtime(rows, summary),
            "No scaling runtime plot: no run has a positive runtime.");
@@ -73,13 +75,12 @@ ReportFiles write_report(const ReportOptions& options) {
   const fs::path dir(options.dir);
   const fs::path results_file = dir / "results.csv";
   if (!fs::is_regular_file(results_file)) {
-    throw InputError(results_file.string() +
-                     ": not found; run `teamtask campaign ... --out " + options.dir +
-                     "` first, or name the folder that holds results.csv");
+    throw InputError(results_file.string() + ": not found; run `teamtask campaign ... --out " +
+                     options.dir + "` first, or name the folder that holds results.csv");
   }
   const std::vector<ResultRow> results = read_results(results_file.string());
-  std::string source = "Computed from " + results_file.string() + " (" +
-                       std::to_string(results.size()) + " rows)";
+  std::string source =
+      "Computed from " + results_file.string() + " (" + std::to_string(results.size()) + " rows)";
   std::optional<std::vector<ScalingRow>> scaling;
   const fs::path scaling_file = dir / "scaling.csv";
   if (fs::is_regular_file(scaling_file)) {
@@ -98,8 +99,7 @@ ReportFiles write_report(const ReportOptions& options) {
   std::error_code error;
   fs::create_directories(dir / plot_dir, error);
   if (error) {
-    throw InputError((dir / plot_dir).string() + ": cannot create the folder: " +
-                     error.message());
+    throw InputError((dir / plot_dir).string() + ": cannot create the folder: " + error.message());
   }
   for (const Section& section : content.sections) {
     for (const RenderedPlot& plot : section.plots) {

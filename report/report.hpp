@@ -26,7 +26,7 @@ struct RenderedPlot {
 /// were left out for lack of data.
 struct Section {
   std::string title;
-  std::string intro;                 ///< paragraph under the heading
+  std::string intro;  ///< paragraph under the heading
   std::vector<Table> tables;
   std::vector<RenderedPlot> plots;
   std::vector<std::string> omitted;  ///< "No plot of X: <reason>."
@@ -45,11 +45,11 @@ struct ReportOptions {
 };
 
 struct ReportFiles {
-  std::string markdown;            ///< path of report.md
-  std::string html;                ///< path of report.html
-  std::vector<std::string> svgs;   ///< paths of the standalone SVG files
-  ResultsSummary summary;          ///< what the tables show
-  std::size_t plots = 0;           ///< number of plots (one <svg> each in the HTML)
+  std::string markdown;           ///< path of report.md
+  std::string html;               ///< path of report.html
+  std::vector<std::string> svgs;  ///< paths of the standalone SVG files
+  ResultsSummary summary;         ///< what the tables show
+  std::size_t plots = 0;          ///< number of plots (one <svg> each in the HTML)
 };
 
 /// Builds the content from parsed rows (renders every plot with gnuplot).

@@ -9,9 +9,12 @@ namespace teamtask::report {
 
 const char* to_string(ReferenceKind kind) {
   switch (kind) {
-    case ReferenceKind::optimum: return "optimum";
-    case ReferenceKind::bound: return "bound";
-    case ReferenceKind::none: return "none";
+    case ReferenceKind::optimum:
+      return "optimum";
+    case ReferenceKind::bound:
+      return "bound";
+    case ReferenceKind::none:
+      return "none";
   }
   return "none";
 }
@@ -21,11 +24,12 @@ std::string MethodKey::label() const {
 }
 
 std::vector<ResultRow> parse_results(const std::string& text, const std::string& origin) {
-  const CsvTable table = parse_csv(
-      text, origin,
-      {"instance", "family", "agents", "tasks", "max_bundle", "seed", "fuel_model", "network",
-       "diameter", "method", "options", "status", "objective", "bound", "reference",
-       "reference_kind", "gap", "runtime_s", "rounds", "messages", "bytes", "verified"});
+  const CsvTable table =
+      parse_csv(text, origin,
+                {"instance",   "family",   "agents",    "tasks",          "max_bundle", "seed",
+                 "fuel_model", "network",  "diameter",  "method",         "options",    "status",
+                 "objective",  "bound",    "reference", "reference_kind", "gap",        "runtime_s",
+                 "rounds",     "messages", "bytes",     "verified"});
   std::vector<ResultRow> rows;
   rows.reserve(table.cells.size());
   for (std::size_t i = 0; i < table.cells.size(); ++i) {

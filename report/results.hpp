@@ -70,8 +70,8 @@ struct ScalingRow {
 };
 
 /// The statuses results.csv may contain.
-inline const std::vector<std::string_view> kStatuses = {
-    "converged", "not_converged", "optimal", "feasible", "infeasible", "bound_only"};
+inline const std::vector<std::string_view> kStatuses = {"converged", "not_converged", "optimal",
+                                                        "feasible",  "infeasible",    "bound_only"};
 
 /// Parses results.csv text; `origin` names it in messages. Throws InputError
 /// "<origin>:<line>: column '<c>': <what>" for a missing column, a wrong

@@ -15,9 +15,7 @@ namespace {
 
 using RunKey = std::tuple<long long, long long, long long, std::string>;  // N_a, N_t, L_t, seed
 
-RunKey run_key(const ScalingRow& row) {
-  return {row.agents, row.tasks, row.max_bundle, row.seed};
-}
+RunKey run_key(const ScalingRow& row) { return {row.agents, row.tasks, row.max_bundle, row.seed}; }
 
 /// Method keys in the same order as the results tables.
 std::vector<MethodKey> scaling_methods(const std::vector<ScalingRow>& rows) {
@@ -79,16 +77,15 @@ std::vector<ScalingSummary> summarise_scaling(const std::vector<ScalingRow>& row
 namespace {
 
 std::vector<LogLogSeries> scaling_series(const std::vector<ScalingRow>& rows,
-                                         const std::vector<ScalingSummary>& summary,
-                                         bool memory) {
+                                         const std::vector<ScalingSummary>& summary, bool memory) {
   std::vector<MethodKey> methods;
   for (const ScalingSummary& s : summary) {
     if (methods.empty() || methods.back() != s.key) methods.push_back(s.key);
   }
   std::vector<LogLogSeries> series;
   for (const ScalingSummary& s : summary) {
-    const auto m = static_cast<std::size_t>(
-        std::find(methods.begin(), methods.end(), s.key) - methods.begin());
+    const auto m = static_cast<std::size_t>(std::find(methods.begin(), methods.end(), s.key) -
+                                            methods.begin());
     LogLogSeries one{.title = s.key.label() + ", " + thread_label(s.threads),
                      .colour = series_colour(m),
                      .dash = s.threads == 1 ? 1 : 2,
@@ -115,7 +112,7 @@ std::vector<LogLogSeries> scaling_series(const std::vector<ScalingRow>& rows,
 }  // namespace
 
 std::optional<PlotSpec> plot_scaling_runtime(const std::vector<ScalingRow>& rows,
-                              const std::vector<ScalingSummary>& summary) {
+                                             const std::vector<ScalingSummary>& summary) {
   return loglog_plot("scaling_runtime", "Scaling: runtime against N_a N_t (log-log)",
                      "One series per method and thread count (solid: 1 thread, dashed: more); "
                      "b is the fitted exponent, the speed-up the median of 1-thread over "

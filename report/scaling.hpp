@@ -15,15 +15,15 @@ namespace teamtask::report {
 struct ScalingSummary {
   MethodKey key;
   long long threads = 1;
-  std::size_t runs = 0;                  ///< rows
-  long long largest_size = 0;            ///< largest N_a * N_t
-  std::optional<PowerFit> runtime_fit;   ///< runtime ~ (N_a N_t)^b
-  std::optional<PowerFit> memory_fit;    ///< peak RSS ~ (N_a N_t)^b
+  std::size_t runs = 0;                 ///< rows
+  long long largest_size = 0;           ///< largest N_a * N_t
+  std::optional<PowerFit> runtime_fit;  ///< runtime ~ (N_a N_t)^b
+  std::optional<PowerFit> memory_fit;   ///< peak RSS ~ (N_a N_t)^b
   std::optional<double> max_peak_rss_kb;
   /// Median over matching runs (same N_a, N_t, L_t, seed) of runtime with 1
   /// thread / runtime with `threads`; nullopt for threads == 1 or no pair.
   std::optional<double> median_speedup;
-  std::size_t speedup_pairs = 0;         ///< matched pairs behind median_speedup
+  std::size_t speedup_pairs = 0;  ///< matched pairs behind median_speedup
 };
 
 /// The size used on the x axis of the scaling plots: N_a * N_t.
@@ -35,7 +35,7 @@ std::vector<ScalingSummary> summarise_scaling(const std::vector<ScalingRow>& row
 /// Runtime against size, one series per method and thread count; nullopt
 /// when no run has a positive runtime.
 std::optional<PlotSpec> plot_scaling_runtime(const std::vector<ScalingRow>& rows,
-                              const std::vector<ScalingSummary>& summary);
+                                             const std::vector<ScalingSummary>& summary);
 /// Peak resident memory against size; nullopt when no row has peak_rss_kb.
 std::optional<PlotSpec> plot_scaling_memory(const std::vector<ScalingRow>& rows,
                                             const std::vector<ScalingSummary>& summary);

@@ -15,19 +15,19 @@ namespace teamtask::report {
 /// Per (method, options): the summary table row.
 struct MethodSummary {
   MethodKey key;
-  std::size_t rows = 0;                          ///< rows (instances solved)
-  std::size_t gaps = 0;                          ///< rows with a gap
-  std::size_t gaps_vs_optimum = 0;               ///< of which against a proved optimum
-  std::size_t gaps_vs_bound = 0;                 ///< of which against a bound
-  std::optional<double> mean_gap;                ///< over every row with a gap
-  std::optional<double> worst_gap;               ///< largest gap
-  std::optional<double> mean_gap_vs_optimum;     ///< over gaps against proved optima
-  std::optional<double> mean_gap_vs_bound;       ///< over gaps against bounds
-  std::optional<double> median_runtime;          ///< seconds, over rows with a runtime
-  std::size_t verified = 0;                      ///< rows with verified = yes
+  std::size_t rows = 0;                                       ///< rows (instances solved)
+  std::size_t gaps = 0;                                       ///< rows with a gap
+  std::size_t gaps_vs_optimum = 0;                            ///< of which against a proved optimum
+  std::size_t gaps_vs_bound = 0;                              ///< of which against a bound
+  std::optional<double> mean_gap;                             ///< over every row with a gap
+  std::optional<double> worst_gap;                            ///< largest gap
+  std::optional<double> mean_gap_vs_optimum;                  ///< over gaps against proved optima
+  std::optional<double> mean_gap_vs_bound;                    ///< over gaps against bounds
+  std::optional<double> median_runtime;                       ///< seconds, over rows with a runtime
+  std::size_t verified = 0;                                   ///< rows with verified = yes
   std::vector<std::pair<std::string, std::size_t>> statuses;  ///< status -> rows, kStatuses order
-  std::optional<PowerFit> runtime_fit;           ///< runtime_s ~ N_t^b
-  std::optional<double> mean_messages_per_task;  ///< mean of messages / N_t
+  std::optional<PowerFit> runtime_fit;                        ///< runtime_s ~ N_t^b
+  std::optional<double> mean_messages_per_task;               ///< mean of messages / N_t
 };
 
 /// Mean gap of one (family, method) cell.
@@ -48,19 +48,19 @@ struct FamilyReferences {
 /// CBBA rounds against min(N_t, L_t N_a) D, per CBBA variant.
 struct RoundsCheck {
   MethodKey key;
-  std::size_t rows = 0;              ///< rows with rounds and a diameter
-  std::size_t above_bound = 0;       ///< rows whose rounds exceed the bound
-  std::optional<double> max_ratio;   ///< largest rounds / bound
+  std::size_t rows = 0;             ///< rows with rounds and a diameter
+  std::size_t above_bound = 0;      ///< rows whose rounds exceed the bound
+  std::optional<double> max_ratio;  ///< largest rounds / bound
 };
 
 struct ResultsSummary {
-  std::size_t rows = 0;                               ///< lines of results.csv
-  std::size_t instances = 0;                          ///< distinct instance names
-  std::vector<MethodSummary> methods;                 ///< in display order
-  std::vector<std::string> families;                  ///< sorted
-  std::vector<std::vector<FamilyCell>> family_gaps;   ///< [family][method]
-  std::vector<FamilyReferences> references;           ///< per family
-  std::vector<RoundsCheck> cbba_rounds;               ///< per CBBA variant
+  std::size_t rows = 0;                              ///< lines of results.csv
+  std::size_t instances = 0;                         ///< distinct instance names
+  std::vector<MethodSummary> methods;                ///< in display order
+  std::vector<std::string> families;                 ///< sorted
+  std::vector<std::vector<FamilyCell>> family_gaps;  ///< [family][method]
+  std::vector<FamilyReferences> references;          ///< per family
+  std::vector<RoundsCheck> cbba_rounds;              ///< per CBBA variant
 };
 
 /// Methods in display order: exact, lp-bound, assignment, sga, cbba, cnp,

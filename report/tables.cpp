@@ -26,15 +26,15 @@ std::string statuses(const MethodSummary& m) {
 
 Table method_table(const ResultsSummary& summary) {
   Table t{.title = "Summary per method",
-          .note = "Gaps are (reference - objective) / reference as written in results.csv; "
-                  "the mean and worst are over the rows that have a gap, whichever the "
-                  "reference (see the next table for the split).",
+          .note =
+              "Gaps are (reference - objective) / reference as written in results.csv; "
+              "the mean and worst are over the rows that have a gap, whichever the "
+              "reference (see the next table for the split).",
           .header = {"Method", "Rows", "Mean gap", "Worst gap", "Gaps vs optimum / bound",
                      "Median runtime", "Runtime exponent b", "Verified", "Statuses"},
           .numeric = {false, true, true, true, true, true, true, true, false}};
   for (const MethodSummary& m : summary.methods) {
-    t.rows.push_back({m.key.label(), count(m.rows), format_gap(m.mean_gap),
-                      format_gap(m.worst_gap),
+    t.rows.push_back({m.key.label(), count(m.rows), format_gap(m.mean_gap), format_gap(m.worst_gap),
                       count(m.gaps_vs_optimum) + " / " + count(m.gaps_vs_bound),
                       format_seconds(m.median_runtime), exponent(m.runtime_fit),
                       count(m.verified) + " / " + count(m.rows), statuses(m)});
@@ -44,8 +44,9 @@ Table method_table(const ResultsSummary& summary) {
 
 Table reference_gap_table(const ResultsSummary& summary) {
   Table t{.title = "Gap by reference",
-          .note = "A gap against a proved optimum is the true optimality gap; a gap against "
-                  "an upper bound (lp-bound or the best bound of exact) over-states it.",
+          .note =
+              "A gap against a proved optimum is the true optimality gap; a gap against "
+              "an upper bound (lp-bound or the best bound of exact) over-states it.",
           .header = {"Method", "Gaps vs proved optimum", "Mean gap vs optimum", "Gaps vs bound",
                      "Mean gap vs bound"},
           .numeric = {false, true, true, true, true}};
@@ -75,8 +76,9 @@ Table family_table(const ResultsSummary& summary) {
 
 Table reference_table(const ResultsSummary& summary) {
   Table t{.title = "References per family",
-          .note = "Which instances have a proved optimum (reference_kind = optimum) and which "
-                  "only a bound; the gaps of an instance are measured against its reference.",
+          .note =
+              "Which instances have a proved optimum (reference_kind = optimum) and which "
+              "only a bound; the gaps of an instance are measured against its reference.",
           .header = {"Family", "Instances", "Proved optimum", "Bound only", "No reference"},
           .numeric = {false, true, true, true, true}};
   for (const FamilyReferences& r : summary.references) {
@@ -88,33 +90,34 @@ Table reference_table(const ResultsSummary& summary) {
 
 Table rounds_table(const ResultsSummary& summary) {
   Table t{.title = "CBBA rounds against the bound",
-          .note = "Bound min(N_t, L_t N_a) D with D the network diameter (Choi, Brunet and How "
-                  "2009); rows without rounds or diameter are left out.",
+          .note =
+              "Bound min(N_t, L_t N_a) D with D the network diameter (Choi, Brunet and How "
+              "2009); rows without rounds or diameter are left out.",
           .header = {"Method", "Runs", "Runs above the bound", "Largest rounds / bound"},
           .numeric = {false, true, true, true}};
   for (const RoundsCheck& r : summary.cbba_rounds) {
-    t.rows.push_back({r.key.label(), count(r.rows), count(r.above_bound),
-                      format_number(r.max_ratio)});
+    t.rows.push_back(
+        {r.key.label(), count(r.rows), count(r.above_bound), format_number(r.max_ratio)});
   }
   return t;
 }
 
 Table scaling_table(const std::vector<ScalingSummary>& summary) {
   Table t{.title = "Scaling summary",
-          .note = "Exponents b of runtime ~ (N_a N_t)^b and peak RSS ~ (N_a N_t)^b by least "
-                  "squares in log-log space; speed-up = median of (1-thread runtime) / "
-                  "(runtime with this many threads) over the same instance and seed.",
+          .note =
+              "Exponents b of runtime ~ (N_a N_t)^b and peak RSS ~ (N_a N_t)^b by least "
+              "squares in log-log space; speed-up = median of (1-thread runtime) / "
+              "(runtime with this many threads) over the same instance and seed.",
           .header = {"Method", "Threads", "Runs", "Largest N_a N_t", "Runtime exponent b",
                      "Memory exponent b", "Peak RSS (MiB)", "Median speed-up"},
           .numeric = {false, true, true, true, true, true, true, true}};
   for (const ScalingSummary& s : summary) {
     std::optional<double> mib;
     if (s.max_peak_rss_kb) mib = *s.max_peak_rss_kb / 1024.0;
-    t.rows.push_back({s.key.label(), std::to_string(s.threads), count(s.runs),
-                      std::to_string(s.largest_size), exponent(s.runtime_fit),
-                      exponent(s.memory_fit), format_number(mib),
-                      s.median_speedup ? format_number(s.median_speedup) + "x"
-                                       : std::string(kNoValue)});
+    t.rows.push_back(
+        {s.key.label(), std::to_string(s.threads), count(s.runs), std::to_string(s.largest_size),
+         exponent(s.runtime_fit), exponent(s.memory_fit), format_number(mib),
+         s.median_speedup ? format_number(s.median_speedup) + "x" : std::string(kNoValue)});
   }
   return t;
 }

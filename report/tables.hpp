@@ -11,11 +11,11 @@
 namespace teamtask::report {
 
 struct Table {
-  std::string title;                             ///< heading above the table
-  std::string note;                              ///< sentence below the heading (may be empty)
-  std::vector<std::string> header;               ///< column names
-  std::vector<std::vector<std::string>> rows;    ///< cells, one per column
-  std::vector<bool> numeric;                     ///< per column: right-aligned
+  std::string title;                           ///< heading above the table
+  std::string note;                            ///< sentence below the heading (may be empty)
+  std::vector<std::string> header;             ///< column names
+  std::vector<std::vector<std::string>> rows;  ///< cells, one per column
+  std::vector<bool> numeric;                   ///< per column: right-aligned
 };
 
 /// Per method: rows, mean and worst gap, gaps vs optimum/bound, median

@@ -2,6 +2,8 @@
 // <svg> per plot, nothing external in the HTML, and the Markdown tables show
 // the mean gaps computed independently here.
 
+#include "report/report.hpp"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -17,7 +19,6 @@
 
 #include "model/error.hpp"
 #include "report/gnuplot.hpp"
-#include "report/report.hpp"
 
 namespace teamtask::report {
 namespace {
@@ -68,9 +69,11 @@ class ReportTest : public ::testing::Test {
     out << "instance,family,agents,tasks,max_bundle,seed,fuel_model,network,diameter,method,"
            "options,status,objective,bound,reference,reference_kind,gap,runtime_s,rounds,"
            "messages,bytes,verified\n";
-    const std::vector<std::pair<std::string, std::string>> methods = {
-        {"sga", ""}, {"cbba", ""}, {"cbba", "bid_warping=1"}, {"cnp", "subcontract=1"},
-        {"exact", ""}};
+    const std::vector<std::pair<std::string, std::string>> methods = {{"sga", ""},
+                                                                      {"cbba", ""},
+                                                                      {"cbba", "bid_warping=1"},
+                                                                      {"cnp", "subcontract=1"},
+                                                                      {"exact", ""}};
     int k = 0;
     for (const std::string family : {"uniform", "clustered"}) {
       for (const int tasks : {5, 10, 20, 40}) {
@@ -94,10 +97,11 @@ class ReportTest : public ::testing::Test {
             std::snprintf(line, sizeof line,
                           "%s,%s,%d,%d,3,%d,linear,line,%d,%s,%s,%s,%.12g,%s,%.12g,%s,%.12g,%.6g,"
                           "%s,%s,%s,yes\n",
-                          instance.c_str(), family.c_str(), agents, tasks, seed, std::max(1, agents - 1),
-                          method.c_str(), options.c_str(), is_exact ? "optimal" : "converged",
-                          objective, is_exact ? std::to_string(reference).c_str() : "",
-                          reference, proved ? "optimum" : "bound", gap, runtime,
+                          instance.c_str(), family.c_str(), agents, tasks, seed,
+                          std::max(1, agents - 1), method.c_str(), options.c_str(),
+                          is_exact ? "optimal" : "converged", objective,
+                          is_exact ? std::to_string(reference).c_str() : "", reference,
+                          proved ? "optimum" : "bound", gap, runtime,
                           is_exact ? "" : std::to_string(2 + tasks / 5).c_str(),
                           is_exact ? "" : std::to_string(tasks * (3 + m)).c_str(),
                           is_exact ? "" : std::to_string(tasks * 100).c_str());
@@ -147,8 +151,8 @@ TEST_F(ReportTest, HtmlHasOneSvgPerPlotAndNothingExternal) {
 
   // The only URL allowed is the SVG namespace name (not fetched by browsers).
   std::string stripped = html;
-  for (std::size_t pos; (pos = stripped.find("xmlns=\"http://www.w3.org/2000/svg\"")) !=
-                        std::string::npos;) {
+  for (std::size_t pos;
+       (pos = stripped.find("xmlns=\"http://www.w3.org/2000/svg\"")) != std::string::npos;) {
     stripped.erase(pos, 34);
   }
   EXPECT_EQ(stripped.find("http"), std::string::npos);
@@ -180,8 +184,8 @@ TEST_F(ReportTest, MarkdownShowsTheMeanGapsComputedFromTheRows) {
   // The family table: "| family | cell | cell | ... |" in method display order.
   for (const std::string family : {"clustered", "uniform"}) {
     std::string row = "| " + family + " |";
-    for (const std::string label : {"exact", "sga", "cbba", "cbba[bid_warping=1]",
-                                    "cnp[subcontract=1]"}) {
+    for (const std::string label :
+         {"exact", "sga", "cbba", "cbba[bid_warping=1]", "cnp[subcontract=1]"}) {
       row += " " + percent(mean_of(family_gaps_[family + "/" + label])) + " |";
     }
     EXPECT_THAT(md, HasSubstr(row)) << family;
@@ -247,10 +251,10 @@ TEST(Gnuplot, BrokenScriptIsAPlotErrorWithGnuplotsMessage) {
 
 TEST(Gnuplot, RendersAnSvgDocument) {
   if (!have_gnuplot()) GTEST_SKIP() << "gnuplot not on PATH";
-  const std::string svg =
-      render_svg({.name = "line", .script = "plot 'd.dat' using 1:2 with lines title " +
-                                            gnuplot_quote("a_b \"q\"") + " noenhanced\n",
-                  .data = {{"d.dat", "1 1\n2 4\n"}}});
+  const std::string svg = render_svg({.name = "line",
+                                      .script = "plot 'd.dat' using 1:2 with lines title " +
+                                                gnuplot_quote("a_b \"q\"") + " noenhanced\n",
+                                      .data = {{"d.dat", "1 1\n2 4\n"}}});
   EXPECT_THAT(svg, HasSubstr("<svg"));
   EXPECT_THAT(svg, HasSubstr("<text>a_b \"q\"</text>"));  // noenhanced: '_' as typed
 }

@@ -1,11 +1,11 @@
 // Statistics: quantiles by hand, and the power-law fit recovering a known exponent.
 
+#include "report/stats.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <stdexcept>
-
-#include "report/stats.hpp"
 
 namespace teamtask::report {
 namespace {
