@@ -83,6 +83,8 @@ RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& gra
     if (known.insert(key_of(c)).second) fresh.push_back(c);
   }
   lp.add(fresh);
+  // Heuristic (beam) pricing while it finds columns, exact pricing otherwise.
+  bool heuristic = options.beam > 0 && pool == nullptr;
   for (result.rounds = 0; result.rounds < options.max_rounds; ++result.rounds) {
     lp.solve();
     result.lp_value = lp.objective();
@@ -97,7 +99,7 @@ RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& gra
         return;
       }
       PricingResult r = price(graphs[ui], pi, mu[ui], options.columns_per_agent, deadline,
-                              options.label_budget);
+                              options.label_budget, heuristic ? options.beam : 0);
       complete[ui] = r.complete ? 1 : 0;
       priced[ui].upper = r.upper_bound;
       priced[ui].labels = r.labels;
@@ -130,11 +132,16 @@ RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& gra
       }
     }
     lp.add(fresh);
+    if (fresh.empty() && heuristic && !deadline.expired()) {
+      heuristic = false;  // let the exact pricing prove it (or find more)
+      continue;
+    }
     if (fresh.empty()) {
       result.converged = all_complete;
       ++result.rounds;
       break;
     }
+    heuristic = options.beam > 0 && pool == nullptr;
     if (deadline.expired()) {
       ++result.rounds;
       break;

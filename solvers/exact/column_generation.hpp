@@ -23,6 +23,8 @@ struct RootOptions {
   long long label_budget = 4'000'000;  ///< labels per pricing call
   int threads = 1;                     ///< agents priced in parallel (results do not depend on it)
   int max_rounds = 10'000;             ///< safety cap on rounds
+  /// Beam width of the heuristic pricing tried before the exact one (0: none).
+  int beam = 300;
 };
 
 struct RootResult {

@@ -40,6 +40,9 @@ namespace {
 constexpr double kMinMipSeconds = 0.02;
 /// Columns kept for the final MIP when the gap enumeration was cut short.
 constexpr std::size_t kIncompleteMipColumns = 20'000;
+/// The full enumeration is tried only when the task sets up to L_t number at
+/// most this many per label of budget (windows cut most of them).
+constexpr double kPoolSetsPerLabel = 4.0;
 }  // namespace
 
 namespace detail {
@@ -85,6 +88,17 @@ Context start(const Problem& problem, const Options& /*options*/) {
 }
 
 bool enumerate_pool(Context& ctx, const Options& options, const Deadline& deadline) {
+  // Hopeless when the number of task sets dwarfs the budget: skip the attempt.
+  double sets = 0.0;
+  for (const AgentGraph& g : ctx.graphs) {
+    double binom = 1.0;
+    const auto n = static_cast<double>(g.tasks.size());
+    for (int k = 1; k <= g.max_bundle && k <= static_cast<int>(g.tasks.size()); ++k) {
+      binom *= (n - k + 1) / k;
+      sets += binom;
+    }
+  }
+  if (sets > kPoolSetsPerLabel * static_cast<double>(options.enumeration_budget)) return false;
   const Deadline share = deadline.share(0.3);
   long long left = options.enumeration_budget;
   ctx.pool.assign(ctx.graphs.size(), {});

@@ -34,9 +34,12 @@ struct PricingResult {
 };
 
 /// At most `max_columns` best paths of agent g.agent with adjusted score
-/// > floor (floor: e.g. the dual of the agent's convexity row).
+/// > floor (floor: e.g. the dual of the agent's convexity row). With beam > 0
+/// only the `beam` labels of best completion bound are extended per level (a
+/// heuristic: complete = false when labels were left, the bound stays valid).
 PricingResult price(const AgentGraph& g, std::span<const double> pi, double floor,
-                    int max_columns, const Deadline& deadline, long long label_budget);
+                    int max_columns, const Deadline& deadline, long long label_budget,
+                    int beam = 0);
 
 struct EnumerationResult {
   std::vector<Column> columns;  ///< one per task set: best order, exact score

@@ -26,8 +26,8 @@ constexpr int kClockEvery = 256;  ///< labels between deadline checks
 class Pricer {
  public:
   Pricer(const AgentGraph& g, std::span<const double> pi, double floor, int max_columns,
-         const Deadline& deadline, long long budget)
-      : g_(g), pi_(pi), floor_(floor), max_columns_(std::max(1, max_columns)),
+         const Deadline& deadline, long long budget, int beam)
+      : g_(g), pi_(pi), floor_(floor), max_columns_(std::max(1, max_columns)), beam_(beam),
         deadline_(deadline), budget_(budget), bits_(g.num_tasks),
         buckets_(static_cast<std::size_t>(g.num_tasks)) {}
 
@@ -39,6 +39,17 @@ class Pricer {
     }
     std::vector<int> next;
     while (!level.empty() && !stopped_) {
+      if (beam_ > 0 && static_cast<int>(level.size()) > beam_) {
+        // Heuristic: extend the most promising labels only; the others stay
+        // open (alive, not extended), so the upper bound accounts for them.
+        std::partial_sort(level.begin(), level.begin() + beam_, level.end(), [&](int a, int b) {
+          const double ba = labels_[static_cast<std::size_t>(a)].bound;
+          const double bb = labels_[static_cast<std::size_t>(b)].bound;
+          return ba > bb || (ba == bb && a < b);
+        });
+        level.resize(static_cast<std::size_t>(beam_));
+        truncated_ = true;
+      }
       next.clear();
       for (const int id : level) {
         if (stopped_) break;
@@ -147,7 +158,7 @@ class Pricer {
   PricingResult finish() {
     PricingResult r;
     r.labels = created_;
-    r.complete = !stopped_;
+    r.complete = !stopped_ && !truncated_;
     std::vector<std::pair<double, int>> found;
     while (!best_.empty()) {
       found.push_back(best_.top());
@@ -161,7 +172,7 @@ class Pricer {
       r.adjusted.push_back(adjusted);
     }
     if (!found.empty()) r.upper_bound = found.front().first;
-    if (stopped_) {
+    if (!r.complete) {
       // Any path not found extends a label that was never extended.
       for (const Label& l : labels_) {
         if (l.alive && !l.extended) r.upper_bound = std::max(r.upper_bound, l.bound);
@@ -184,6 +195,8 @@ class Pricer {
   std::span<const double> pi_;
   double floor_;
   int max_columns_;
+  int beam_;  ///< 0: exact; else labels extended per level
+  bool truncated_ = false;  ///< the beam left labels open
   const Deadline& deadline_;
   long long budget_;
   BitStore bits_;
@@ -201,8 +214,8 @@ class Pricer {
 }  // namespace
 
 PricingResult price(const AgentGraph& g, std::span<const double> pi, double floor,
-                    int max_columns, const Deadline& deadline, long long label_budget) {
-  return Pricer(g, pi, floor, max_columns, deadline, label_budget).run();
+                    int max_columns, const Deadline& deadline, long long label_budget, int beam) {
+  return Pricer(g, pi, floor, max_columns, deadline, label_budget, beam).run();
 }
 
 }  // namespace teamtask::exact

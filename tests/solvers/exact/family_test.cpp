@@ -30,7 +30,7 @@ class Family : public ::testing::TestWithParam<FamilyCase> {};
 TEST_P(Family, ExactEqualsBruteForce) {
   const FamilyCase& c = GetParam();
   const bool tethered = c.family == instances::Family::tethered;
-  for (std::uint64_t seed = 1; seed <= 25; ++seed) {
+  for (std::uint64_t seed = 1; seed <= 50; ++seed) {
     const int agents = tethered ? 3 + static_cast<int>(seed % 3) : 2 + static_cast<int>(seed % 2);
     const int tasks = tethered ? agents : 5 + static_cast<int>(seed % 3);
     const int bundle = tethered ? 0 : 1 + static_cast<int>(seed % 4);

@@ -37,6 +37,16 @@ TEST(Labeling, PricingMatchesEnumeration) {
       const double found = r.columns.empty() ? 0.0 : r.adjusted.front();
       EXPECT_NEAR(found, best, 1e-9 * std::max(1.0, best));
       EXPECT_LE(r.columns.size(), 3U);
+      // Cut short (beam of 2 labels per level, or a 5-label budget) the
+      // pricing is a heuristic, but its upper bound stays valid.
+      for (const exact::PricingResult& cut :
+           {exact::price(g, pi, 0.0, 3, deadline, 1'000'000, 2),
+            exact::price(g, pi, 0.0, 3, deadline, 5)}) {
+        EXPECT_GE(std::max(0.0, cut.upper_bound), best - 1e-9 * std::max(1.0, best));
+        if (!cut.columns.empty()) {
+          EXPECT_LE(cut.adjusted.front(), best + 1e-9 * std::max(1.0, best));
+        }
+      }
     }
   }
 }
