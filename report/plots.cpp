@@ -197,11 +197,10 @@ std::optional<PlotSpec> loglog_plot(std::string name, std::string title, std::st
     }
   }
   if (items.empty()) return std::nullopt;
-  // Power laws rise to the right, so the top-left corner is free for a short
-  // legend; a long one goes below in two columns.
-  const std::string key = series.size() <= 7
-                              ? "set key inside left top vertical Left reverse opaque\n"
-                              : "set key below horizontal maxcols 2 samplen 1 font ',10'\n";
+  // Below the graph like every legend (inside, it would hide rising curves);
+  // a long one in two columns with a smaller font.
+  const std::string key =
+      series.size() <= 7 ? "" : "set key below horizontal maxcols 2 samplen 1 font ',10'\n";
   plot.script = std::string(kCommon) + log_tics() + key + "set xlabel " + gnuplot_quote(xlabel) +
                 "\nset ylabel " + gnuplot_quote(ylabel) + "\n" + items + "\n";
   return plot;

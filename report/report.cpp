@@ -55,6 +55,8 @@ Section scaling_section(const std::vector<ScalingRow>& rows) {
   s.tables = {scaling_table(summary)};
   add_plot(s, plot_scaling_runtime(rows, summary),
            "No scaling runtime plot: no run has a positive runtime.");
+  add_plot(s, plot_scaling_bundle(rows, summary),
+           "No L_t plot: no method was run at one size with several L_t.");
   add_plot(s, plot_scaling_memory(rows, summary),
            "No scaling memory plot: no run reports peak_rss_kb.");
   return s;

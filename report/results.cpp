@@ -94,7 +94,7 @@ std::vector<ScalingRow> parse_scaling(const std::string& text, const std::string
         .seed = csv.text("seed"),
         .runtime_s = csv.required_number("runtime_s"),
         .peak_rss_kb = csv.number("peak_rss_kb"),
-        .objective = csv.number("objective"),
+        .objective = csv.text("objective"),
         .status = csv.text("status"),
         .rounds = csv.number("rounds"),
         .line = csv.line(),

@@ -63,7 +63,7 @@ struct ScalingRow {
   std::string seed;
   double runtime_s = 0.0;
   std::optional<double> peak_rss_kb;
-  std::optional<double> objective;
+  std::string objective;  ///< as written; unused by the report, so not parsed
   std::string status;
   std::optional<double> rounds;
   std::size_t line = 0;

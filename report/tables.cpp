@@ -103,20 +103,23 @@ Table rounds_table(const ResultsSummary& summary) {
 }
 
 Table scaling_table(const std::vector<ScalingSummary>& summary) {
-  Table t{.title = "Scaling summary",
-          .note =
-              "Exponents b of runtime ~ (N_a N_t)^b and peak RSS ~ (N_a N_t)^b by least "
-              "squares in log-log space; speed-up = median of (1-thread runtime) / "
-              "(runtime with this many threads) over the same instance and seed.",
-          .header = {"Method", "Threads", "Runs", "Largest N_a N_t", "Runtime exponent b",
-                     "Memory exponent b", "Peak RSS (MiB)", "Median speed-up"},
-          .numeric = {false, true, true, true, true, true, true, true}};
+  Table t{
+      .title = "Scaling summary",
+      .note =
+          "Exponents b of runtime ~ (N_a N_t)^b and peak RSS ~ (N_a N_t)^b by least "
+          "squares in log-log space over the runs at the method's most frequent L_t; speed-up = "
+          "median of (1-thread runtime) / "
+          "(runtime with this many threads) over the same instance and seed.",
+      .header = {"Method", "Threads", "Runs", "Largest N_a N_t", "L_t of the fit",
+                 "Runtime exponent b", "Memory exponent b", "Peak RSS (MiB)", "Median speed-up"},
+      .numeric = {false, true, true, true, true, true, true, true, true}};
   for (const ScalingSummary& s : summary) {
     std::optional<double> mib;
     if (s.max_peak_rss_kb) mib = *s.max_peak_rss_kb / 1024.0;
     t.rows.push_back(
         {s.key.label(), std::to_string(s.threads), count(s.runs), std::to_string(s.largest_size),
-         exponent(s.runtime_fit), exponent(s.memory_fit), format_number(mib),
+         std::to_string(s.size_bundle), exponent(s.runtime_fit), exponent(s.memory_fit),
+         format_number(mib),
          s.median_speedup ? format_number(s.median_speedup) + "x" : std::string(kNoValue)});
   }
   return t;

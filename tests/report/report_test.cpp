@@ -124,6 +124,10 @@ class ReportTest : public ::testing::Test {
               << ',' << 4000 + tasks * 10 << ",50,converged,7\n";
         }
       }
+      // An L_t sweep at one size, far off the size trend: it must not bend the size fit.
+      for (const int bundle : {1, 2, 5, 10}) {
+        out << method << ",,8,40," << bundle << ",1,1," << 0.5 * bundle << ",9000,50,converged,\n";
+      }
     }
   }
 
@@ -142,7 +146,7 @@ TEST_F(ReportTest, HtmlHasOneSvgPerPlotAndNothingExternal) {
   write_results();
   write_scaling();
   const ReportFiles files = write_report({.dir = dir_.string(), .title = "Synthetic"});
-  EXPECT_EQ(files.plots, 7u);  // 5 results plots + 2 scaling plots
+  EXPECT_EQ(files.plots, 8u);  // 5 results plots + 3 scaling plots
   const std::string html = slurp(files.html);
   EXPECT_EQ(occurrences(html, "<svg"), files.plots);
   EXPECT_EQ(occurrences(html, "</svg>"), files.plots);
@@ -221,6 +225,42 @@ TEST_F(ReportTest, MalformedResultsWritesNothing) {
   EXPECT_THROW(write_report({.dir = dir_.string(), .title = ""}), InputError);
   EXPECT_FALSE(fs::exists(dir_ / "report.html"));
   EXPECT_FALSE(fs::exists(dir_ / "report.md"));
+}
+
+TEST(Scaling, SizeFitUsesTheModalBundleAndSpeedUpPairsRuns) {
+  std::vector<ScalingRow> rows;
+  for (const long long tasks : {10, 20, 40, 80}) {
+    for (const long long threads : {1, 2}) {
+      const double t = 1e-6 * static_cast<double>(tasks * tasks) / static_cast<double>(threads);
+      rows.push_back({.key = {.method = "cbba"},
+                      .agents = tasks,
+                      .tasks = tasks,
+                      .max_bundle = 4,
+                      .threads = threads,
+                      .seed = "1",
+                      .runtime_s = t,
+                      .peak_rss_kb = 1000.0 * static_cast<double>(tasks)});
+    }
+  }
+  for (const long long bundle : {1, 8}) {  // L_t sweep at N_a = N_t = 40: off the trend
+    rows.push_back({.key = {.method = "cbba"},
+                    .agents = 40,
+                    .tasks = 40,
+                    .max_bundle = bundle,
+                    .threads = 1,
+                    .seed = "1",
+                    .runtime_s = 100.0});
+  }
+  EXPECT_EQ(size_bundle(rows, {.method = "cbba"}), 4);
+  const std::vector<ScalingSummary> summary = summarise_scaling(rows);
+  ASSERT_EQ(summary.size(), 2u);
+  EXPECT_EQ(summary[0].threads, 1);
+  EXPECT_EQ(summary[0].runs, 6u);
+  EXPECT_NEAR(summary[0].runtime_fit->b, 1.0, 1e-9);  // t ~ N_t^2 = (N_a N_t)^1
+  EXPECT_NEAR(summary[0].memory_fit->b, 0.5, 1e-9);
+  EXPECT_FALSE(summary[0].median_speedup.has_value());
+  EXPECT_NEAR(*summary[1].median_speedup, 2.0, 1e-9);
+  EXPECT_EQ(summary[1].speedup_pairs, 4u);
 }
 
 TEST(Gnuplot, MissingGnuplotIsAPlotErrorNamingIt) {
