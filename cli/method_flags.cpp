@@ -28,7 +28,9 @@ void add_method_flags(CLI::App& cmd, MethodOptions& options) {
       ->default_val(0.0);
   cmd.add_option("--fail", options.fail,
                  "CNP: agent ID crashes after the initial allocation, or at protocol time T "
-                 "(ID@T); repeatable");
+                 "(ID@T); repeatable")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd.add_option("--announce-order", options.announce_order,
                  "CNP recognition rule: nearest (default), round-robin, lowest-id")
       ->default_val("nearest");

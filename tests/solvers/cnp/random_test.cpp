@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <optional>
 #include <string>
 
@@ -122,6 +123,50 @@ TEST_P(CnpRandom, NeverAboveTheOptimumOnTinyInstances) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Families, CnpRandom, ::testing::ValuesIn(all_cases()), case_name);
+
+}  // namespace
+}  // namespace teamtask::cnp
+
+namespace teamtask::cnp {
+namespace {
+
+// A wider sweep: multi-hop networks, heavy loss, several crashes, step-limit
+// cutoffs. TEAMTASK_CNP_STRESS=N runs N seeds per configuration (default 4).
+TEST(CnpStress, ConflictFreeUnderHeavyLossCrashesAndCutoffs) {
+  const char* env = std::getenv("TEAMTASK_CNP_STRESS");
+  const int seeds = env != nullptr ? std::atoi(env) : 4;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    for (const NetworkShape shape : {NetworkShape::line, NetworkShape::ring, NetworkShape::tree}) {
+      const Problem p = instances::generate({.family = Family::uniform,
+                                             .agents = 7,
+                                             .tasks = 20,
+                                             .seed = static_cast<std::uint64_t>(seed),
+                                             .max_bundle = 4,
+                                             .network = shape,
+                                             .fuel_model = seed % 2 ? FuelModel::path
+                                                                    : FuelModel::constant});
+      for (const double loss : {0.0, 0.3, 0.6}) {
+        const Options o{.subcontract = true,
+                        .message_loss = loss,
+                        .seed = static_cast<std::uint64_t>(seed),
+                        .failures = {{.agent_id = p.agent(seed % 7).id, .time = 3 * seed},
+                                     {.agent_id = p.agent((seed + 3) % 7).id}}};
+        const Solution s = solve(p, o);
+        expect_sound(p, s, p.name() + " loss " + std::to_string(loss));
+        // At 60% loss a 6-hop round trip succeeds with probability 2e-5: an
+        // award may stay in doubt until the step limit (safe, not live).
+        if (loss <= 0.3) {
+          EXPECT_EQ(s.status, Status::converged) << p.name() << " loss " << loss;
+        }
+        for (const long long cut : {5LL, 17LL, 40LL}) {
+          Options c = o;
+          c.max_rounds = cut;
+          expect_sound(p, solve(p, c), p.name() + " cut " + std::to_string(cut));
+        }
+      }
+    }
+  }
+}
 
 }  // namespace
 }  // namespace teamtask::cnp
