@@ -55,6 +55,7 @@ void AgentState::push_bundle(TaskIndex j, double score, double bid, int position
   bundle_.push_back(j);
   bundle_bids_.push_back(bid);
   bundle_scores_.push_back(score);
+  bundle_positions_.push_back(position);
   path_.insert(j, position, time);
 }
 
@@ -65,6 +66,7 @@ void AgentState::truncate_bundle(int n) {
     bundle_.pop_back();
     bundle_bids_.pop_back();
     bundle_scores_.pop_back();
+    bundle_positions_.pop_back();
   }
   if (valid_levels > n + 1) valid_levels = n + 1;
 }

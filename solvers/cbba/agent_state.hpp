@@ -22,6 +22,7 @@ inline constexpr Stamp kNever = std::numeric_limits<Stamp>::max();
 /// c_ij of one task for one bundle prefix (eq. 2.2-2.3).
 struct Candidate {
   TaskIndex task;  ///< the task
+  int position;    ///< gap of its best insertion into the prefix (ties: smallest)
   double score;    ///< its best marginal score c_ij (feasible insertion)
 };
 
@@ -39,6 +40,8 @@ class AgentState {
   const std::vector<double>& bundle_bids() const { return bundle_bids_; }
   /// c_ij of bundle()[n] when it was selected (= the bid unless warped).
   const std::vector<double>& bundle_scores() const { return bundle_scores_; }
+  /// The path gap bundle()[n] was inserted at (into the prefix of length n).
+  const std::vector<int>& bundle_positions() const { return bundle_positions_; }
   /// p_i and tau_i: tasks in execution order with fixed start times.
   const scoring::PathState& path() const { return path_; }
   /// z_i[j]: who agent i believes wins task j, kNone for nobody. Index: task.
@@ -92,6 +95,7 @@ class AgentState {
   std::vector<TaskIndex> bundle_;
   std::vector<double> bundle_bids_;
   std::vector<double> bundle_scores_;
+  std::vector<int> bundle_positions_;
   scoring::PathState path_;
   std::vector<AgentIndex> z_;   ///< [task]
   std::vector<double> y_;       ///< [task]

@@ -13,21 +13,30 @@ void compute_level(const Problem& problem, AgentState& agent, int d) {
   const scoring::PathState& path = agent.path();
   std::vector<Candidate>& out = agent.levels[static_cast<std::size_t>(d)];
   out.clear();
-  auto consider = [&](TaskIndex j) {
-    const scoring::Insertion ins = path.best_insertion(j);
+  auto keep = [&](TaskIndex j, const scoring::Insertion& ins) {
     if (!ins.feasible()) return;  // windows only shrink: never feasible again
     if (diminishing && !(ins.marginal > 0.0)) return;  // never > 0 again
-    out.push_back({.task = j, .score = ins.marginal});
+    out.push_back({.task = j, .position = ins.position, .score = ins.marginal});
   };
   if (d == 0) {
     const AgentIndex i = agent.self();
     for (TaskIndex j = 0; j < problem.num_tasks(); ++j) {
-      if (problem.compatible(i, j)) consider(j);
+      if (problem.compatible(i, j)) keep(j, path.best_insertion(j));
     }
   } else {
-    const TaskIndex added = agent.bundle()[static_cast<std::size_t>(d - 1)];
-    for (const Candidate& c : agent.levels[static_cast<std::size_t>(d - 1)]) {
-      if (c.task != added) consider(c.task);
+    // The prefix of length d is the prefix of length d-1 plus b_id inserted
+    // at a known gap: refresh_after_insert updates each cached best
+    // insertion in O(1) (unless its best gap was the one split), exactly
+    // equal to a fresh best_insertion.
+    const auto prev = static_cast<std::size_t>(d - 1);
+    const TaskIndex added = agent.bundle()[prev];
+    const int inserted_at = agent.bundle_positions()[prev];
+    const std::vector<Candidate>& above = agent.levels[prev];
+    out.reserve(above.size());
+    for (const Candidate& c : above) {
+      if (c.task == added) continue;
+      const scoring::Insertion before{.position = c.position, .time = 0.0, .marginal = c.score};
+      keep(c.task, path.refresh_after_insert(c.task, before, inserted_at));
     }
   }
   agent.valid_levels = d + 1;
@@ -46,6 +55,7 @@ int build_bundle(const Problem& problem, AgentState& agent, bool bid_warping) {
     // eq. 2.4: highest c_ij among winnable tasks, lowest task on ties
     // (candidates are in ascending task order, so '>' keeps the first).
     TaskIndex best = kNone;
+    int best_position = kNone;
     double best_score = 0.0;
     double best_bid = 0.0;
     for (const Candidate& c : agent.levels[static_cast<std::size_t>(d)]) {
@@ -53,13 +63,15 @@ int build_bundle(const Problem& problem, AgentState& agent, bool bid_warping) {
       if (!(bid > 0.0) || !beats(bid, i, y[c.task], z[c.task])) continue;
       if (best == kNone || c.score > best_score) {
         best = c.task;
+        best_position = c.position;
         best_score = c.score;
         best_bid = bid;
       }
     }
     if (best == kNone) break;
-    const scoring::Insertion ins = agent.path().best_insertion(best);
+    const scoring::Insertion ins = agent.path().gap_insertion(best, best_position);
     assert(ins.feasible() && ins.marginal == best_score);
+    assert(agent.path().best_insertion(best).position == best_position);
     agent.push_bundle(best, best_score, best_bid, ins.position, ins.time);
     agent.set_belief(best, i, best_bid);
     ++added;

@@ -9,6 +9,7 @@
 
 #include "model/error.hpp"
 #include "scoring/path_score.hpp"
+#include "scoring/repair.hpp"
 #include "solvers/cbba/agent_state.hpp"
 #include "solvers/cbba/bundle.hpp"
 #include "solvers/cbba/cbba.hpp"
@@ -141,7 +142,21 @@ Solution solve(const Problem& problem, const Options& options) {
     decisions += agents[static_cast<std::size_t>(i)].counters.decisions;
     additions += agents[static_cast<std::size_t>(i)].additions;
   }
+  // Stopped at the round limit: agents may still disagree. Each contested
+  // task stays with the agent whose own bid beats the others' (SPEC 3), and
+  // every plan is made feasible, so even a not_converged result is a valid
+  // solution (its status says it is not CBBA's fixed point).
+  int conflicts_dropped = 0;
+  if (!converged) {
+    conflicts_dropped = scoring::resolve_conflicts(problem, solution.plans, [&](AgentIndex i, TaskIndex j) {
+      return agents[static_cast<std::size_t>(i)].state.y()[static_cast<std::size_t>(j)];
+    });
+  }
+  for (AgentIndex i = 0; i < na; ++i) {
+    solution.plans[i] = scoring::repair_plan(problem, i, std::move(solution.plans[i]));
+  }
   solution.objective = scoring::objective(problem, solution.plans);
+  solution.stats.extra["conflicts_dropped"] = static_cast<double>(conflicts_dropped);
   solution.stats.rounds = last_changed;
   solution.stats.messages = pairs * executed;
   solution.stats.bytes = pairs * executed * message_bytes(problem);
