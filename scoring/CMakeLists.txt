@@ -1,4 +1,4 @@
 # scoring: the one scoring engine (SPEC 2-3) every solver and the CLI use.
-add_library(teamtask_scoring path_score.cpp insertion.cpp)
+add_library(teamtask_scoring path_score.cpp insertion.cpp repair.cpp)
 teamtask_target(teamtask_scoring)
 target_link_libraries(teamtask_scoring PUBLIC teamtask_model)
