@@ -102,6 +102,9 @@ void collect_won(const AgentState& receiver, ReceiverMemory& memory, AgentIndex 
   for (TaskIndex j = receiver.first_won(a); j != kNone; j = receiver.next_won(j)) want(memory, j);
 }
 
+/// Rough size of the sender-none part of a non-stable message (N_a walks).
+inline std::size_t si_size(const AgentState& receiver) { return receiver.s().size(); }
+
 }  // namespace
 
 void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Message& msg,
@@ -121,8 +124,29 @@ void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Messa
   const long long prev_mark = memory.mark[static_cast<std::size_t>(slot)];
   const bool stable = msg.complete_since <= round - 2 && receiver.complete_since <= round - 2 &&
                       prev_mark >= receiver.log_begin();
-  if (scan == ConsensusScan::exhaustive) {
-    for (TaskIndex j = 0; j < receiver.num_tasks(); ++j) memory.todo.push_back(j);
+  // A dense pass over every row (equal rows skipped, as below) decides the
+  // same rows that change anything as the sparse lists; it is cheaper when
+  // those lists are long compared with N_t (sequential, no dedup).
+  const long long nt = receiver.num_tasks();
+  const long long sparse_work =
+      stable ? static_cast<long long>(msg.delta.size()) + (now - prev_mark)
+             : 2 * static_cast<long long>(msg.known.size()) + static_cast<long long>(si_size(receiver));
+  const bool dense = scan == ConsensusScan::exhaustive || 8 * sparse_work >= nt;
+  if (dense) {
+    const AgentIndex* zk = msg.z.data();
+    const double* yk = msg.y.data();
+    const AgentIndex* zi = receiver.z().data();
+    const double* yi = receiver.y().data();
+    const BeliefView mine = view_of(receiver);
+    for (TaskIndex j = 0; j < static_cast<TaskIndex>(nt); ++j) {
+      if (zk[j] == zi[j] && yk[j] == yi[j]) continue;
+      ++counters.decisions;
+      switch (decide(k, sender, i, mine, j)) {
+        case Action::leave: break;
+        case Action::update: receiver.set_belief(j, zk[j], yk[j]); break;
+        case Action::reset: receiver.set_belief(j, kNone, 0.0); break;
+      }
+    }
   } else if (stable) {
     // Timestamps are shift-invariant now: a row that neither side changed
     // since this neighbour's previous message gives last round's outcome,
