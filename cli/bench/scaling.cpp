@@ -47,7 +47,7 @@ std::vector<Point> grid(bool quick) {
     points.push_back({"cbba", na, nt, 5, 1});
     points.push_back({"cbba", na, nt, 5, 2});
     if (nt <= 400) points.push_back({"cnp", na, nt, 5, 1});
-    if (nt <= 200) points.push_back({"lp-bound", na, nt, 5, 1});
+    if (nt <= (quick ? 50 : 200)) points.push_back({"lp-bound", na, nt, 5, 1});
   }
   for (const int lt : quick ? std::vector<int>{1, 3} : std::vector<int>{1, 2, 5, 10}) {
     points.push_back({"sga", 40, 200, lt, 1});

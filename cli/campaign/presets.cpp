@@ -45,11 +45,11 @@ constexpr const char* kDefault = R"({
      "agents": 4, "tasks": 12, "max_bundle": 3, "seeds": [1, 2, 3, 4]},
     {"family": "uniform", "agents": 4, "tasks": 12, "max_bundle": 3, "seeds": [1, 2, 3, 4],
      "fuel_model": "path", "network": ["line", "ring"]},
-    {"family": ["uniform", "clustered", "heterogeneous"],
-     "agents": 6, "tasks": 24, "max_bundle": 4, "seeds": [1, 2]},
-    {"family": "tethered", "agents": [6, 12], "seeds": [1, 2, 3]},
-    {"family": ["uniform", "clustered"], "agents": 20, "tasks": 100, "max_bundle": 5,
-     "seeds": [1, 2], "network": ["full", "tree"]}
+    {"family": ["uniform", "clustered", "tight-windows", "heterogeneous", "return"],
+     "agents": 8, "tasks": 40, "max_bundle": 4, "seeds": [1, 2]},
+    {"family": "tethered", "agents": [6, 12, 40], "seeds": [1, 2]},
+    {"family": ["uniform", "tight-windows", "heterogeneous"], "agents": 30, "tasks": 150,
+     "max_bundle": 5, "seeds": [1, 2], "network": ["full", "tree"]}
   ],
   "methods": [
     {"method": "sga"},
@@ -57,7 +57,7 @@ constexpr const char* kDefault = R"({
     {"method": "cbba", "options": {"bid-warping": true}},
     {"method": "cnp"},
     {"method": "cnp", "options": {"subcontract": true}},
-    {"method": "exact", "options": {"time-limit": 20}, "when": {"max_tasks": 24}},
+    {"method": "exact", "options": {"time-limit": 30}, "when": {"max_tasks": 40}},
     {"method": "lp-bound", "options": {"time-limit": 30}},
     {"method": "assignment", "when": {"max_bundle": 1}}
   ]

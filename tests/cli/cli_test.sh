@@ -128,14 +128,29 @@ PY
     cut -d, -f18 --complement "$work/cut/results.csv" >"$work/b.csv"
     cmp -s "$work/a.csv" "$work/b.csv" || { diff "$work/a.csv" "$work/b.csv" | head; fail "resumed results differ"; } ;;
   campaign_mpi_equals_single)
+    # The smoke preset (every method) on 2 MPI ranks equals the 1-process run.
     [ -n "${MPIEXEC:-}" ] || { echo "no MPI in this build"; exit 0; }
-    expect 0 "$TEAMTASK" campaign "$TEST_DATA/campaign/tiny.json" --out "$work/one" --quiet
+    expect 0 "$TEAMTASK" campaign --preset smoke --out "$work/one" --quiet
     OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
-      expect 0 "$MPIEXEC" --oversubscribe -np 2 "$TEAMTASK" campaign "$TEST_DATA/campaign/tiny.json" --out "$work/two" --quiet
+      expect 0 "$MPIEXEC" --oversubscribe -np 2 "$TEAMTASK" campaign --preset smoke --out "$work/two" --quiet
     cut -d, -f18 --complement "$work/one/results.csv" >"$work/a.csv"
     cut -d, -f18 --complement "$work/two/results.csv" >"$work/b.csv"
     cmp -s "$work/a.csv" "$work/b.csv" || { diff "$work/a.csv" "$work/b.csv" | head; fail "2-rank results differ"; }
-    [ "$(ls "$work/two/solutions" | wc -l)" -eq 9 ] || fail "2-rank run wrote $(ls "$work/two/solutions" | wc -l) solutions" ;;
+    rows=$(($(wc -l <"$work/a.csv") - 1))
+    [ "$rows" -ge 30 ] || fail "smoke campaign has only $rows rows"
+    [ "$(ls "$work/two/solutions" | wc -l)" -eq "$rows" ] || fail "2-rank run wrote $(ls "$work/two/solutions" | wc -l) solutions for $rows rows"
+    ! grep -q ",no$" "$work/two/results.csv" || fail "unverified row" ;;
+  report_from_campaign)
+    expect 0 "$TEAMTASK" campaign --preset smoke --out "$work/c" --quiet
+    expect 0 "$TEAMTASK" report "$work/c"
+    [ -s "$work/c/report.html" ] && [ -s "$work/c/report.md" ] || fail "report files missing"
+    [ "$(grep -c "<svg" "$work/c/report.html")" -ge 3 ] || fail "report.html has too few plots"
+    ! grep -Eq '(src|href)="https?:' "$work/c/report.html" || fail "report.html references the network"
+    expect 2 "$TEAMTASK" report "$work/nothing-here" ;;
+  bench_scaling_quick)
+    expect 0 "$TEAMTASK" bench scaling --quick --out "$work/s"
+    [ "$(($(wc -l <"$work/s/scaling.csv") - 1))" -ge 10 ] || fail "too few scaling points"
+    awk -F, 'NR > 1 && ($8 == "" || $9 <= 0) { exit 1 }' "$work/s/scaling.csv" || fail "missing runtime or memory" ;;
   campaign_bad_config_exits_2)
     expect 2 "$TEAMTASK" campaign "$TEST_DATA/campaign/bad_method.json" --out "$work/x"
     grep -q "methods\[1\].method" "$work/out" || { cat "$work/out"; fail "path not named"; }
