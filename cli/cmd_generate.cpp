@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli/arguments.hpp"
 #include "cli/commands.hpp"
 #include "instances/generate.hpp"
 #include "io/json_io.hpp"
@@ -22,28 +23,6 @@ struct GenerateArgs {
   int count = 1;
   std::string out;
 };
-
-// "--network" takes full | line | ring | star | tree | range:R.
-void parse_network(const std::string& text, instances::GeneratorOptions& options) {
-  std::string shape = text;
-  if (const auto colon = text.find(':'); colon != std::string::npos) {
-    shape = text.substr(0, colon);
-    try {
-      std::size_t used = 0;
-      const std::string number = text.substr(colon + 1);
-      options.range = std::stod(number, &used);
-      if (used != number.size()) throw std::invalid_argument(number);
-    } catch (const std::exception&) {
-      throw InputError("--network: expected range:R with a number R, got '" + text + "'");
-    }
-  }
-  const auto parsed = instances::parse_network_shape(shape);
-  if (!parsed || (*parsed == instances::NetworkShape::range) != (shape != text)) {
-    throw InputError("--network: expected full, line, ring, star, tree or range:R, got '" + text +
-                     "'");
-  }
-  options.network = *parsed;
-}
 
 void run_generate(GenerateArgs& args) {
   instances::GeneratorOptions& o = args.options;

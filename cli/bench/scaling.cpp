@@ -11,6 +11,7 @@
 #include <optional>
 #include <vector>
 
+#include "cli/arguments.hpp"
 #include "cli/methods.hpp"
 #include "instances/generate.hpp"
 #include "io/json_io.hpp"
@@ -60,12 +61,6 @@ std::vector<Point> grid(bool quick) {
   return points;
 }
 
-std::string number(double v) {
-  char buffer[64];
-  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return ec == std::errc{} ? std::string(buffer, end) : "nan";
-}
-
 // Solves in a child; the child reports "runtime objective status rounds" on a pipe.
 std::optional<Measured> measure(const MethodInfo& method, const Problem& problem,
                                 const MethodOptions& options) {
@@ -78,7 +73,7 @@ std::optional<Measured> measure(const MethodInfo& method, const Problem& problem
     int code = 0;
     try {
       const Solution s = method.run(problem, options);
-      const std::string line = number(s.stats.runtime_s) + " " + number(s.objective) + " " +
+      const std::string line = shortest_number(s.stats.runtime_s) + " " + shortest_number(s.objective) + " " +
                                to_string(s.status) + " " +
                                (s.stats.rounds ? std::to_string(*s.stats.rounds) : "-") + "\n";
       if (write(fds[1], line.data(), line.size()) < 0) code = 1;
@@ -151,8 +146,8 @@ int run_scaling(const ScalingOptions& options) {
                  m->status.c_str());
     csv += point.method + ",," + std::to_string(point.agents) + "," + std::to_string(point.tasks) +
            "," + std::to_string(point.max_bundle) + "," + std::to_string(point.threads) + "," +
-           std::to_string(seed) + "," + number(m->runtime_s) + "," +
-           std::to_string(m->peak_rss_kb) + "," + number(m->objective) + "," + m->status + "," +
+           std::to_string(seed) + "," + shortest_number(m->runtime_s) + "," +
+           std::to_string(m->peak_rss_kb) + "," + shortest_number(m->objective) + "," + m->status + "," +
            m->rounds + "\n";
     io::write_file_atomic(file, csv);
   }

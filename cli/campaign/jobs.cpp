@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 
+#include "cli/arguments.hpp"
 #include "cli/method_flags.hpp"
 #include "io/json_io.hpp"
 #include "model/error.hpp"
@@ -19,18 +20,6 @@ std::string sanitize(const std::string& text) {
   return out;
 }
 
-// "--network" text to generator options (full | line | ring | star | tree | range:R).
-void apply_network(const std::string& text, instances::GeneratorOptions& o) {
-  std::string shape = text;
-  if (const auto colon = text.find(':'); colon != std::string::npos) {
-    shape = text.substr(0, colon);
-    o.range = std::stod(text.substr(colon + 1));
-  }
-  const auto parsed = instances::parse_network_shape(shape);
-  if (!parsed) throw InputError("campaign: unknown network '" + text + "'");
-  o.network = *parsed;
-}
-
 bool admits(const MethodFilter& f, const InstanceEntry& e) {
   const Problem& p = e.problem;
   if (f.max_agents && p.num_agents() > *f.max_agents) return false;
@@ -40,17 +29,11 @@ bool admits(const MethodFilter& f, const InstanceEntry& e) {
          std::find(f.families.begin(), f.families.end(), e.family) != f.families.end();
 }
 
-std::string number(double v) {
-  char buffer[64];
-  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return ec == std::errc{} ? std::string(buffer, end) : "nan";
-}
-
 template <typename T>
 std::string optional_text(const std::optional<T>& v) {
   if (!v) return "";
   if constexpr (std::is_floating_point_v<T>) {
-    return number(*v);
+    return shortest_number(*v);
   } else {
     return std::to_string(*v);
   }
@@ -76,7 +59,7 @@ std::vector<InstanceEntry> expand_instances(const Config& config, const std::str
                                               .profile = b.profile,
                                               .fuel_model = fuel};
                 if (bundle > 0) o.max_bundle = bundle;
-                apply_network(network, o);
+                parse_network(network, o);
                 if (const auto problems = o.validate(); !problems.empty()) {
                   throw InputError("campaign: " + problems.front());
                 }
@@ -209,8 +192,8 @@ std::string results_csv(std::vector<Row> rows) {
            std::to_string(r.tasks) + "," + std::to_string(r.max_bundle) + "," +
            std::to_string(r.seed) + "," + r.fuel_model + "," + r.network + "," +
            std::to_string(r.diameter) + "," + r.method + "," + r.options + "," + r.status + "," +
-           number(r.objective) + "," + optional_text(r.bound) + "," + optional_text(reference) +
-           "," + kind + "," + optional_text(gap) + "," + number(r.runtime_s) + "," +
+           shortest_number(r.objective) + "," + optional_text(r.bound) + "," + optional_text(reference) +
+           "," + kind + "," + optional_text(gap) + "," + shortest_number(r.runtime_s) + "," +
            optional_text(r.rounds) + "," + optional_text(r.messages) + "," +
            optional_text(r.bytes) + "," + (r.verified ? "yes" : "no") + "\n";
   }
