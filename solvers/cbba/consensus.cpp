@@ -131,7 +131,7 @@ void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Messa
   const long long sparse_work =
       stable ? static_cast<long long>(msg.delta.size()) + (now - prev_mark)
              : 2 * static_cast<long long>(msg.known.size()) + static_cast<long long>(si_size(receiver));
-  const bool dense = scan == ConsensusScan::exhaustive || 8 * sparse_work >= nt;
+  const bool dense = scan == ConsensusScan::exhaustive || sparse_work >= nt;
   if (dense) {
     const AgentIndex* zk = msg.z.data();
     const double* yk = msg.y.data();
