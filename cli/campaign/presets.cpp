@@ -48,7 +48,7 @@ constexpr const char* kDefault = R"({
     {"family": ["uniform", "clustered", "tight-windows", "heterogeneous", "return"],
      "agents": 8, "tasks": 40, "max_bundle": 4, "seeds": [1, 2]},
     {"family": "tethered", "agents": [6, 12, 40], "seeds": [1, 2]},
-    {"family": ["uniform", "tight-windows", "heterogeneous"], "agents": 30, "tasks": 150,
+    {"family": ["uniform", "tight-windows", "heterogeneous"], "agents": 20, "tasks": 100,
      "max_bundle": 5, "seeds": [1, 2], "network": ["full", "tree"]}
   ],
   "methods": [
