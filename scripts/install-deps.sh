@@ -7,7 +7,7 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev coinor-libipopt-dev libnlopt-cxx-dev libsuitesparse-dev coinor-libcbc-dev
   liblemon-dev nlohmann-json3-dev libcli11-dev libbenchmark-dev libgtest-dev libgmock-dev
-  libopenmpi-dev openmpi-bin libtbb-dev gnuplot-nox
+  libopenmpi-dev openmpi-bin libtbb-dev gnuplot-nox python3
 )
 
 missing=()
