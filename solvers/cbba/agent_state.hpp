@@ -19,11 +19,19 @@ using Stamp = std::int64_t;
 /// "Never": the round of an event that has not happened.
 inline constexpr Stamp kNever = std::numeric_limits<Stamp>::max();
 
-/// c_ij of one task for one bundle prefix (eq. 2.2-2.3).
+/// c_ij of one task for one bundle prefix (eq. 2.2-2.3), plus the runner-up
+/// gap so that the next prefix can be scored without rescanning the path.
 struct Candidate {
   TaskIndex task;  ///< the task
   int position;    ///< gap of its best insertion into the prefix (ties: smallest)
   double score;    ///< its best marginal score c_ij (feasible insertion)
+  /// The second feasible gap in the SPEC order (marginal desc, position asc),
+  /// kNone when it is not known or does not exist (see `complete`).
+  int second_position = kNone;
+  double second_score = 0.0;
+  /// Every feasible gap of the prefix is among {position, second_position}.
+  /// When false and second_position is kNone, nothing is known below the best.
+  bool complete = false;
 };
 
 class AgentState {

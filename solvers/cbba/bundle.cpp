@@ -2,10 +2,136 @@
 
 #include <algorithm>
 #include <cassert>
+#include <limits>
+#include <span>
 
 #include "solvers/cbba/bid_rule.hpp"
 
 namespace teamtask::cbba {
+
+namespace {
+
+/// One feasible gap of a task: its position and marginal score.
+struct Gap {
+  int position;
+  double score;
+};
+
+/// SPEC 3 order of insertions: higher marginal first, smallest position on ties.
+bool ahead(const Gap& a, const Gap& b) {
+  return a.score > b.score || (a.score == b.score && a.position < b.position);
+}
+
+/// Stores the best two of `gaps` (sorted, `count` of them, all certain) into
+/// c; `complete`: no feasible gap other than those `count`.
+void store(Candidate& c, const Gap* gaps, int count, bool complete) {
+  c.position = gaps[0].position;
+  c.score = gaps[0].score;
+  if (count >= 2) {
+    c.second_position = gaps[1].position;
+    c.second_score = gaps[1].score;
+    c.complete = complete;
+  } else {
+    c.second_position = kNone;
+    c.second_score = 0.0;
+    c.complete = complete;
+  }
+}
+
+/// Inserts g into the sorted array gaps[0..count) (room for one more).
+void insert_sorted(Gap* gaps, int& count, const Gap& g) {
+  int n = count++;
+  while (n > 0 && ahead(g, gaps[n - 1])) {
+    gaps[n] = gaps[n - 1];
+    --n;
+  }
+  gaps[n] = g;
+}
+
+/// Scans every gap of the path: the best two feasible ones of task c.task.
+/// Returns false when no gap is feasible.
+bool scan(const scoring::PathState& path, Candidate& c) {
+  Gap top[3];
+  int count = 0;
+  bool complete = true;
+  for (int n = 0; n <= path.size(); ++n) {
+    const scoring::Insertion here = path.gap_insertion(c.task, n);
+    if (!here.feasible()) continue;
+    insert_sorted(top, count, {here.position, here.marginal});
+    if (count == 3) {
+      count = 2;
+      complete = false;
+    }
+  }
+  if (count == 0) return false;
+  store(c, top, count, complete);
+  return true;
+}
+
+/// The best (and, when known, second) insertion of c.task into the prefix
+/// after the insert of one task at gap `split`: the gaps other than the split
+/// one are unchanged (times never move; shifted by one after it), the split
+/// one is replaced by gaps split and split + 1. Exactly what a fresh scan of
+/// all gaps gives for the best; only falls back to a scan when the unchanged
+/// gaps' best is no longer known. Returns false when no gap is feasible.
+/// The time bounds of one gap as scoring::PathState keeps them (same
+/// arithmetic): the finish of the stop before it and the start of the one
+/// after it (or the return deadline).
+struct GapBounds {
+  double prev_finish;
+  double next_time;
+};
+
+GapBounds gap_bounds(const Problem& problem, const scoring::PathState& path, int n) {
+  const Agent& a = problem.agent(path.agent());
+  const std::span<const TaskIndex> tasks = path.tasks();
+  const std::span<const double> times = path.times();
+  const auto m = static_cast<int>(tasks.size());
+  const auto at = [](int k) { return static_cast<std::size_t>(k); };
+  return {.prev_finish = n == 0 ? a.avail : times[at(n - 1)] + problem.task(tasks[at(n - 1)]).duration,
+          .next_time = n < m ? times[at(n)] : a.return_by.value_or(std::numeric_limits<double>::infinity())};
+}
+
+/// The square-root-free window pre-test of PathState::gap_insertion: false
+/// only when gap_insertion would return an infeasible insertion.
+bool may_fit(const Task& t, const GapBounds& g) {
+  return !(std::max(t.start, g.prev_finish) > std::min(t.end, g.next_time - t.duration) + kTimeTolerance);
+}
+
+bool refresh(const Problem& problem, const scoring::PathState& path, const GapBounds (&bounds)[2],
+             Candidate& c, int split) {
+  Gap merged[4];
+  int count = 0;
+  auto keep_old = [&](int position, double score) {
+    if (position == kNone || position == split) return;
+    merged[count++] = {position > split ? position + 1 : position, score};
+  };
+  keep_old(c.position, c.score);
+  keep_old(c.second_position, c.second_score);
+  const bool complete = c.complete;
+  const int known = count;  // best gaps of the unchanged ones, in order
+  if (known == 0 && !complete) return scan(path, c);
+  // Unknown unchanged gaps rank after merged[known - 1]: what ranks ahead of
+  // it (or is it) is certain.
+  const Gap last_known = known > 0 ? merged[known - 1] : Gap{kNone, 0.0};
+  const Task& task = problem.task(c.task);
+  for (int k = 0; k < 2; ++k) {
+    if (!may_fit(task, bounds[k])) continue;
+    const scoring::Insertion here = path.gap_insertion(c.task, split + k);
+    if (here.feasible()) insert_sorted(merged, count, {here.position, here.marginal});
+  }
+  if (count == 0) return false;
+  int certain = count;
+  if (!complete) {
+    certain = 0;
+    while (merged[certain].position != last_known.position) ++certain;
+    ++certain;
+  }
+  store(c, merged, std::min(certain, 2), complete && count <= 2);
+  return true;
+}
+
+}  // namespace
 
 void compute_level(const Problem& problem, AgentState& agent, int d) {
   assert(static_cast<int>(agent.bundle().size()) == d);
@@ -13,30 +139,35 @@ void compute_level(const Problem& problem, AgentState& agent, int d) {
   const scoring::PathState& path = agent.path();
   std::vector<Candidate>& out = agent.levels[static_cast<std::size_t>(d)];
   out.clear();
-  auto keep = [&](TaskIndex j, const scoring::Insertion& ins) {
-    if (!ins.feasible()) return;  // windows only shrink: never feasible again
-    if (diminishing && !(ins.marginal > 0.0)) return;  // never > 0 again
-    out.push_back({.task = j, .position = ins.position, .score = ins.marginal});
-  };
+  // Infeasible: windows only shrink, never feasible again. Constant model:
+  // a score <= 0 never becomes > 0 again.
+  auto worth_keeping = [&](const Candidate& c) { return !diminishing || c.score > 0.0; };
   if (d == 0) {
     const AgentIndex i = agent.self();
     for (TaskIndex j = 0; j < problem.num_tasks(); ++j) {
-      if (problem.compatible(i, j)) keep(j, path.best_insertion(j));
+      if (!problem.compatible(i, j)) continue;
+      Candidate c{.task = j, .position = kNone, .score = 0.0};
+      if (scan(path, c) && worth_keeping(c)) out.push_back(c);
     }
   } else {
     // The prefix of length d is the prefix of length d-1 plus b_id inserted
-    // at a known gap: refresh_after_insert updates each cached best
-    // insertion in O(1) (unless its best gap was the one split), exactly
-    // equal to a fresh best_insertion.
+    // at a known gap: refresh updates each cached best insertion from the
+    // two new gaps and the cached runner-up, exactly equal to a fresh
+    // best_insertion (asserted in debug builds).
     const auto prev = static_cast<std::size_t>(d - 1);
     const TaskIndex added = agent.bundle()[prev];
     const int inserted_at = agent.bundle_positions()[prev];
     const std::vector<Candidate>& above = agent.levels[prev];
+    const GapBounds bounds[2] = {gap_bounds(problem, path, inserted_at),
+                                 gap_bounds(problem, path, inserted_at + 1)};
     out.reserve(above.size());
-    for (const Candidate& c : above) {
-      if (c.task == added) continue;
-      const scoring::Insertion before{.position = c.position, .time = 0.0, .marginal = c.score};
-      keep(c.task, path.refresh_after_insert(c.task, before, inserted_at));
+    for (const Candidate& old : above) {
+      if (old.task == added) continue;
+      Candidate c = old;
+      if (!refresh(problem, path, bounds, c, inserted_at)) continue;
+      assert(path.best_insertion(c.task).position == c.position &&
+             path.best_insertion(c.task).marginal == c.score);
+      if (worth_keeping(c)) out.push_back(c);
     }
   }
   agent.valid_levels = d + 1;
