@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "instances/generate.hpp"
 #include "solvers/cbba/agent_state.hpp"
 #include "solvers/cbba/bundle.hpp"
 #include "tests/solvers/cbba/fixtures.hpp"
@@ -147,6 +148,51 @@ TEST(Bundle, WarpedBidMustStillBeatTheWinner) {
   b.set_belief(1, 1, 60.0);
   build_bundle(p, b, false);
   EXPECT_EQ(b.bundle(), (V{0, 1}));
+}
+
+// The cached level of every depth (best gap kept with its runner-up, refreshed
+// from the two new gaps) equals a fresh best_insertion into that prefix, also
+// after truncations and rebuilds with some tasks taken by another agent.
+TEST(Bundle, CachedLevelsEqualFreshBestInsertion) {
+  using instances::Family;
+  int checked = 0;
+  for (const Family family : {Family::uniform, Family::clustered, Family::tight_windows,
+                              Family::heterogeneous, Family::return_deadline}) {
+    for (const FuelModel fuel : {FuelModel::constant, FuelModel::path}) {
+      for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+        const Problem p = instances::generate({.family = family, .agents = 3, .tasks = 60,
+                                               .seed = seed, .max_bundle = 8, .fuel_model = fuel});
+        for (AgentIndex i = 0; i < p.num_agents(); ++i) {
+          AgentState a(p, i);
+          const AgentIndex other = i == 0 ? 1 : 0;
+          for (int pass = 0; pass < 3; ++pass) {
+            build_bundle(p, a, false);
+            const std::vector<TaskIndex> built = a.bundle();
+            const int size = static_cast<int>(built.size());
+            for (int d = size; d >= 0; --d) {
+              a.truncate_bundle(d);
+              if (d >= p.max_bundle() || d >= a.valid_levels) continue;
+              for (const Candidate& c : a.levels[static_cast<std::size_t>(d)]) {
+                const scoring::Insertion fresh = a.path().best_insertion(c.task);
+                ASSERT_TRUE(fresh.feasible()) << p.name() << " d=" << d << " task " << c.task;
+                EXPECT_EQ(c.position, fresh.position) << p.name() << " d=" << d << " task " << c.task;
+                EXPECT_EQ(c.score, fresh.marginal) << p.name() << " d=" << d << " task " << c.task;
+                ++checked;
+              }
+            }
+            // Next pass: the bundle is released and some tasks (among them
+            // the first choice) go to another agent, so other paths are built.
+            for (const TaskIndex j : built) a.set_belief(j, kNone, 0.0);
+            if (size > 0) a.set_belief(built.front(), other, 1e12);
+            for (const Candidate& c : a.levels[0]) {
+              if (c.task % (pass + 2) == 0) a.set_belief(c.task, other, 1e12);
+            }
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 1000);
 }
 
 }  // namespace
