@@ -98,8 +98,7 @@ bool may_fit(const Task& t, const GapBounds& g) {
   return !(std::max(t.start, g.prev_finish) > std::min(t.end, g.next_time - t.duration) + kTimeTolerance);
 }
 
-bool refresh(const Problem& problem, const scoring::PathState& path, const GapBounds (&bounds)[2],
-             Candidate& c, int split) {
+bool refresh(const scoring::PathState& path, const bool (&fits)[2], Candidate& c, int split) {
   Gap merged[4];
   int count = 0;
   auto keep_old = [&](int position, double score) {
@@ -114,9 +113,8 @@ bool refresh(const Problem& problem, const scoring::PathState& path, const GapBo
   // Unknown unchanged gaps rank after merged[known - 1]: what ranks ahead of
   // it (or is it) is certain.
   const Gap last_known = known > 0 ? merged[known - 1] : Gap{kNone, 0.0};
-  const Task& task = problem.task(c.task);
   for (int k = 0; k < 2; ++k) {
-    if (!may_fit(task, bounds[k])) continue;
+    if (!fits[k]) continue;
     const scoring::Insertion here = path.gap_insertion(c.task, split + k);
     if (here.feasible()) insert_sorted(merged, count, {here.position, here.marginal});
   }
@@ -163,8 +161,18 @@ void compute_level(const Problem& problem, AgentState& agent, int d) {
     out.reserve(above.size());
     for (const Candidate& old : above) {
       if (old.task == added) continue;
+      const Task& task = problem.task(old.task);
+      const bool fits[2] = {may_fit(task, bounds[0]), may_fit(task, bounds[1])};
       Candidate c = old;
-      if (!refresh(problem, path, bounds, c, inserted_at)) continue;
+      if (!fits[0] && !fits[1] && old.position != inserted_at && old.second_position != inserted_at) {
+        // Neither new gap can take the task and the cached gaps survive:
+        // same insertions, shifted past the split gap.
+        if (c.position > inserted_at) ++c.position;
+        if (c.second_position > inserted_at) ++c.second_position;
+        out.push_back(c);
+        continue;
+      }
+      if (!refresh(path, fits, c, inserted_at)) continue;
       assert(path.best_insertion(c.task).position == c.position &&
              path.best_insertion(c.task).marginal == c.score);
       if (worth_keeping(c)) out.push_back(c);
