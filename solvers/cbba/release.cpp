@@ -45,7 +45,9 @@ int release_stale(AgentState& agent, long long since, bool bid_warping) {
       const std::vector<Candidate>& level = agent.levels[static_cast<std::size_t>(n)];
       const auto it = std::lower_bound(level.begin(), level.end(), j,
                                        [](const Candidate& c, TaskIndex t) { return c.task < t; });
-      if (it == level.end() || it->task != j) continue;  // not possible at depth n
+      // Not possible at depth n: nor at any deeper one (each level is
+      // computed from the tasks of the level above only).
+      if (it == level.end() || it->task != j) break;
       const double c = it->score;
       const double chosen = agent.bundle_scores()[static_cast<std::size_t>(n)];
       if (!(c > chosen || (c == chosen && j < bundle[static_cast<std::size_t>(n)]))) continue;
