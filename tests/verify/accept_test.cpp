@@ -19,18 +19,10 @@ using testing::kPathObjective;
 using testing::kPathReturnObjective;
 using testing::tiny_problem;
 using testing::valid_solution;
+using testing::agent;
+using testing::kind_of;
 using testing::with_consistent_objective;
 
-std::string kind_of(const CheckReport& report) {
-  return report.violation ? to_string(report.violation->kind) : "ok";
-}
-
-AgentRecord& agent(SolutionRecord& s, int id) {
-  for (AgentRecord& a : s.agents) {
-    if (a.id == id) return a;
-  }
-  throw std::logic_error("no agent " + std::to_string(id) + " in the fixture");
-}
 
 // Exact to a few ulps of ~165.
 constexpr double kExact = 1e-12;

@@ -1,5 +1,7 @@
 #include "tests/verify/fixtures.hpp"
 
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "verify/check.hpp"
@@ -52,6 +54,17 @@ SolutionRecord valid_solution() {
 SolutionRecord with_consistent_objective(const Problem& problem, SolutionRecord record) {
   record.objective = recompute_objective(problem, record);
   return record;
+}
+
+std::string kind_of(const CheckReport& report) {
+  return report.violation ? to_string(report.violation->kind) : "ok";
+}
+
+AgentRecord& agent(SolutionRecord& s, int id) {
+  for (AgentRecord& a : s.agents) {
+    if (a.id == id) return a;
+  }
+  throw std::logic_error("no agent " + std::to_string(id) + " in the fixture");
 }
 
 }  // namespace teamtask::verify::testing

@@ -1,4 +1,6 @@
 #pragma once
+
+#include "verify/check.hpp"
 // A tiny hand-checkable instance for the checker's tests.
 //
 // Agent 0 "quad" at the origin, v = 10 m/s, fuel 0.01 /m, avail 0.
@@ -39,5 +41,11 @@ SolutionRecord valid_solution();
 /// `record` with the objective the checker recomputes, so that a test's one
 /// defect is not hidden behind an objective mismatch.
 SolutionRecord with_consistent_objective(const Problem& problem, SolutionRecord record);
+
+/// The kind of the report's first violation, or "ok".
+std::string kind_of(const CheckReport& report);
+
+/// The record of agent `id` in `s`; throws std::logic_error when absent.
+AgentRecord& agent(SolutionRecord& s, int id);
 
 }  // namespace teamtask::verify::testing

@@ -20,19 +20,10 @@ namespace {
 using ::testing::HasSubstr;
 using testing::tiny_problem;
 using testing::valid_solution;
+using testing::agent;
+using testing::kind_of;
 using testing::with_consistent_objective;
 
-// The kind of the first violation, or "ok".
-std::string kind_of(const CheckReport& report) {
-  return report.violation ? to_string(report.violation->kind) : "ok";
-}
-
-AgentRecord& agent(SolutionRecord& s, int id) {
-  for (AgentRecord& a : s.agents) {
-    if (a.id == id) return a;
-  }
-  throw std::logic_error("no agent " + std::to_string(id) + " in the fixture");
-}
 
 TEST(Violation, InstanceMismatch) {
   SolutionRecord s = valid_solution();
