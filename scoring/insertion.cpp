@@ -46,14 +46,17 @@ void PathState::rebuild_gaps() {
 
 Insertion PathState::gap_insertion(TaskIndex j, int n) const {
   const Task& task = problem_->task(j);
+  if (!may_fit(j, n)) return {};
+  return gap_insertion(j, n, problem_->distance(prev_pos_[n], task.pos));
+}
+
+bool PathState::may_fit(TaskIndex j, int n) const {
   // Travel times are >= 0, so the window [lo, hi] lies inside this one: a
   // test without square roots that rejects exactly a subset of what the full
   // test rejects (floating +, - and max/min are monotone).
-  if (std::max(task.start, prev_finish_[n]) >
-      std::min(task.end, next_time_[n] - task.duration) + kTimeTolerance) {
-    return {};
-  }
-  return gap_insertion(j, n, problem_->distance(prev_pos_[n], task.pos));
+  const Task& task = problem_->task(j);
+  return !(std::max(task.start, prev_finish_[n]) >
+           std::min(task.end, next_time_[n] - task.duration) + kTimeTolerance);
 }
 
 Insertion PathState::gap_insertion(TaskIndex j, int n, double d_in) const {

@@ -46,6 +46,10 @@ class PathState {
   /// (infeasible Insertion when the gap cannot take it).
   Insertion gap_insertion(TaskIndex j, int n) const;
 
+  /// A test without square roots: false only when gap_insertion(j, n) is
+  /// infeasible (true does not promise feasibility).
+  bool may_fit(TaskIndex j, int n) const;
+
   /// best_insertion(k) after `insert(.., inserted_at, ..)`, given `before`,
   /// the best insertion of k just before that insert. O(1) unless the old
   /// best gap was the one split. Equal to best_insertion(k) by construction.

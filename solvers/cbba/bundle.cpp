@@ -74,30 +74,6 @@ bool scan(const scoring::PathState& path, Candidate& c) {
 /// one is replaced by gaps split and split + 1. Exactly what a fresh scan of
 /// all gaps gives for the best; only falls back to a scan when the unchanged
 /// gaps' best is no longer known. Returns false when no gap is feasible.
-/// The time bounds of one gap as scoring::PathState keeps them (same
-/// arithmetic): the finish of the stop before it and the start of the one
-/// after it (or the return deadline).
-struct GapBounds {
-  double prev_finish;
-  double next_time;
-};
-
-GapBounds gap_bounds(const Problem& problem, const scoring::PathState& path, int n) {
-  const Agent& a = problem.agent(path.agent());
-  const std::span<const TaskIndex> tasks = path.tasks();
-  const std::span<const double> times = path.times();
-  const auto m = static_cast<int>(tasks.size());
-  const auto at = [](int k) { return static_cast<std::size_t>(k); };
-  return {.prev_finish = n == 0 ? a.avail : times[at(n - 1)] + problem.task(tasks[at(n - 1)]).duration,
-          .next_time = n < m ? times[at(n)] : a.return_by.value_or(std::numeric_limits<double>::infinity())};
-}
-
-/// The square-root-free window pre-test of PathState::gap_insertion: false
-/// only when gap_insertion would return an infeasible insertion.
-bool may_fit(const Task& t, const GapBounds& g) {
-  return !(std::max(t.start, g.prev_finish) > std::min(t.end, g.next_time - t.duration) + kTimeTolerance);
-}
-
 bool refresh(const scoring::PathState& path, const bool (&fits)[2], Candidate& c, int split) {
   Gap merged[4];
   int count = 0;
@@ -156,13 +132,11 @@ void compute_level(const Problem& problem, AgentState& agent, int d) {
     const TaskIndex added = agent.bundle()[prev];
     const int inserted_at = agent.bundle_positions()[prev];
     const std::vector<Candidate>& above = agent.levels[prev];
-    const GapBounds bounds[2] = {gap_bounds(problem, path, inserted_at),
-                                 gap_bounds(problem, path, inserted_at + 1)};
     out.reserve(above.size());
     for (const Candidate& old : above) {
       if (old.task == added) continue;
-      const Task& task = problem.task(old.task);
-      const bool fits[2] = {may_fit(task, bounds[0]), may_fit(task, bounds[1])};
+      const bool fits[2] = {path.may_fit(old.task, inserted_at),
+                            path.may_fit(old.task, inserted_at + 1)};
       Candidate c = old;
       if (!fits[0] && !fits[1] && old.position != inserted_at && old.second_position != inserted_at) {
         // Neither new gap can take the task and the cached gaps survive:
