@@ -43,6 +43,7 @@ endfunction()
 
 add_subdirectory(model)
 add_subdirectory(io)
+add_subdirectory(timing)
 add_subdirectory(scoring)
 add_subdirectory(instances)
 add_subdirectory(verify)

@@ -34,6 +34,16 @@ void add_method_flags(CLI::App& cmd, MethodOptions& options) {
   cmd.add_option("--announce-order", options.announce_order,
                  "CNP recognition rule: nearest (default), round-robin, lowest-id")
       ->default_val("nearest");
+  cmd.add_option("--timing", options.timing,
+                 "SGA/CNP: start time of an insertion: optimal (eq. 2.2, the best time in the "
+                 "window) or earliest (SPEC 3's t = lo); equal when rewards never increase")
+      ->default_val("optimal");
+  cmd.add_flag("--record-insertions", options.record_insertions,
+               "SGA/CBBA/CNP: write every insertion (window, time, reward) to the solution as "
+               "x-insertions, for verify --timing");
+  cmd.add_flag("--retime", options.retime,
+               "Re-time every final path to its best times for the same order "
+               "(docs/timing.md); the solution keeps the better times");
 }
 
 MethodOptions parse_method_options(const std::map<std::string, std::string>& flags,

@@ -1,5 +1,7 @@
 #include "cli/methods.hpp"
 
+#include "scoring/path_score.hpp"
+#include "scoring/retime_plans.hpp"
 #include "solvers/sga/sga.hpp"
 #ifdef TEAMTASK_HAVE_cbba
 #include "solvers/cbba/cbba.hpp"
@@ -15,12 +17,32 @@
 #endif
 
 namespace teamtask::cli {
+namespace {
+scoring::InsertionTiming insertion_timing(const MethodOptions& o) {
+  return o.timing == "earliest" ? scoring::InsertionTiming::earliest : scoring::InsertionTiming::optimal;
+}
+/// `--retime`: the method's plans, re-timed to their best times afterwards.
+auto with_retime(std::function<Solution(const Problem&, const MethodOptions&)> run) {
+  return [run = std::move(run)](const Problem& p, const MethodOptions& o) {
+    Solution s = run(p, o);
+    if (o.retime) {
+      s.stats.extra["retime_gain"] = scoring::retime_plans(p, s.plans);
+      s.objective = scoring::objective(p, s.plans);
+      s.options["retime"] = "true";
+    }
+    return s;
+  };
+}
+}  // namespace
 
 std::vector<std::string> MethodOptions::validate() const {
   std::vector<std::string> problems;
   if (!(time_limit_s > 0.0)) problems.emplace_back("--time-limit must be > 0");
   if (threads < 1) problems.emplace_back("--threads must be >= 1");
   if (max_rounds < 0) problems.emplace_back("--max-rounds must be >= 0");
+  if (timing != "optimal" && timing != "earliest") {
+    problems.emplace_back("--timing must be optimal or earliest, got '" + timing + "'");
+  }
   if (!(message_loss >= 0.0 && message_loss < 1.0)) {
     problems.emplace_back("--message-loss must be in [0, 1)");
   }
@@ -32,14 +54,18 @@ const std::vector<MethodInfo>& methods() {
     std::vector<MethodInfo> m;
     m.push_back({.name = "sga",
                  .summary = "sequential greedy assignment (centralized reference, SPEC 3)",
-                 .run = [](const Problem& p, const MethodOptions&) { return sga::solve(p); }});
+                 .run = [](const Problem& p, const MethodOptions& o) {
+                   return sga::solve(p, {.timing = insertion_timing(o),
+                                         .record_insertions = o.record_insertions});
+                 }});
 #ifdef TEAMTASK_HAVE_cbba
     m.push_back({.name = "cbba",
                  .summary = "consensus-based bundle algorithm (decentralized, SPEC 3)",
                  .run = [](const Problem& p, const MethodOptions& o) {
                    return cbba::solve(p, {.threads = o.threads,
                                           .max_rounds = o.max_rounds,
-                                          .bid_warping = o.bid_warping});
+                                          .bid_warping = o.bid_warping,
+                                          .record_insertions = o.record_insertions});
                  }});
 #endif
 #ifdef TEAMTASK_HAVE_exact
@@ -69,7 +95,9 @@ const std::vector<MethodInfo>& methods() {
                    cnp::Options c{.subcontract = o.subcontract,
                                   .message_loss = o.message_loss,
                                   .seed = o.seed,
-                                  .max_rounds = o.max_rounds};
+                                  .max_rounds = o.max_rounds,
+                                  .timing = insertion_timing(o),
+                                  .record_insertions = o.record_insertions};
                    const auto order = cnp::parse_announce_order(o.announce_order);
                    if (!order) {
                      throw InputError("--announce-order: expected nearest, round-robin or "
@@ -86,6 +114,7 @@ const std::vector<MethodInfo>& methods() {
                    return cnp::solve(p, c);
                  }});
 #endif
+    for (MethodInfo& info : m) info.run = with_retime(std::move(info.run));
     return m;
   }();
   return registry;

@@ -22,6 +22,9 @@ struct MethodOptions {
   double message_loss = 0.0;   ///< CNP: per-hop loss probability (--message-loss P)
   std::vector<std::string> fail;  ///< CNP: crash specs "ID" or "ID@T" (--fail, repeatable)
   std::string announce_order = "nearest";  ///< CNP recognition rule (--announce-order)
+  std::string timing = "optimal";  ///< SGA/CNP insertion timing: optimal (eq. 2.2) or earliest (--timing)
+  bool record_insertions = false;  ///< SGA/CBBA/CNP: keep every insertion for verify --timing
+  bool retime = false;             ///< re-time every final path optimally (timing/retime.hpp)
   /// Problems with the options (empty: valid).
   std::vector<std::string> validate() const;
 };

@@ -42,10 +42,64 @@ Agent read_agent(const Node& n) {
   return a;
 }
 
+/// The optional "score" object of a task (docs/formats.md, issue 6).
+ScoreFunction read_score(const Node& n) {
+  n.expect_object(
+      "a score object {\"kind\": \"exponential\" | \"linear\" | \"revisit\" | \"piecewise\", ...}");
+  ScoreFunction f;
+  const Node kind = n["kind"];
+  const std::string name = kind.as_string();
+  if (name == "exponential") {
+    n.only_keys({"kind"});
+  } else if (name == "linear") {
+    n.only_keys({"kind", "slope"});
+    f.kind = ScoreFunction::Kind::linear;
+    f.slope = n["slope"].as_number();
+  } else if (name == "revisit") {
+    n.only_keys({"kind", "shape", "peaks"});
+    f.kind = ScoreFunction::Kind::revisit;
+    if (const Node shape = n["shape"]; shape.present()) {
+      const std::string s = shape.as_string();
+      if (s == "gaussian") {
+        f.shape = ScoreFunction::Shape::gaussian;
+      } else if (s == "triangular") {
+        f.shape = ScoreFunction::Shape::triangular;
+      } else {
+        shape.fail("\"gaussian\" or \"triangular\"", quoted(s));
+      }
+    }
+    const Node peaks = n["peaks"];
+    const std::size_t size = peaks.array_size("an array of peaks {\"time\", \"width\"[, \"weight\"]}");
+    for (std::size_t k = 0; k < size; ++k) {
+      const Node p = peaks[k];
+      p.expect_object("a peak {\"time\", \"width\"[, \"weight\"]}");
+      p.only_keys({"time", "width", "weight"});
+      ScorePeak peak{.time = p["time"].as_number(), .width = p["width"].as_number()};
+      if (const Node w = p["weight"]; w.present()) peak.weight = w.as_number();
+      f.peaks.push_back(peak);
+    }
+  } else if (name == "piecewise") {
+    n.only_keys({"kind", "points"});
+    f.kind = ScoreFunction::Kind::piecewise;
+    const Node points = n["points"];
+    const std::size_t size = points.array_size("an array of [time, reward] pairs");
+    for (std::size_t k = 0; k < size; ++k) {
+      const Node p = points[k];
+      if (p.array_size("a pair [time, reward]") != 2) {
+        p.fail("a pair [time, reward]", "an array of " + std::to_string(p.json().size()));
+      }
+      f.points.push_back({.t = p[std::size_t{0}].as_number(), .r = p[std::size_t{1}].as_number()});
+    }
+  } else {
+    kind.fail("\"exponential\", \"linear\", \"revisit\" or \"piecewise\"", quoted(name));
+  }
+  return f;
+}
+
 Task read_task(const Node& n) {
   n.expect_object("a task object");
   n.only_keys({"id", "type", "value", "start", "end", "duration", "x", "y", "z", "discount", "vx",
-               "vy", "vz"});
+               "vy", "vz", "score"});
   Task t{.id = n["id"].as_int(),
          .type = n["type"].as_string(),
          .value = n["value"].as_number(),
@@ -66,6 +120,7 @@ Task read_task(const Node& n) {
     }
     t.vel = Point{.x = vx.as_number(), .y = vy.as_number(), .z = vz.as_number()};
   }
+  if (const Node score = n["score"]; score.present()) t.score = read_score(score);
   return t;
 }
 
@@ -206,6 +261,34 @@ Json agent_json(const Agent& a) {
   return j;
 }
 
+Json score_json(const ScoreFunction& f) {
+  Json j = Json::object();
+  j["kind"] = to_string(f.kind);
+  switch (f.kind) {
+    case ScoreFunction::Kind::exponential:
+      break;
+    case ScoreFunction::Kind::linear:
+      j["slope"] = number(f.slope);
+      break;
+    case ScoreFunction::Kind::revisit: {
+      j["shape"] = to_string(f.shape);
+      Json peaks = Json::array();
+      for (const ScorePeak& p : f.peaks) {
+        peaks.push_back({{"time", number(p.time)}, {"width", number(p.width)}, {"weight", number(p.weight)}});
+      }
+      j["peaks"] = std::move(peaks);
+      break;
+    }
+    case ScoreFunction::Kind::piecewise: {
+      Json points = Json::array();
+      for (const ScorePoint& p : f.points) points.push_back(Json::array({number(p.t), number(p.r)}));
+      j["points"] = std::move(points);
+      break;
+    }
+  }
+  return j;
+}
+
 Json task_json(const Task& t) {
   Json j = Json::object();
   j["id"] = t.id;
@@ -217,6 +300,7 @@ Json task_json(const Task& t) {
   write_point(j, t.pos, "x", "y", "z");
   j["discount"] = number(t.discount);
   if (t.vel) write_point(j, *t.vel, "vx", "vy", "vz");
+  if (!t.score.is_default()) j["score"] = score_json(t.score);
   return j;
 }
 

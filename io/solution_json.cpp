@@ -59,6 +59,20 @@ std::map<std::string, std::string> read_options(const Node& n) {
   return options;
 }
 
+/// The "x-insertions" extension (docs/formats.md): one object per insertion.
+std::vector<InsertionRecord> read_insertions(const Node& n) {
+  std::vector<InsertionRecord> out;
+  const std::size_t size = n.array_size("an array of insertion objects");
+  for (std::size_t k = 0; k < size; ++k) {
+    const Node e = n[k];
+    e.expect_object("an insertion {\"agent\", \"task\", \"lo\", \"hi\", \"time\", \"reward\"}");
+    e.only_keys({"agent", "task", "lo", "hi", "time", "reward"});
+    out.push_back({.agent = e["agent"].as_int(), .task = e["task"].as_int(), .lo = e["lo"].as_number(),
+                   .hi = e["hi"].as_number(), .time = e["time"].as_number(), .reward = e["reward"].as_number()});
+  }
+  return out;
+}
+
 Json counter(const std::optional<long long>& v) { return v ? Json(*v) : Json(nullptr); }
 
 }  // namespace
@@ -95,6 +109,7 @@ SolutionRecord parse_solution(const std::string& text, const std::string& origin
   r.bound = root["bound"].as_number_or_null();
   if (const Node n = root["stats"]; n.present()) r.stats = read_stats(n);
   if (const Node n = root["options"]; n.present()) r.options = read_options(n);
+  if (const Node n = root["x-insertions"]; n.present()) r.insertions = read_insertions(n);
   return r;
 }
 
@@ -127,6 +142,14 @@ std::string solution_to_json(const SolutionRecord& solution) {
   }
   root["stats"] = std::move(stats);
   if (!solution.options.empty()) root["options"] = solution.options;
+  if (!solution.insertions.empty()) {
+    Json log = Json::array();
+    for (const InsertionRecord& e : solution.insertions) {
+      log.push_back({{"agent", e.agent}, {"task", e.task}, {"lo", number(e.lo)}, {"hi", number(e.hi)},
+                     {"time", number(e.time)}, {"reward", number(e.reward)}});
+    }
+    root["x-insertions"] = std::move(log);
+  }
   return root.dump(2) + "\n";
 }
 

@@ -74,6 +74,7 @@ void validate_tasks(const std::vector<Task>& tasks) {
       throw ModelError(at("tasks", k, "discount"), "expected a discount >= 0");
     }
     if (t.vel) require_finite(*t.vel, at("tasks", k, "v"));
+    detail::validate_score(t, "tasks[" + std::to_string(k) + "].score");
   }
 }
 
@@ -163,6 +164,10 @@ Problem::Problem(Data data) : data_(std::move(data)) {
     }
   }
   for (const Task& t : data_.tasks) has_moving_tasks_ = has_moving_tasks_ || t.vel.has_value();
+  for (const Task& t : data_.tasks) {
+    task_non_increasing_.push_back(teamtask::reward_non_increasing(t) ? 1 : 0);
+    rewards_non_increasing_ = rewards_non_increasing_ && task_non_increasing_.back() != 0;
+  }
 
   neighbours_.assign(na, {});
   switch (data_.network.kind) {

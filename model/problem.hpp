@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "model/geometry.hpp"
+#include "model/score_function.hpp"
 
 namespace teamtask {
 
@@ -59,7 +60,26 @@ struct Task {
   Point pos;                ///< position (m) at time 0
   double discount = 0.0;    ///< lambda >= 0 of the time-discounted reward
   std::optional<Point> vel;  ///< velocity (m/s) of a moving target (SPEC 4), if any
+  ScoreFunction score;       ///< reward as a function of the start time (default: SPEC 2's discount)
 };
+
+/// c_j(t): reward of task j started at time t (SPEC 2 for the default
+/// exponential kind; docs/timing.md for the others).
+double reward_at(const Task& task, double t);
+/// Does the reward never increase with t on [start, end]? Then, for a fixed
+/// order, the earliest feasible times are optimal (SPEC 2).
+bool reward_non_increasing(const Task& task);
+/// Is the reward piecewise linear on [start, end] (linear, piecewise,
+/// triangular revisit, undiscounted exponential)?
+bool reward_piecewise_linear(const Task& task);
+/// For a piecewise-linear reward: its breakpoints on [start, end], ascending,
+/// the first at start and the last at end (one point when start == end).
+std::vector<ScorePoint> reward_breakpoints(const Task& task);
+
+namespace detail {
+/// Throws ModelError (path + ".field") when task.score breaks a rule of docs/formats.md.
+void validate_score(const Task& task, const std::string& path);
+}  // namespace detail
 
 /// The communication graph of the decentralized methods.
 struct Network {
@@ -118,6 +138,11 @@ class Problem {
 
   /// True when some task has a velocity (SPEC 4).
   bool has_moving_tasks() const { return has_moving_tasks_; }
+  /// True when every task's reward is non-increasing on its window, so that
+  /// earliest times are optimal for any fixed order (SPEC 2).
+  bool rewards_non_increasing() const { return rewards_non_increasing_; }
+  /// reward_non_increasing(task(j)), precomputed.
+  bool reward_non_increasing(TaskIndex j) const { return task_non_increasing_[j] != 0; }
 
   /// Neighbours of agent i in the communication graph, ascending index.
   const std::vector<AgentIndex>& neighbours(AgentIndex i) const { return neighbours_[i]; }
@@ -133,6 +158,8 @@ class Problem {
   std::vector<std::pair<int, int>> agent_ids_;    ///< (id, index) sorted by id
   std::vector<std::pair<int, int>> task_ids_;     ///< (id, index) sorted by id
   bool has_moving_tasks_ = false;
+  bool rewards_non_increasing_ = true;
+  std::vector<std::uint8_t> task_non_increasing_;  ///< per task
 };
 
 /// Throws UnsupportedError naming `method` when the problem has moving targets.

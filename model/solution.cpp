@@ -51,6 +51,11 @@ SolutionRecord to_record(const Problem& problem, const Solution& solution) {
     }
     r.agents.push_back(std::move(a));
   }
+  r.insertions = solution.insertions;
+  for (InsertionRecord& e : r.insertions) {
+    e.agent = problem.agent(e.agent).id;
+    e.task = problem.task(e.task).id;
+  }
   return r;
 }
 

@@ -35,6 +35,18 @@ struct Stats {
   std::map<std::string, double> extra;  ///< further method-specific figures
 };
 
+/// One insertion a method made (eq. 2.2): the feasible window it saw and the
+/// start time it chose, kept when a solve runs with `--record-insertions` so
+/// that `teamtask verify --timing` can re-solve eq. 2.2 independently.
+struct InsertionRecord {
+  AgentIndex agent = kNone;  ///< (the record form holds ids)
+  TaskIndex task = kNone;
+  double lo = 0.0;      ///< window start
+  double hi = 0.0;      ///< window end (may be below lo by the time tolerance)
+  double time = 0.0;    ///< chosen start time
+  double reward = 0.0;  ///< c_j(time) as the method computed it
+};
+
 struct Solution {
   std::string instance;            ///< Problem::name()
   std::string method;              ///< e.g. "sga", "cbba"
@@ -44,6 +56,7 @@ struct Solution {
   std::optional<double> bound;     ///< proved upper bound on the optimum, if any
   Stats stats;
   std::map<std::string, std::string> options;  ///< the options the method ran with
+  std::vector<InsertionRecord> insertions;     ///< empty unless recorded
 };
 
 }  // namespace teamtask
@@ -68,6 +81,7 @@ struct SolutionRecord {
   std::optional<double> bound;
   Stats stats;
   std::map<std::string, std::string> options;
+  std::vector<InsertionRecord> insertions;  ///< agent and task as ids
 };
 
 /// The record of `solution` for `problem` (indices mapped to ids, agents in id order).

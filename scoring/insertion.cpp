@@ -4,11 +4,12 @@
 #include <cassert>
 
 #include "scoring/path_score.hpp"
+#include "timing/best_time.hpp"
 
 namespace teamtask::scoring {
 
-PathState::PathState(const Problem& problem, AgentIndex agent)
-    : problem_(&problem), agent_(agent), velocity_(problem.agent(agent).velocity) {
+PathState::PathState(const Problem& problem, AgentIndex agent, InsertionTiming timing)
+    : problem_(&problem), agent_(agent), timing_(timing), velocity_(problem.agent(agent).velocity) {
   rebuild_gaps();
 }
 
@@ -77,13 +78,23 @@ Insertion PathState::gap_insertion(TaskIndex j, int n, double d_in) const {
       problem_->fuel_model() == FuelModel::constant
           ? a.fuel * problem_->distance(a.start, task.pos)
           : a.fuel * (d_in + (bounded_after ? d_out : 0.0) - replaced_leg_[n]);
-  return Insertion{.position = n, .time = lo, .marginal = reward(task, lo) - fuel};
+  double t = lo;
+  double r = 0.0;
+  if (timing_ == InsertionTiming::earliest || problem_->reward_non_increasing(j)) {
+    r = reward(task, lo);
+  } else {
+    const timing::TimedReward best = timing::best_time(task, lo, hi);  // eq. 2.2
+    t = best.time;
+    r = best.reward;
+  }
+  return Insertion{.position = n, .time = t, .lo = lo, .hi = hi, .marginal = r - fuel};
 }
 
 Insertion PathState::best_insertion(TaskIndex j) const {
   const Task& task = problem_->task(j);
   const bool constant_fuel = problem_->fuel_model() == FuelModel::constant;
   const double latest = task.end + kTimeTolerance;
+  const bool monotone = problem_->reward_non_increasing(j);
   Insertion best;
   double best_lo = std::numeric_limits<double>::infinity();
   for (int n = 0; n <= size(); ++n) {
@@ -94,12 +105,12 @@ Insertion PathState::best_insertion(TaskIndex j) const {
     // Constant fuel: the marginal fuel is the same for every gap and the
     // reward never increases with time, so a gap whose earliest start is not
     // before the best one's cannot score strictly more: skip it without exp().
-    if (constant_fuel && !(std::max(task.start, prev_finish_[n] + d_in / velocity_) < best_lo)) {
+    if (constant_fuel && monotone && !(std::max(task.start, prev_finish_[n] + d_in / velocity_) < best_lo)) {
       continue;
     }
     const Insertion here = gap_insertion(j, n, d_in);
     if (!here.feasible()) continue;
-    best_lo = std::min(best_lo, here.time);
+    best_lo = std::min(best_lo, here.lo);
     if (here.marginal > best.marginal || !best.feasible()) best = here;
   }
   return best;
@@ -126,6 +137,11 @@ Insertion PathState::refresh_after_insert(TaskIndex k, const Insertion& before,
 
 void PathState::insert(TaskIndex j, int position, double time) {
   assert(position >= 0 && position <= size());
+  if (log_ != nullptr) {
+    const Insertion window = gap_insertion(j, position);
+    log_->push_back({.agent = agent_, .task = j, .lo = window.lo, .hi = window.hi, .time = time,
+                     .reward = reward(problem_->task(j), time)});
+  }
   tasks_.insert(tasks_.begin() + position, j);
   times_.insert(times_.begin() + position, time);
   rebuild_gaps();

@@ -13,13 +13,22 @@
 #include <vector>
 
 #include "model/problem.hpp"
+#include "model/solution.hpp"
 
 namespace teamtask::scoring {
+
+/// How an insertion picks the start time in its window [lo, hi].
+enum class InsertionTiming {
+  optimal,   ///< eq. 2.2: the time maximising c_j over [lo, hi] (timing/best_time.hpp)
+  earliest,  ///< t = lo, SPEC 3's rule (the same when rewards never increase)
+};
 
 /// Result of an insertion query.
 struct Insertion {
   int position = kNone;  ///< gap index 0..|p|, kNone when no position is feasible
-  double time = 0.0;     ///< execution start time t = lo of that gap
+  double time = 0.0;     ///< execution start time in [lo, hi] (lo for non-increasing rewards)
+  double lo = 0.0;       ///< the gap's window
+  double hi = 0.0;
   double marginal = -std::numeric_limits<double>::infinity();  ///< S(p + j) - S(p)
   bool feasible() const { return position != kNone; }
 };
@@ -28,7 +37,13 @@ struct Insertion {
 /// Invariant: the times are feasible for the agent (as produced by insertions).
 class PathState {
  public:
-  PathState(const Problem& problem, AgentIndex agent);
+  PathState(const Problem& problem, AgentIndex agent,
+            InsertionTiming timing = InsertionTiming::optimal);
+
+  /// How later queries choose their start times.
+  void set_timing(InsertionTiming timing) { timing_ = timing; }
+  /// Appends every later insert() to `log` (nullptr: stop recording).
+  void record_insertions(std::vector<InsertionRecord>* log) { log_ = log; }
 
   AgentIndex agent() const { return agent_; }
   std::span<const TaskIndex> tasks() const { return tasks_; }
@@ -37,8 +52,9 @@ class PathState {
   bool contains(TaskIndex j) const;
 
   /// Best position for task j (SPEC 3): for each gap the window [lo, hi],
-  /// feasible if lo <= hi + kTimeTolerance, t = lo; marginal = reward(j, lo)
-  /// minus the marginal fuel; ties to the smallest position. Does not check
+  /// feasible if lo <= hi + kTimeTolerance, t = the best time in [lo, hi]
+  /// (lo when the reward never increases); marginal = reward(j, t) minus the
+  /// marginal fuel; ties to the smallest position. Does not check
   /// compatibility, L_t or whether j is already in the path: callers do.
   Insertion best_insertion(TaskIndex j) const;
 
@@ -69,6 +85,8 @@ class PathState {
 
   const Problem* problem_;
   AgentIndex agent_;
+  InsertionTiming timing_;
+  std::vector<InsertionRecord>* log_ = nullptr;
   double velocity_;  ///< travel time = distance / velocity, exactly as SPEC 2 writes it
   std::vector<TaskIndex> tasks_;  ///< path order
   std::vector<double> times_;     ///< start time per path entry

@@ -13,8 +13,10 @@
 
 namespace teamtask::scoring {
 
-/// Reward of task j started at time t: value * exp(-discount * (t - start)).
+/// Reward of task j started at time t: value * exp(-discount * (t - start))
+/// by default (SPEC 2), the task's score function otherwise (reward_at).
 inline double reward(const Task& task, double t) {
+  if (task.score.kind != ScoreFunction::Kind::exponential) return reward_at(task, t);
   return task.discount == 0.0 ? task.value
                               : task.value * std::exp(-task.discount * (t - task.start));
 }

@@ -52,6 +52,12 @@ class AgentState {
   const std::vector<int>& bundle_positions() const { return bundle_positions_; }
   /// p_i and tau_i: tasks in execution order with fixed start times.
   const scoring::PathState& path() const { return path_; }
+  /// Instrumentation set by the runner before the first round: the timing
+  /// rule of the path's insertions and where to log them (nullptr: nowhere).
+  void instrument(scoring::InsertionTiming timing, std::vector<InsertionRecord>* log) {
+    path_.set_timing(timing);
+    path_.record_insertions(log);
+  }
   /// z_i[j]: who agent i believes wins task j, kNone for nobody. Index: task.
   const std::vector<AgentIndex>& z() const { return z_; }
   /// y_i[j]: the winning bid agent i believes in, 0 with no winner. Index: task.

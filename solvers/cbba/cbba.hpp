@@ -27,6 +27,8 @@ struct Options {
   /// (release_stale, docs/cbba.md). Needed for the SPEC 3 fact CBBA == SGA;
   /// false runs the seed's release rule alone.
   bool release_stale = true;
+  /// Fill Solution::insertions with every insertion any agent made (verify --timing).
+  bool record_insertions = false;
   /// Every problem with the options, one sentence each (empty: valid).
   std::vector<std::string> validate() const;
 };

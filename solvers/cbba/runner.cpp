@@ -101,6 +101,11 @@ Solution solve(const Problem& problem, const Options& options) {
     pairs += static_cast<long long>(problem.neighbours(i).size());
   }
 
+  std::vector<std::vector<InsertionRecord>> logs(options.record_insertions ? na : 0);
+  for (std::size_t i = 0; i < logs.size(); ++i) {
+    agents[i].state.instrument(scoring::InsertionTiming::optimal, &logs[i]);
+  }
+
   ThreadPool pool(std::min(options.threads, std::max(1, na)));
   std::vector<char> changed(static_cast<std::size_t>(na), 0);
   long long last_changed = 0;
@@ -156,6 +161,7 @@ Solution solve(const Problem& problem, const Options& options) {
     solution.plans[i] = scoring::repair_plan(problem, i, std::move(solution.plans[i]));
   }
   solution.objective = scoring::objective(problem, solution.plans);
+  for (auto& log : logs) solution.insertions.insert(solution.insertions.end(), log.begin(), log.end());
   solution.stats.extra["conflicts_dropped"] = static_cast<double>(conflicts_dropped);
   solution.stats.rounds = last_changed;
   solution.stats.messages = pairs * executed;

@@ -11,4 +11,4 @@ add_library(teamtask_cnp
   recovery.cpp
   runner.cpp)
 teamtask_target(teamtask_cnp)
-target_link_libraries(teamtask_cnp PUBLIC teamtask_model PRIVATE teamtask_scoring)
+target_link_libraries(teamtask_cnp PUBLIC teamtask_model teamtask_scoring)

@@ -52,6 +52,12 @@ class ProtocolAgent {
 
   AgentIndex self() const { return self_; }
   const scoring::PathState& path() const { return path_; }
+  /// Instrumentation set by the runner before the first round: the timing
+  /// rule of the path's insertions and where to log them (nullptr: nowhere).
+  void instrument(scoring::InsertionTiming timing, std::vector<InsertionRecord>* log) {
+    path_.set_timing(timing);
+    path_.record_insertions(log);
+  }
 
   /// Handles one delivered message.
   void receive(const Message& m, Env& env);

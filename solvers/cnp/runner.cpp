@@ -105,6 +105,10 @@ Solution solve(const Problem& problem, const Options& options) {
   std::vector<ProtocolAgent> agents;
   agents.reserve(na);
   for (AgentIndex i = 0; i < na; ++i) agents.emplace_back(problem, i);
+  std::vector<std::vector<InsertionRecord>> logs(options.record_insertions ? na : 0);
+  for (AgentIndex i = 0; i < na; ++i) {
+    agents[i].instrument(options.timing, logs.empty() ? nullptr : &logs[i]);
+  }
 
   long long now = 0;
   const auto env_at = [&](long long t) {
@@ -190,6 +194,7 @@ Solution solve(const Problem& problem, const Options& options) {
     if (!down[i]) solution.plans[i] = agents[i].final_plan();  // crashed agents end idle
   }
   solution.objective = scoring::objective(problem, solution.plans);
+  for (auto& log : logs) solution.insertions.insert(solution.insertions.end(), log.begin(), log.end());
   const Traffic& traffic = bus.traffic();
   solution.stats.runtime_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

@@ -31,8 +31,8 @@ struct AgentView {
   std::vector<scoring::Insertion> best;  ///< by task index; infeasible when incompatible
   std::vector<Candidate> heap;
 
-  AgentView(const Problem& problem, AgentIndex i)
-      : path(problem, i), best(static_cast<std::size_t>(problem.num_tasks())) {
+  AgentView(const Problem& problem, AgentIndex i, scoring::InsertionTiming timing)
+      : path(problem, i, timing), best(static_cast<std::size_t>(problem.num_tasks())) {
     for (TaskIndex j = 0; j < problem.num_tasks(); ++j) {
       if (problem.compatible(i, j)) best[j] = path.best_insertion(j);
     }
@@ -77,7 +77,7 @@ struct AgentView {
 
 }  // namespace
 
-Solution solve(const Problem& problem, const Options& /*options*/) {
+Solution solve(const Problem& problem, const Options& options) {
   require_static_targets(problem, "sga");
   const auto started = std::chrono::steady_clock::now();
   const int na = problem.num_agents();
@@ -85,10 +85,14 @@ Solution solve(const Problem& problem, const Options& /*options*/) {
   views.reserve(na);
   std::vector<char> assigned(problem.num_tasks(), 0);
   for (AgentIndex i = 0; i < na; ++i) {
-    views.emplace_back(problem, i);
+    views.emplace_back(problem, i, options.timing);
     views.back().rebuild_heap(problem, assigned);
   }
 
+  std::vector<InsertionRecord> log;
+  if (options.record_insertions) {
+    for (AgentView& v : views) v.path.record_insertions(&log);
+  }
   long long iterations = 0;
   while (true) {
     // Highest score; ties to the lowest agent, then (within an agent's heap)
@@ -117,6 +121,7 @@ Solution solve(const Problem& problem, const Options& /*options*/) {
     solution.plans[i].times.assign(path.times().begin(), path.times().end());
   }
   solution.objective = scoring::objective(problem, solution.plans);
+  solution.insertions = std::move(log);
   solution.stats.runtime_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   solution.stats.extra["assignments"] = static_cast<double>(iterations);

@@ -4,10 +4,16 @@
 
 #include "model/problem.hpp"
 #include "model/solution.hpp"
+#include "scoring/insertion.hpp"
 
 namespace teamtask::sga {
 
-struct Options {};  ///< SGA has no parameters; kept for a uniform solver interface.
+struct Options {
+  /// eq. 2.2's best time in each window (default) or SPEC 3's t = lo; the two
+  /// agree when every reward is non-increasing.
+  scoring::InsertionTiming timing = scoring::InsertionTiming::optimal;
+  bool record_insertions = false;  ///< fill Solution::insertions (verify --timing)
+};
 
 /// Starting from empty paths, repeatedly assigns the (agent, task) pair with
 /// the highest marginal score (SPEC 3 insertion rule; ties to the lowest agent

@@ -1,0 +1,135 @@
+#include "timing/retime.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+namespace teamtask::timing {
+
+const char* to_string(RetimeMethod method) {
+  switch (method) {
+    case RetimeMethod::automatic: return "automatic";
+    case RetimeMethod::earliest: return "earliest";
+    case RetimeMethod::dp: return "dp";
+    case RetimeMethod::lp: return "lp";
+    case RetimeMethod::ipopt: return "ipopt";
+    case RetimeMethod::ascent: return "ascent";
+  }
+  return "?";
+}
+
+std::optional<Chain> make_chain(const Problem& problem, AgentIndex agent, std::span<const TaskIndex> order) {
+  const Agent& a = problem.agent(agent);
+  const std::size_t m = order.size();
+  Chain c{.tasks = {order.begin(), order.end()}, .lower = std::vector<double>(m),
+          .upper = std::vector<double>(m), .gap = std::vector<double>(m > 0 ? m - 1 : 0)};
+  auto travel = [&](const Point& p, const Point& q) { return problem.distance(p, q) / a.velocity; };
+  double ready = a.avail;
+  Point at = a.start;
+  for (std::size_t k = 0; k < m; ++k) {
+    const Task& t = problem.task(order[k]);
+    c.lower[k] = std::max(t.start, ready + travel(at, t.pos));
+    if (c.lower[k] > t.end + kTimeTolerance) return std::nullopt;
+    if (k + 1 < m) c.gap[k] = t.duration + travel(t.pos, problem.task(order[k + 1]).pos);
+    ready = c.lower[k] + t.duration;
+    at = t.pos;
+  }
+  if (m == 0) return c;
+  double latest = std::numeric_limits<double>::infinity();
+  if (a.return_by) {
+    const Task& last = problem.task(order[m - 1]);
+    latest = *a.return_by - last.duration - travel(last.pos, a.home());
+    if (c.lower[m - 1] > latest + kTimeTolerance) return std::nullopt;
+  }
+  for (std::size_t k = m; k-- > 0;) {
+    const Task& t = problem.task(order[k]);
+    if (k + 1 < m) latest = c.upper[k + 1] - c.gap[k];
+    // Within the tolerance a bound may cross the earliest time: keep the
+    // point (the earliest times are feasible up to kTimeTolerance).
+    c.upper[k] = std::max(c.lower[k], std::min(t.end, latest));
+    latest = c.upper[k];
+  }
+  return c;
+}
+
+namespace detail {
+
+double total_reward(const Problem& problem, const Chain& chain, std::span<const double> times) {
+  double sum = 0.0;
+  for (int k = 0; k < chain.size(); ++k) sum += reward_at(problem.task(chain.tasks[k]), times[k]);
+  return sum;
+}
+
+Retimed retime_earliest(const Problem& problem, const Chain& chain) {
+  Retimed r{.times = chain.lower, .proved = true, .method = RetimeMethod::earliest};
+  r.reward = total_reward(problem, chain, r.times);
+  r.proved = std::all_of(chain.tasks.begin(), chain.tasks.end(),
+                         [&](TaskIndex j) { return reward_non_increasing(problem.task(j)); });
+  return r;
+}
+
+bool concave_piecewise_linear(const Task& task) {
+  if (!reward_piecewise_linear(task)) return false;
+  const std::vector<ScorePoint> bp = reward_breakpoints(task);
+  double slope = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 1; k < bp.size(); ++k) {
+    const double s = (bp[k].r - bp[k - 1].r) / (bp[k].t - bp[k - 1].t);
+    if (s > slope + 1e-12 * std::max(1.0, std::abs(slope))) return false;
+    slope = s;
+  }
+  return true;
+}
+
+bool smooth(const Task& task) {
+  const ScoreFunction& f = task.score;
+  return f.kind == ScoreFunction::Kind::exponential ||
+         (f.kind == ScoreFunction::Kind::revisit && f.shape == ScoreFunction::Shape::gaussian);
+}
+
+}  // namespace detail
+
+bool applicable(const Problem& problem, const Chain& chain, RetimeMethod method) {
+  auto all = [&](auto pred) {
+    return std::all_of(chain.tasks.begin(), chain.tasks.end(), [&](TaskIndex j) { return pred(problem.task(j)); });
+  };
+  switch (method) {
+    case RetimeMethod::automatic:
+    case RetimeMethod::ascent: return true;
+    case RetimeMethod::earliest: return all([](const Task& t) { return reward_non_increasing(t); });
+    case RetimeMethod::dp: return all([](const Task& t) { return reward_piecewise_linear(t); });
+    case RetimeMethod::lp: return all([](const Task& t) { return detail::concave_piecewise_linear(t); });
+    case RetimeMethod::ipopt:
+      return all([](const Task& t) { return detail::smooth(t) || detail::concave_piecewise_linear(t); });
+  }
+  return false;
+}
+
+std::optional<Retimed> retime_path(const Problem& problem, AgentIndex agent, std::span<const TaskIndex> order,
+                                   RetimeMethod method, std::span<const double> start) {
+  std::optional<Chain> chain = make_chain(problem, agent, order);
+  if (!chain) return std::nullopt;
+  if (!applicable(problem, *chain, method)) {
+    throw std::invalid_argument(std::string("re-timing method ") + to_string(method) +
+                                " does not apply to the score kinds of this path");
+  }
+  if (!start.empty() && start.size() != order.size()) throw std::invalid_argument("re-timing: start size");
+  switch (method) {
+    case RetimeMethod::earliest: return detail::retime_earliest(problem, *chain);
+    case RetimeMethod::dp: return detail::retime_dp(problem, *chain);
+    case RetimeMethod::lp: return detail::retime_lp(problem, *chain);
+    case RetimeMethod::ipopt: return detail::retime_ipopt(problem, *chain, start);
+    case RetimeMethod::ascent: return detail::retime_ascent(problem, *chain, start);
+    case RetimeMethod::automatic: break;
+  }
+  if (applicable(problem, *chain, RetimeMethod::earliest)) return detail::retime_earliest(problem, *chain);
+  if (applicable(problem, *chain, RetimeMethod::dp)) return detail::retime_dp(problem, *chain);
+  Retimed best = detail::retime_ascent(problem, *chain, start);
+  if (applicable(problem, *chain, RetimeMethod::ipopt)) {
+    Retimed ip = detail::retime_ipopt(problem, *chain, best.times);
+    if (ip.reward > best.reward) best = std::move(ip);
+  }
+  best.proved = false;
+  return best;
+}
+
+}  // namespace teamtask::timing

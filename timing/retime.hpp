@@ -1,0 +1,73 @@
+#pragma once
+// Path re-timing: for a fixed order of one agent's tasks, the start times that
+// maximise sum_k c_k(tau_k) subject to SPEC 2's constraints
+//   tau_1 >= avail + travel(start, j_1),
+//   tau_{k+1} >= tau_k + duration_k + travel(j_k, j_{k+1}),
+//   start_k <= tau_k <= end_k,  tau_m + duration_m + travel(j_m, home) <= return_by.
+// Fuel does not depend on the times, so this is the best score of the path.
+// Methods (docs/timing.md):
+//   earliest  the earliest feasible times: optimal when every reward is non-increasing
+//   dp        dynamic programming over breakpoints: exact for piecewise-linear rewards
+//   lp        Clp linear program: exact for rewards concave and piecewise linear on the window
+//   ipopt     Ipopt interior point: smooth and concave piecewise-linear rewards; a local
+//             optimum (global when the objective is concave), serialised (not thread-safe)
+//   ascent    block-coordinate ascent with the 1-D solvers of best_time.hpp: any reward, local
+//   automatic earliest, else dp, else the better of ipopt and ascent (not proved)
+
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "model/problem.hpp"
+
+namespace teamtask::timing {
+
+enum class RetimeMethod { automatic, earliest, dp, lp, ipopt, ascent };
+
+const char* to_string(RetimeMethod method);
+
+struct Retimed {
+  std::vector<double> times;  ///< per path position
+  double reward = 0.0;        ///< sum of c_k(tau_k)
+  bool proved = false;        ///< the method proves these times optimal
+  RetimeMethod method = RetimeMethod::automatic;  ///< the method that produced them
+};
+
+/// The feasible bounds of each position after propagating the chain both
+/// ways (lower = earliest times, upper = latest times), and the minimal
+/// separation gap[k] = duration_k + travel(k, k+1) between positions k, k+1.
+struct Chain {
+  std::vector<TaskIndex> tasks;
+  std::vector<double> lower, upper, gap;
+  int size() const { return static_cast<int>(tasks.size()); }
+};
+
+/// nullopt when the order has no feasible times.
+std::optional<Chain> make_chain(const Problem& problem, AgentIndex agent, std::span<const TaskIndex> order);
+
+/// Can `method` re-time this chain (exactly for earliest/dp/lp)? ipopt needs
+/// each reward smooth or concave piecewise linear; ascent and automatic take any.
+bool applicable(const Problem& problem, const Chain& chain, RetimeMethod method);
+
+/// Re-times `order` for `agent`; nullopt when the order is infeasible.
+/// `start` (optional, same length) seeds the local methods.
+/// Throws std::invalid_argument when `method` is not applicable.
+std::optional<Retimed> retime_path(const Problem& problem, AgentIndex agent, std::span<const TaskIndex> order,
+                                   RetimeMethod method = RetimeMethod::automatic,
+                                   std::span<const double> start = {});
+
+namespace detail {
+Retimed retime_earliest(const Problem& problem, const Chain& chain);
+Retimed retime_dp(const Problem& problem, const Chain& chain);
+Retimed retime_lp(const Problem& problem, const Chain& chain);
+Retimed retime_ipopt(const Problem& problem, const Chain& chain, std::span<const double> start);
+Retimed retime_ascent(const Problem& problem, const Chain& chain, std::span<const double> start);
+double total_reward(const Problem& problem, const Chain& chain, std::span<const double> times);
+/// Is the reward concave on the task's window (piecewise linear, slopes non-increasing)?
+bool concave_piecewise_linear(const Task& task);
+/// Is the reward twice continuously differentiable (exponential, gaussian revisit)?
+bool smooth(const Task& task);
+}  // namespace detail
+
+}  // namespace teamtask::timing

@@ -1,0 +1,48 @@
+// Exact re-timing of a fixed order with piecewise-linear rewards by dynamic
+// programming over breakpoints. With F_k(t) the best reward of positions
+// 1..k when position k starts at t, and G_k its running maximum
+// (G_k(t) = max_{s <= t} F_k(s): position k may start at any earlier time),
+//   F_1(t)     = c_1(t)                                  on [L_1, U_1]
+//   F_{k+1}(t) = c_{k+1}(t) + G_k(min(t - gap_k, U_k))    on [L_{k+1}, U_{k+1}]
+// All are continuous piecewise linear, so each is exact as a breakpoint list
+// (at most the sum of the rewards' breakpoints). The optimum is G_m(U_m); the
+// times are recovered backwards, each the earliest maximiser of F_k on
+// [L_k, min(U_k, tau_{k+1} - gap_k)].
+
+#include <algorithm>
+
+#include "timing/piecewise_linear.hpp"
+#include "timing/retime.hpp"
+
+namespace teamtask::timing::detail {
+
+Retimed retime_dp(const Problem& problem, const Chain& chain) {
+  const int m = chain.size();
+  Retimed out{.times = std::vector<double>(m), .proved = true, .method = RetimeMethod::dp};
+  if (m == 0) return out;
+  std::vector<PiecewiseLinear> best_at(m);  // F_k
+  PiecewiseLinear prefix;                   // G_{k-1}
+  for (int k = 0; k < m; ++k) {
+    const Task& task = problem.task(chain.tasks[k]);
+    const PiecewiseLinear reward =
+        PiecewiseLinear(reward_breakpoints(task)).restricted(chain.lower[k], chain.upper[k]);
+    if (k == 0) {
+      best_at[k] = reward;
+    } else {
+      // G_{k-1} is constant beyond U_{k-1}; restricted() extends it so.
+      const PiecewiseLinear before = prefix.shifted(chain.gap[k - 1]).restricted(chain.lower[k], chain.upper[k]);
+      best_at[k] = reward + before;
+    }
+    prefix = best_at[k].running_max();
+  }
+  double bound = chain.upper[m - 1];
+  for (int k = m; k-- > 0;) {
+    const ScorePoint p = best_at[k].argmax(chain.lower[k], std::max(chain.lower[k], bound));
+    out.times[k] = p.t;
+    if (k > 0) bound = std::min(chain.upper[k - 1], p.t - chain.gap[k - 1]);
+  }
+  out.reward = total_reward(problem, chain, out.times);
+  return out;
+}
+
+}  // namespace teamtask::timing::detail
