@@ -5,7 +5,7 @@ add_library(teamtask_cli_lib methods.cpp cmd_generate.cpp cmd_import.cpp cmd_sol
   campaign/summary.cpp cmd_bench.cpp bench/scaling.cpp arguments.cpp)
 teamtask_target(teamtask_cli_lib)
 target_link_libraries(teamtask_cli_lib PUBLIC teamtask_model CLI11::CLI11
-  PRIVATE teamtask_io teamtask_instances teamtask_verify teamtask_scoring teamtask_sga)
+  PRIVATE teamtask_io teamtask_instances teamtask_verify teamtask_scoring teamtask_timing teamtask_sga)
 target_link_libraries(teamtask_cli_lib PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
 
 # Campaigns shard across MPI ranks when MPI is available (mpirun -np K teamtask campaign ...).

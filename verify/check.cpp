@@ -14,7 +14,7 @@
 namespace teamtask::verify {
 namespace {
 
-constexpr std::array<std::pair<ViolationKind, const char*>, 14> kNames{{
+constexpr std::array<std::pair<ViolationKind, const char*>, 17> kNames{{
     {ViolationKind::instance_mismatch, "instance_mismatch"},
     {ViolationKind::unknown_agent, "unknown_agent"},
     {ViolationKind::duplicate_agent, "duplicate_agent"},
@@ -28,6 +28,9 @@ constexpr std::array<std::pair<ViolationKind, const char*>, 14> kNames{{
     {ViolationKind::window, "window"},
     {ViolationKind::return_deadline, "return_deadline"},
     {ViolationKind::objective_mismatch, "objective_mismatch"},
+    {ViolationKind::insertion_window, "insertion_window"},
+    {ViolationKind::insertion_reward, "insertion_reward"},
+    {ViolationKind::insertion_shortfall, "insertion_shortfall"},
     {ViolationKind::bound_below_objective, "bound_below_objective"},
 }};
 

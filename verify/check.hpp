@@ -26,6 +26,10 @@ enum class ViolationKind {
   return_deadline,     ///< back at home after return_by
   objective_mismatch,  ///< reported objective differs from the recomputed one
   bound_below_objective,  ///< a reported bound below the objective
+  // Only from audit_insertions (verify --timing):
+  insertion_window,     ///< a recorded insertion time outside its window [lo, hi]
+  insertion_reward,     ///< a recorded reward that is not c_j(time)
+  insertion_shortfall,  ///< a recorded time scoring below the window's best by more than the tolerance
 };
 const char* to_string(ViolationKind kind);
 

@@ -3,6 +3,8 @@
 //   structure.cpp  ids, agents, lengths, conflicts, bundle size, compatibility
 //   schedule.cpp   the feasibility walk of SPEC 2 (arrival, window, return)
 //   objective.cpp  the objective of SPEC 2, recomputed from scratch
+//   reward.cpp     c_j(t) for every score kind
+//   timing.cpp     the eq. 2.2 audit of recorded insertions (verify --timing)
 //   format.cpp     numbers and message prefixes
 // Not installed and not part of the module's interface.
 
@@ -21,6 +23,9 @@ std::optional<Violation> check_structure(const Problem& problem, const SolutionR
 /// Time checks (arrival, window, return_deadline), in ViolationKind order.
 /// Requires check_structure() to have passed.
 std::optional<Violation> check_schedule(const Problem& problem, const SolutionRecord& solution);
+
+/// c_j(t): reward of task j started at t, for every score kind (reward.cpp).
+double reward(const Task& task, double t);
 
 /// Path score S_i (SPEC 2) of agent `i` following `record` at its times.
 /// Requires known task ids and matching lengths.

@@ -1,6 +1,7 @@
 // The objective of SPEC 2, written from the SPEC alone (no shared code with
-// scoring/): S_i = sum of value_j * exp(-discount_j * (t_j - start_j)) minus
-// the fuel cost; objective = sum over agents of S_i.
+// scoring/): S_i = sum of the rewards c_j(t_j) (reward.cpp; by default
+// value_j * exp(-discount_j * (t_j - start_j))) minus the fuel cost;
+// objective = sum over agents of S_i.
 
 #include <cmath>
 #include <stdexcept>
@@ -18,7 +19,7 @@ double path_score(const Problem& problem, AgentIndex i, const AgentRecord& recor
   Point at = agent.start;
   for (std::size_t k = 0; k < record.path.size(); ++k) {
     const Task& task = problem.task(problem.task_index(record.path[k]));
-    reward += task.value * std::exp(-task.discount * (record.times[k] - task.start));
+    reward += detail::reward(task, record.times[k]);
     switch (problem.fuel_model()) {
       case FuelModel::constant:
         flown += problem.distance(agent.start, task.pos);  // whatever the order
