@@ -19,6 +19,7 @@ struct GenerateArgs {
   std::string network = "full";
   std::string profile = "teamtask";
   std::string fuel_model = "constant";
+  std::string score = "exponential";
   int max_bundle = 0;
   int count = 1;
   std::string out;
@@ -38,6 +39,9 @@ void run_generate(GenerateArgs& args) {
     throw InputError("--fuel-model: expected constant or path, got '" + args.fuel_model + "'");
   }
   o.fuel_model = args.fuel_model == "path" ? FuelModel::path : FuelModel::constant;
+  const auto score = instances::parse_score_mode(args.score);
+  if (!score) throw InputError("--score: expected one of the score modes, got '" + args.score + "'");
+  o.score = *score;
   if (args.max_bundle != 0) o.max_bundle = args.max_bundle;
   if (args.count < 1) throw InputError("--count: expected a count >= 1");
   if (const auto problems = o.validate(); !problems.empty()) throw InputError(problems.front());
@@ -82,6 +86,12 @@ void add_generate(CLI::App& app) {
       ->default_val("teamtask");
   cmd->add_option("--fuel-model", args->fuel_model, "Fuel model: constant or path")
       ->default_val("constant");
+  std::string modes;
+  for (const auto& m : instances::score_mode_names()) modes += (modes.empty() ? "" : ", ") + m;
+  cmd->add_option("--score", args->score,
+                  "Task score functions (docs/instances.md): " + modes + "; the agents and tasks "
+                  "are those of the default, only the scores differ")
+      ->default_val("exponential");
   cmd->add_option("--out,-o", args->out, "Output file (or folder when --count > 1)")->required();
   cmd->callback([args] { run_generate(*args); });
 }

@@ -5,6 +5,7 @@ add_library(teamtask_instances
   sampling.cpp
   networks.cpp
   generate.cpp
+  scores.cpp
   text_lines.cpp
   import.cpp)
 teamtask_target(teamtask_instances)

@@ -34,7 +34,7 @@ constexpr std::array<std::pair<NetworkShape, const char*>, 6> kShapes{{
 
 /// Independent random streams of one seed, so that e.g. changing the number
 /// of tasks leaves the agents unchanged (rng.hpp, Rng(seed, stream)).
-enum Stream : std::uint64_t { kAgentStream = 1, kTaskStream = 2, kNetworkStream = 3 };
+enum Stream : std::uint64_t { kAgentStream = 1, kTaskStream = 2, kNetworkStream = 3, kScoreStream = 4 };
 
 /// Sizes beyond these are almost certainly typing mistakes.
 constexpr int kMaxAgents = 100000;
@@ -44,6 +44,7 @@ std::string instance_name(const GeneratorOptions& o) {
   std::string name = std::string(to_string(o.family)) + "-a" + std::to_string(o.agents) + "-t" +
                      std::to_string(o.tasks) + "-s" + std::to_string(o.seed);
   if (o.profile == Profile::mit) name += "-mit";
+  if (o.score != ScoreMode::exponential) name += std::string("-") + to_string(o.score);
   return name;
 }
 
@@ -56,6 +57,7 @@ std::string provenance(const GeneratorOptions& o, int max_bundle) {
   json += ",\"seed\":" + std::to_string(o.seed);
   json += ",\"max_bundle\":" + std::to_string(max_bundle);
   json += ",\"network\":\"" + std::string(to_string(o.network)) + "\"";
+  if (o.score != ScoreMode::exponential) json += ",\"score\":\"" + std::string(to_string(o.score)) + "\"";
   json += ",\"generator\":\"teamtask-instances/1\"}";
   return json;
 }
@@ -153,6 +155,8 @@ Problem generate(const GeneratorOptions& options) {
   data.fuel_model = options.fuel_model;
   data.agents = detail::make_agents(params, options.agents, agent_rng);
   data.tasks = detail::make_tasks(params, options.tasks, task_rng);
+  Rng score_rng(options.seed, kScoreStream);
+  detail::draw_scores(data.tasks, options.score, score_rng);
   data.compatibility = detail::used_compatibility(params, data.tasks);
   data.network = detail::make_network(options.network, options.agents, options.range, network_rng);
   data.extensions["x-generator"] = provenance(options, data.max_bundle);

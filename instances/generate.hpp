@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "instances/scores.hpp"
 #include "model/problem.hpp"
 
 namespace teamtask::instances {
@@ -37,6 +38,7 @@ struct GeneratorOptions {
   double range = 0.0;                     ///< for NetworkShape::range (m)
   Profile profile = Profile::teamtask;
   FuelModel fuel_model = FuelModel::constant;
+  ScoreMode score = ScoreMode::exponential;  ///< task score functions (scores.hpp)
   /// Every problem in the options; returns one message per problem (empty: valid).
   std::vector<std::string> validate() const;
 };
