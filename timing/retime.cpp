@@ -61,7 +61,7 @@ double total_reward(const Problem& problem, const Chain& chain, std::span<const 
 }
 
 Retimed retime_earliest(const Problem& problem, const Chain& chain) {
-  Retimed r{.times = chain.lower, .proved = true, .method = RetimeMethod::earliest};
+  Retimed r{.times = chain.lower, .method = RetimeMethod::earliest};
   r.reward = total_reward(problem, chain, r.times);
   r.proved = std::all_of(chain.tasks.begin(), chain.tasks.end(),
                          [&](TaskIndex j) { return reward_non_increasing(problem.task(j)); });
@@ -94,8 +94,8 @@ bool applicable(const Problem& problem, const Chain& chain, RetimeMethod method)
   };
   switch (method) {
     case RetimeMethod::automatic:
+    case RetimeMethod::earliest:  // always feasible; optimal only for non-increasing rewards
     case RetimeMethod::ascent: return true;
-    case RetimeMethod::earliest: return all([](const Task& t) { return reward_non_increasing(t); });
     case RetimeMethod::dp: return all([](const Task& t) { return reward_piecewise_linear(t); });
     case RetimeMethod::lp: return all([](const Task& t) { return detail::concave_piecewise_linear(t); });
     case RetimeMethod::ipopt:
@@ -121,13 +121,19 @@ std::optional<Retimed> retime_path(const Problem& problem, AgentIndex agent, std
     case RetimeMethod::ascent: return detail::retime_ascent(problem, *chain, start);
     case RetimeMethod::automatic: break;
   }
-  if (applicable(problem, *chain, RetimeMethod::earliest)) return detail::retime_earliest(problem, *chain);
+  Retimed earliest = detail::retime_earliest(problem, *chain);
+  if (earliest.proved) return earliest;
   if (applicable(problem, *chain, RetimeMethod::dp)) return detail::retime_dp(problem, *chain);
+  // No exact method: the best of local searches from the given times and
+  // from the global DP on sampled rewards.
   Retimed best = detail::retime_ascent(problem, *chain, start);
+  const Retimed sampled = detail::retime_sampled_dp(problem, *chain);
+  Retimed polished = detail::retime_ascent(problem, *chain, sampled.times);
   if (applicable(problem, *chain, RetimeMethod::ipopt)) {
-    Retimed ip = detail::retime_ipopt(problem, *chain, best.times);
-    if (ip.reward > best.reward) best = std::move(ip);
+    Retimed ip = detail::retime_ipopt(problem, *chain, polished.times);
+    if (ip.reward > polished.reward) polished = std::move(ip);
   }
+  if (polished.reward > best.reward) best = std::move(polished);
   best.proved = false;
   return best;
 }

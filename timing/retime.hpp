@@ -12,7 +12,8 @@
 //   ipopt     Ipopt interior point: smooth and concave piecewise-linear rewards; a local
 //             optimum (global when the objective is concave), serialised (not thread-safe)
 //   ascent    block-coordinate ascent with the 1-D solvers of best_time.hpp: any reward, local
-//   automatic earliest, else dp, else the better of ipopt and ascent (not proved)
+//   automatic earliest, else dp, else the best of ascent from the given times and
+//             the DP on densely sampled rewards polished by ascent and Ipopt (not proved)
 
 #include <optional>
 #include <span>
@@ -63,6 +64,9 @@ Retimed retime_dp(const Problem& problem, const Chain& chain);
 Retimed retime_lp(const Problem& problem, const Chain& chain);
 Retimed retime_ipopt(const Problem& problem, const Chain& chain, std::span<const double> start);
 Retimed retime_ascent(const Problem& problem, const Chain& chain, std::span<const double> start);
+/// The DP on each reward's piecewise-linear interpolation at dense samples
+/// (a global heuristic for non-piecewise-linear rewards; not a proof).
+Retimed retime_sampled_dp(const Problem& problem, const Chain& chain);
 double total_reward(const Problem& problem, const Chain& chain, std::span<const double> times);
 /// Is the reward concave on the task's window (piecewise linear, slopes non-increasing)?
 bool concave_piecewise_linear(const Task& task);

@@ -9,23 +9,29 @@
 // times are recovered backwards, each the earliest maximiser of F_k on
 // [L_k, min(U_k, tau_{k+1} - gap_k)].
 
+// For other rewards (retime_sampled_dp) the same programme runs on their
+// piecewise-linear interpolation at dense samples: a global heuristic whose
+// times are then polished on the true rewards (retime.cpp).
+
 #include <algorithm>
 
 #include "timing/piecewise_linear.hpp"
 #include "timing/retime.hpp"
 
 namespace teamtask::timing::detail {
+namespace {
 
-Retimed retime_dp(const Problem& problem, const Chain& chain) {
+constexpr int kSamplesPerWindow = 400;
+
+/// The optimal times of the chain for the piecewise-linear rewards `rewards`
+/// (one per position, each on [lower_k, upper_k]).
+std::vector<double> dp_times(const Chain& chain, const std::vector<PiecewiseLinear>& rewards) {
   const int m = chain.size();
-  Retimed out{.times = std::vector<double>(m), .proved = true, .method = RetimeMethod::dp};
-  if (m == 0) return out;
+  std::vector<double> times(static_cast<std::size_t>(m));
   std::vector<PiecewiseLinear> best_at(m);  // F_k
   PiecewiseLinear prefix;                   // G_{k-1}
   for (int k = 0; k < m; ++k) {
-    const Task& task = problem.task(chain.tasks[k]);
-    const PiecewiseLinear reward =
-        PiecewiseLinear(reward_breakpoints(task)).restricted(chain.lower[k], chain.upper[k]);
+    const PiecewiseLinear& reward = rewards[static_cast<std::size_t>(k)];
     if (k == 0) {
       best_at[k] = reward;
     } else {
@@ -38,9 +44,45 @@ Retimed retime_dp(const Problem& problem, const Chain& chain) {
   double bound = chain.upper[m - 1];
   for (int k = m; k-- > 0;) {
     const ScorePoint p = best_at[k].argmax(chain.lower[k], std::max(chain.lower[k], bound));
-    out.times[k] = p.t;
+    times[k] = p.t;
     if (k > 0) bound = std::min(chain.upper[k - 1], p.t - chain.gap[k - 1]);
   }
+  return times;
+}
+
+}  // namespace
+
+Retimed retime_dp(const Problem& problem, const Chain& chain) {
+  Retimed out{.proved = true, .method = RetimeMethod::dp};
+  std::vector<PiecewiseLinear> rewards;
+  for (int k = 0; k < chain.size(); ++k) {
+    const Task& task = problem.task(chain.tasks[k]);
+    rewards.push_back(PiecewiseLinear(reward_breakpoints(task)).restricted(chain.lower[k], chain.upper[k]));
+  }
+  if (chain.size() > 0) out.times = dp_times(chain, rewards);
+  out.reward = total_reward(problem, chain, out.times);
+  return out;
+}
+
+Retimed retime_sampled_dp(const Problem& problem, const Chain& chain) {
+  Retimed out{.proved = false, .method = RetimeMethod::ascent};
+  std::vector<PiecewiseLinear> rewards;
+  for (int k = 0; k < chain.size(); ++k) {
+    const Task& task = problem.task(chain.tasks[k]);
+    const double lo = chain.lower[k];
+    const double hi = chain.upper[k];
+    std::vector<double> at;
+    for (int s = 0; s <= kSamplesPerWindow; ++s) at.push_back(lo + (hi - lo) * s / kSamplesPerWindow);
+    for (const ScorePeak& p : task.score.peaks) {  // revisit peaks are sampled exactly
+      if (p.time > lo && p.time < hi) at.push_back(p.time);
+    }
+    std::sort(at.begin(), at.end());
+    at.erase(std::unique(at.begin(), at.end()), at.end());
+    std::vector<ScorePoint> points;
+    for (const double t : at) points.push_back({t, reward_at(task, t)});
+    rewards.emplace_back(std::move(points));
+  }
+  if (chain.size() > 0) out.times = dp_times(chain, rewards);
   out.reward = total_reward(problem, chain, out.times);
   return out;
 }
