@@ -19,12 +19,14 @@ struct ScorePeak {
   double time = 0.0;
   double width = 1.0;   ///< > 0
   double weight = 1.0;  ///< >= 0
+  friend bool operator==(const ScorePeak&, const ScorePeak&) = default;
 };
 
 /// A breakpoint (t, r) of a `piecewise` score.
 struct ScorePoint {
   double t = 0.0;
   double r = 0.0;  ///< reward, >= 0
+  friend bool operator==(const ScorePoint&, const ScorePoint&) = default;
 };
 
 struct ScoreFunction {
@@ -46,6 +48,8 @@ struct ScoreFunction {
   std::vector<ScorePoint> points;    ///< piecewise: at least one, t strictly increasing
 
   bool is_default() const { return kind == Kind::exponential; }
+  /// Equal as written (unused members of the kind included).
+  friend bool operator==(const ScoreFunction&, const ScoreFunction&) = default;
 };
 
 const char* to_string(ScoreFunction::Kind kind);

@@ -45,6 +45,7 @@ struct InsertionRecord {
   double hi = 0.0;      ///< window end (may be below lo by the time tolerance)
   double time = 0.0;    ///< chosen start time
   double reward = 0.0;  ///< c_j(time) as the method computed it
+  friend bool operator==(const InsertionRecord&, const InsertionRecord&) = default;
 };
 
 struct Solution {

@@ -49,6 +49,11 @@ const std::vector<BadFixture>& fixtures() {
       {"duplicate_json_key", "tasks[2].value"},
       {"bad_network_kind", "network.kind"},
       {"mistyped_return_by", "agents[1].return_by"},
+      {"bad_score_kind", "tasks[2].score.kind"},
+      {"revisit_zero_width", "tasks[1].score.peaks[0].width"},
+      {"piecewise_unsorted", "tasks[4].score.points[2][0]"},
+      {"score_unknown_key", "tasks[0].score.floor"},
+      {"revisit_bad_shape", "tasks[5].score.shape"},
   };
   return list;
 }

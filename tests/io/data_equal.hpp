@@ -48,6 +48,7 @@ inline void expect_same_data(const Problem::Data& a, const Problem::Data& b) {
     expect_same_point(x.pos, y.pos);
     EXPECT_EQ(x.discount, y.discount);
     EXPECT_EQ(x.vel, y.vel);
+    EXPECT_TRUE(x.score == y.score) << "score of task " << x.id;
   }
   EXPECT_EQ(a.compatibility, b.compatibility);
   EXPECT_EQ(a.network.kind, b.network.kind);
@@ -75,6 +76,7 @@ inline void expect_same_record(const SolutionRecord& a, const SolutionRecord& b)
   EXPECT_EQ(a.stats.bytes, b.stats.bytes);
   EXPECT_EQ(a.stats.extra, b.stats.extra);
   EXPECT_EQ(a.options, b.options);
+  EXPECT_TRUE(a.insertions == b.insertions) << "x-insertions differ";
 }
 
 }  // namespace teamtask::test
