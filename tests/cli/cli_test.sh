@@ -50,6 +50,31 @@ case "$scenario" in
         grep -q "^OK" "$work/out" || fail "verify printed no OK line"
       done
     done ;;
+  timing_audit)
+    # Issue 6: eq. 2.2 insertions pass verify --timing; t = lo on revisit
+    # tasks is caught; --retime never lowers the objective; bad --score is 2.
+    expect 2 "$TEAMTASK" generate --agents 3 --tasks 9 --score cubic --out "$work/x.json"
+    grep -q -- "--score" "$work/out" || fail "bad --score not named"
+    [ ! -e "$work/x.json" ] || fail "output written despite the error"
+    "$TEAMTASK" generate --family uniform --agents 5 --tasks 30 --seed 2 --score revisit-gaussian --out "$work/i.json" >/dev/null || fail generate
+    grep -q '"kind": "revisit"' "$work/i.json" || fail "no revisit scores written"
+    for m in sga cbba cnp; do
+      expect 0 "$TEAMTASK" solve "$work/i.json" --method $m --record-insertions --out "$work/$m.json"
+      expect 0 "$TEAMTASK" verify --timing "$work/i.json" "$work/$m.json"
+      grep -q "insertions re-solved" "$work/out" || fail "$m: no insertion audit line"
+      grep -q "paths re-timed" "$work/out" || fail "$m: no path audit line"
+    done
+    expect 0 "$TEAMTASK" solve "$work/i.json" --method sga --timing earliest --record-insertions --out "$work/e.json"
+    expect 1 "$TEAMTASK" verify --timing "$work/i.json" "$work/e.json"
+    grep -q "insertion_shortfall" "$work/out" || fail "earliest timing not reported short"
+    expect 0 "$TEAMTASK" solve "$work/i.json" --method sga --retime --out "$work/r.json"
+    expect 0 "$TEAMTASK" verify "$work/i.json" "$work/r.json"
+    python3 - "$work/sga.json" "$work/r.json" <<'PY' || fail "--retime lowered the objective"
+import json, sys
+a, b = (json.load(open(f))["objective"] for f in sys.argv[1:3])
+sys.exit(0 if b >= a - 1e-9 * max(1, abs(a)) else 1)
+PY
+    expect 2 "$TEAMTASK" solve "$work/i.json" --method sga --timing late --out "$work/y.json" ;;
   tampered_objective_fails_verify)
     "$TEAMTASK" generate --family uniform --agents 4 --tasks 20 --seed 5 --out "$work/i.json" >/dev/null
     "$TEAMTASK" solve "$work/i.json" --method sga --out "$work/s.json" >/dev/null
