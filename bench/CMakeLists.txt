@@ -15,3 +15,5 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_cbba.cpp AND TARGET teamtask_cbba)
     LIBS teamtask_cbba teamtask_sga teamtask_scoring teamtask_instances teamtask_model
          benchmark::benchmark_main)
 endif()
+teamtask_bench(bench_timing SOURCES bench_timing.cpp
+  LIBS teamtask_scoring teamtask_timing teamtask_instances teamtask_model benchmark::benchmark_main)

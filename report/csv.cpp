@@ -89,6 +89,11 @@ void CsvRow::fail(std::string_view column, const std::string& what) const {
                    std::string(column) + "': " + what);
 }
 
+bool CsvRow::has(std::string_view column) const {
+  const auto& header = table_->header;
+  return std::find(header.begin(), header.end(), column) != header.end();
+}
+
 const std::string& CsvRow::text(std::string_view column) const {
   const auto& header = table_->header;
   const auto it = std::find(header.begin(), header.end(), column);

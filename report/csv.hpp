@@ -31,6 +31,8 @@ class CsvRow {
   CsvRow(const CsvTable& table, std::size_t index) : table_(&table), index_(index) {}
 
   std::size_t line() const { return table_->lines[index_]; }
+  /// Does the table have this column (for optional columns)?
+  bool has(std::string_view column) const;
   /// The raw text of `column` (possibly empty). Throws InputError when the
   /// table has no such column.
   const std::string& text(std::string_view column) const;

@@ -1,5 +1,6 @@
 // Orchestration: read the CSV files, compute, render, write atomically.
 
+#include "report/score_table.hpp"
 #include "report/report.hpp"
 
 #include <filesystem>
@@ -35,6 +36,7 @@ Section results_section(const std::vector<ResultRow>& rows) {
   s.tables = {method_table(summary), reference_gap_table(summary), family_table(summary),
               reference_table(summary)};
   if (!summary.cbba_rounds.empty()) s.tables.push_back(rounds_table(summary));
+  if (auto scores = score_table(rows)) s.tables.push_back(std::move(*scores));
   add_plot(s, plot_gap_distribution(rows, summary), "No gap distribution: no row has a gap.");
   add_plot(s, plot_gap_vs_size(rows, summary), "No gap-vs-size plot: no row has a gap.");
   add_plot(s, plot_runtime_vs_size(rows, summary),

@@ -67,6 +67,7 @@ std::vector<ResultRow> parse_results(const std::string& text, const std::string&
     if (row.reference_kind != ReferenceKind::none && !row.reference) {
       csv.fail("reference", "expected a number since reference_kind is '" + kind + "'");
     }
+    if (csv.has("score") && !csv.text("score").empty()) row.score = csv.text("score");
     rows.push_back(std::move(row));
   }
   return rows;

@@ -31,6 +31,7 @@ struct MethodKey {
 struct ResultRow {
   std::string instance;            ///< instance name
   std::string family;              ///< generator family
+  std::string score = "exponential";  ///< task score mode (optional column `score`)
   long long agents = 0;            ///< N_a
   long long tasks = 0;             ///< N_t
   long long max_bundle = 0;        ///< L_t

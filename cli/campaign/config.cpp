@@ -69,10 +69,10 @@ class Reader {
     for (const auto& [key, value] : b.items()) {
       static const std::vector<std::string> known{"family",     "agents",      "tasks",
                                                   "max_bundle", "seeds",       "fuel_model",
-                                                  "network",    "profile"};
+                                                  "network",    "profile",     "score"};
       if (std::find(known.begin(), known.end(), key) == known.end()) {
         fail(path + "." + key, "one of family, agents, tasks, max_bundle, seeds, fuel_model, "
-                               "network, profile (unknown key)");
+                               "network, profile, score (unknown key)");
       }
     }
     InstanceBlock out;
@@ -89,6 +89,14 @@ class Reader {
       }
     }
     if (b.contains("network")) out.networks = list<std::string>(b, path, "network", false);
+    if (b.contains("score")) {
+      out.scores.clear();
+      for (const std::string& s : list<std::string>(b, path, "score", false)) {
+        const auto mode = instances::parse_score_mode(s);
+        if (!mode) fail(path + ".score", "a score mode (exponential, linear, revisit-gaussian, ...), got '" + s + "'");
+        out.scores.push_back(*mode);
+      }
+    }
     if (b.contains("profile")) {
       const json& p = b.at("profile");
       if (!p.is_string() || (p != "teamtask" && p != "mit")) fail(path + ".profile", "teamtask or mit");
@@ -121,6 +129,12 @@ class Reader {
       const json& w = m.at("when");
       const std::string at = path + ".when";
       if (!w.is_object()) fail(at, "an object");
+      for (const auto& [key, value] : w.items()) {
+        static const std::vector<std::string> known{"max_agents", "max_tasks", "max_bundle", "families", "scores"};
+        if (std::find(known.begin(), known.end(), key) == known.end()) {
+          fail(at + "." + key, "one of max_agents, max_tasks, max_bundle, families, scores (unknown key)");
+        }
+      }
       auto limit = [&](const char* key) -> std::optional<int> {
         if (!w.contains(key)) return std::nullopt;
         const auto v = list<int>(w, at, key, true);
@@ -131,6 +145,7 @@ class Reader {
       out.when.max_tasks = limit("max_tasks");
       out.when.max_bundle = limit("max_bundle");
       out.when.families = list<std::string>(w, at, "families", false);
+      if (w.contains("scores")) out.when.scores = list<std::string>(w, at, "scores", false);
     }
     return out;
   }

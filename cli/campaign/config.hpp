@@ -22,6 +22,7 @@ struct InstanceBlock {
   std::vector<FuelModel> fuel_models{FuelModel::constant};
   std::vector<std::string> networks{"full"};  ///< full | line | ring | star | tree | range:R
   instances::Profile profile = instances::Profile::teamtask;
+  std::vector<instances::ScoreMode> scores{instances::ScoreMode::exponential};  ///< generate --score
 };
 
 /// Which instances a method runs on (all limits inclusive; absent: no limit).
@@ -30,6 +31,7 @@ struct MethodFilter {
   std::optional<int> max_tasks;
   std::optional<int> max_bundle;
   std::vector<std::string> families;  ///< empty: every family
+  std::vector<std::string> scores;    ///< score modes admitted; empty: every mode
 };
 
 struct MethodSpec {

@@ -25,6 +25,7 @@ bool admits(const MethodFilter& f, const InstanceEntry& e) {
   if (f.max_agents && p.num_agents() > *f.max_agents) return false;
   if (f.max_tasks && p.num_tasks() > *f.max_tasks) return false;
   if (f.max_bundle && p.max_bundle() > *f.max_bundle) return false;
+  if (!f.scores.empty() && std::find(f.scores.begin(), f.scores.end(), e.score) == f.scores.end()) return false;
   return f.families.empty() ||
          std::find(f.families.begin(), f.families.end(), e.family) != f.families.end();
 }
@@ -50,6 +51,7 @@ std::vector<InstanceEntry> expand_instances(const Config& config, const std::str
       for (const int tasks : tasks_list) {
         for (const int bundle : bundles) {
           for (const FuelModel fuel : b.fuel_models) {
+           for (const instances::ScoreMode score : b.scores) {
             for (const std::string& network : b.networks) {
               for (const std::uint64_t seed : b.seeds) {
                 instances::GeneratorOptions o{.family = b.family,
@@ -57,7 +59,8 @@ std::vector<InstanceEntry> expand_instances(const Config& config, const std::str
                                               .tasks = tasks < 0 ? agents : tasks,
                                               .seed = seed,
                                               .profile = b.profile,
-                                              .fuel_model = fuel};
+                                              .fuel_model = fuel,
+                                              .score = score};
                 if (bundle > 0) o.max_bundle = bundle;
                 parse_network(network, o);
                 if (const auto problems = o.validate(); !problems.empty()) {
@@ -76,6 +79,7 @@ std::vector<InstanceEntry> expand_instances(const Config& config, const std::str
                     .problem = std::move(problem),
                     .name = name,
                     .family = instances::to_string(b.family),
+                    .score = instances::to_string(score),
                     .seed = seed,
                     .fuel_model = fuel_name,
                     .network = network,
@@ -83,6 +87,7 @@ std::vector<InstanceEntry> expand_instances(const Config& config, const std::str
                     .file = (std::filesystem::path(out_dir) / "instances" / (name + ".json")).string()});
               }
             }
+           }
           }
         }
       }
@@ -145,6 +150,7 @@ Row make_row(const Job& /*job*/, std::size_t index, const InstanceEntry& instanc
   return Row{.job = index,
              .instance = instance.name,
              .family = instance.family,
+             .score = instance.score,
              .fuel_model = instance.fuel_model,
              .network = instance.network,
              .method = method.spec.method,
@@ -181,7 +187,7 @@ std::string results_csv(std::vector<Row> rows) {
   std::string csv =
       "instance,family,agents,tasks,max_bundle,seed,fuel_model,network,diameter,method,options,"
       "status,objective,bound,reference,reference_kind,gap,runtime_s,rounds,messages,bytes,"
-      "verified\n";
+      "verified,score\n";
   for (const Row& r : rows) {
     const Reference& ref = refs[r.instance];
     const std::optional<double> reference = ref.optimum ? ref.optimum : ref.bound;
@@ -195,7 +201,7 @@ std::string results_csv(std::vector<Row> rows) {
            shortest_number(r.objective) + "," + optional_text(r.bound) + "," + optional_text(reference) +
            "," + kind + "," + optional_text(gap) + "," + shortest_number(r.runtime_s) + "," +
            optional_text(r.rounds) + "," + optional_text(r.messages) + "," +
-           optional_text(r.bytes) + "," + (r.verified ? "yes" : "no") + "\n";
+           optional_text(r.bytes) + "," + (r.verified ? "yes" : "no") + "," + r.score + "\n";
   }
   return csv;
 }

@@ -17,6 +17,7 @@ struct InstanceEntry {
   Problem problem;         ///< generated and renamed to `name`
   std::string name;        ///< unique in the campaign: generator name + L, fuel, network
   std::string family;
+  std::string score;       ///< score mode (generate --score)
   std::uint64_t seed = 0;
   std::string fuel_model;
   std::string network;
@@ -39,7 +40,7 @@ struct Job {
 /// One line of results.csv before the per-instance reference is known.
 struct Row {
   std::size_t job = 0;  ///< position in the job list (the row order)
-  std::string instance, family, fuel_model, network, method, options, status;
+  std::string instance, family, score, fuel_model, network, method, options, status;
   int agents = 0, tasks = 0, max_bundle = 0, diameter = 0;
   std::uint64_t seed = 0;
   double objective = 0.0;

@@ -79,10 +79,36 @@ constexpr const char* kScaling = R"({
   ]
 })";
 
-constexpr std::array<std::pair<const char*, const char*>, 3> kPresets{{
+// Issue 6: general score functions. Optimal (eq. 2.2) vs earliest (SPEC 3)
+// insertion timing, optimal re-timing of the final paths, and exact optima
+// where exact accepts the kind (piecewise-linear scores). A few minutes.
+constexpr const char* kTiming = R"({
+  "format": "teamtask-campaign/1",
+  "name": "timing",
+  "instances": [
+    {"family": ["uniform", "tight-windows", "return"], "agents": 4, "tasks": 12, "max_bundle": 3,
+     "seeds": [1, 2, 3], "score": ["linear", "revisit-triangular", "piecewise", "revisit-gaussian"]},
+    {"family": ["uniform", "clustered", "heterogeneous"], "agents": 10, "tasks": 60, "max_bundle": 5,
+     "seeds": [1, 2], "score": ["revisit-gaussian", "revisit-triangular", "mixed"]}
+  ],
+  "methods": [
+    {"method": "sga"},
+    {"method": "sga", "options": {"timing": "earliest"}},
+    {"method": "sga", "options": {"retime": true}},
+    {"method": "cbba"},
+    {"method": "cbba", "options": {"retime": true}},
+    {"method": "cnp"},
+    {"method": "cnp", "options": {"timing": "earliest"}},
+    {"method": "exact", "options": {"time-limit": 20},
+     "when": {"max_tasks": 12, "scores": ["linear", "revisit-triangular", "piecewise"]}}
+  ]
+})";
+
+constexpr std::array<std::pair<const char*, const char*>, 4> kPresets{{
     {"smoke", kSmoke},
     {"default", kDefault},
     {"scaling", kScaling},
+    {"timing", kTiming},
 }};
 
 }  // namespace
