@@ -114,11 +114,15 @@ bool reward_non_increasing(const Task& task) {
       });
     }
     case ScoreFunction::Kind::piecewise: {
-      const std::vector<ScorePoint> bp = reward_breakpoints(task);
-      for (std::size_t k = 1; k < bp.size(); ++k) {
-        if (bp[k].r > bp[k - 1].r) return false;
+      // The knots inside the window, then its end, never rising (no
+      // allocation: the timing solvers ask this per insertion).
+      double previous = interpolate(f.points, task.start);
+      for (const ScorePoint& p : f.points) {
+        if (p.t <= task.start || p.t >= task.end) continue;
+        if (p.r > previous) return false;
+        previous = p.r;
       }
-      return true;
+      return !(interpolate(f.points, task.end) > previous);
     }
   }
   return false;

@@ -13,13 +13,27 @@ int active_peaks(const ScoreFunction& f) {
 }
 
 /// Best of the window ends and the breakpoints inside (a piecewise-linear
-/// function attains its maximum over an interval at one of them).
+/// function attains its maximum over an interval at one of them). The knots
+/// are visited in place (no allocation: this is the inner loop of bundle
+/// building); ties go to the earliest time.
 TimedReward best_breakpoint(const Task& task, double lo, double hi) {
   TimedReward best{lo, reward_at(task, lo)};
-  for (const ScorePoint& p : reward_breakpoints(task)) {
-    if (p.t <= lo || p.t >= hi) continue;
-    const double r = reward_at(task, p.t);
-    if (r > best.reward) best = {p.t, r};
+  auto offer = [&](double t) {
+    if (t <= lo || t >= hi) return;
+    const double r = reward_at(task, t);
+    if (r > best.reward || (r == best.reward && t < best.time)) best = {t, r};
+  };
+  const ScoreFunction& f = task.score;
+  if (f.kind == ScoreFunction::Kind::piecewise) {
+    for (const ScorePoint& p : f.points) offer(p.t);
+  } else if (f.kind == ScoreFunction::Kind::revisit) {
+    for (const ScorePeak& p : f.peaks) {
+      offer(p.time - p.width);
+      offer(p.time);
+      offer(p.time + p.width);
+    }
+  } else if (f.kind == ScoreFunction::Kind::linear && f.slope > 0.0) {
+    offer(task.start + task.value / f.slope);
   }
   if (const double r = reward_at(task, hi); r > best.reward) best = {hi, r};
   return best;
