@@ -1,12 +1,99 @@
 #include "solvers/exact/agent_graph.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
+
+#include "model/error.hpp"
+#include "scoring/path_score.hpp"
+#include "solvers/exact/column.hpp"
+#include "timing/retime.hpp"
 
 namespace teamtask::exact {
 
+double RewardEnvelope::operator()(const Task& task, double at) const {
+  if (at >= hi) return reward_at(task, at);
+  // c is linear between consecutive breakpoints, so on [at, hi] it peaks at
+  // `at` or at a later breakpoint.
+  const auto next = std::upper_bound(t.begin(), t.end(), at);
+  const auto k = static_cast<std::size_t>(next - t.begin());
+  const double here = reward_at(task, std::max(at, t.front()));
+  return k < suffix.size() ? std::max(here, suffix[k]) : here;
+}
+
 double AgentGraph::reward(TaskIndex k, double t) const {
-  return discount[k] == 0.0 ? value[k] : value[k] * std::exp(-discount[k] * (t - start_time[k]));
+  if (plain[static_cast<std::size_t>(k)] != 0) {
+    return discount[k] == 0.0 ? value[k] : value[k] * std::exp(-discount[k] * (t - start_time[k]));
+  }
+  const Task& task = problem->task(k);
+  return retime ? envelope[static_cast<std::size_t>(k)](task, t) : reward_at(task, t);
+}
+
+std::string describe_score(const Task& task) {
+  const ScoreFunction& f = task.score;
+  std::ostringstream out;
+  out << to_string(f.kind);
+  switch (f.kind) {
+    case ScoreFunction::Kind::exponential: out << " (discount " << task.discount << ")"; break;
+    case ScoreFunction::Kind::linear: out << " (slope " << f.slope << ")"; break;
+    case ScoreFunction::Kind::revisit:
+      out << " (" << to_string(f.shape) << ", " << f.peaks.size() << (f.peaks.size() == 1 ? " peak)" : " peaks)");
+      break;
+    case ScoreFunction::Kind::piecewise: out << " (" << f.points.size() << " points)"; break;
+  }
+  return out.str();
+}
+
+void retime_column(const AgentGraph& g, Column& c) {
+  if (!g.retime) return;
+  const Problem& p = *g.problem;
+  if (const auto r = timing::retime_path(p, g.agent, c.order, timing::RetimeMethod::dp)) c.times = r->times;
+  // Else (only conceivable through rounding at the tolerance) the label's
+  // earliest times stay: feasible, and scored truly below.
+  c.score = scoring::evaluate_path(p, g.agent, c.order, c.times).score();
+  c.optimistic = std::max(c.optimistic, c.score);
+}
+
+bool earliest_times_exact(const Problem& problem, AgentIndex i) {
+  for (TaskIndex j = 0; j < problem.num_tasks(); ++j) {
+    if (problem.compatible(i, j) && !problem.reward_non_increasing(j)) return false;
+  }
+  return true;
+}
+
+void require_exact_scores(const Problem& problem, const std::string& method) {
+  if (problem.rewards_non_increasing()) return;
+  const std::string accepted =
+      "; accepted: for every agent, the tasks it may perform all have rewards that never increase "
+      "in their windows (any kind), or all have piecewise-linear rewards (linear, piecewise, "
+      "triangular revisit, exponential with discount 0); use sga, cbba or cnp for this instance";
+  for (AgentIndex i = 0; i < problem.num_agents(); ++i) {
+    TaskIndex rising = kNone;  // reward may increase in the window
+    TaskIndex curved = kNone;  // reward not piecewise linear
+    for (TaskIndex j = 0; j < problem.num_tasks(); ++j) {
+      if (!problem.compatible(i, j)) continue;
+      const bool ni = problem.reward_non_increasing(j);
+      const bool pl = reward_piecewise_linear(problem.task(j));
+      if (!ni && !pl) {
+        throw UnsupportedError("method '" + method + "' does not support task " +
+                               std::to_string(problem.task(j).id) + "'s " + describe_score(problem.task(j)) +
+                               " score: its reward can increase in its window and is not piecewise " +
+                               "linear, so no exact re-timing of a path containing it is available" +
+                               accepted);
+      }
+      if (!ni && rising == kNone) rising = j;
+      if (!pl && curved == kNone) curved = j;
+    }
+    if (rising != kNone && curved != kNone) {
+      throw UnsupportedError(
+          "method '" + method + "' does not support agent " + std::to_string(problem.agent(i).id) +
+          "'s mix of task " + std::to_string(problem.task(rising).id) + "'s " +
+          describe_score(problem.task(rising)) + " score (its reward can increase in its window) and task " +
+          std::to_string(problem.task(curved).id) + "'s " + describe_score(problem.task(curved)) +
+          " score (not piecewise linear): no exact re-timing of a path mixing them is available" + accepted);
+    }
+  }
 }
 
 namespace {
@@ -103,6 +190,37 @@ AgentGraph build_agent_graph(const Problem& problem, AgentIndex i) {
     g.min_in_fuel[k] = std::isfinite(best_f) ? best_f : 0.0;
   }
   g.triangle = triangle_holds(g, compatible);
+  g.problem = &problem;
+  g.plain.assign(nn, 0);
+  for (TaskIndex j = 0; j < n; ++j) {
+    g.plain[static_cast<std::size_t>(j)] = problem.task(j).score.is_default() ? 1 : 0;
+  }
+  g.retime = !earliest_times_exact(problem, i);
+  if (g.retime) {
+    g.envelope.assign(nn, {});
+    for (const TaskIndex j : compatible) {
+      const Task& t = problem.task(j);
+      RewardEnvelope& e = g.envelope[static_cast<std::size_t>(j)];
+      // Every start time of j on a feasible path of this agent is <= hi
+      // (window end, return deadline), up to the tolerance.
+      e.hi = t.end + kTimeTolerance;
+      if (g.has_return) {
+        const double back = g.triangle ? g.travel_home[j] : 0.0;
+        e.hi = std::min(e.hi, g.return_by - t.duration - back + kTimeTolerance);
+      }
+      e.hi = std::max(e.hi, t.start);
+      for (const ScorePoint& p : reward_breakpoints(t)) {
+        if (p.t < e.hi) e.t.push_back(p.t);
+      }
+      e.t.push_back(e.hi);
+      e.suffix.resize(e.t.size());
+      double best = -std::numeric_limits<double>::infinity();
+      for (std::size_t k = e.t.size(); k-- > 0;) {
+        best = std::max(best, reward_at(t, e.t[k]));
+        e.suffix[k] = best;
+      }
+    }
+  }
   double min_start = std::numeric_limits<double>::infinity();
   for (const TaskIndex m : compatible) min_start = std::min(min_start, g.travel_from_start[m]);
   // A task is usable when some path could contain it. Without the triangle

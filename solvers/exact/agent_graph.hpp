@@ -2,12 +2,29 @@
 // Per-agent data of the labeling algorithms: travel times and fuel of every
 // leg for one agent, with the facts that make pruning safe (triangle
 // inequality of the rounded travel times, smallest incoming leg per task).
+//
+// Score kinds (docs/exact.md, "Score kinds"): when every task the agent may
+// perform has a non-increasing reward, the labeling uses the rewards as they
+// are and earliest times are optimal. Otherwise (every such task must then be
+// piecewise linear) the labeling uses each task's non-increasing upper
+// envelope r^(t) = max_{s in [t, hi]} c(s) (an optimistic score), and every
+// column is re-timed exactly by timing::retime_path(dp) for its true score.
 
+#include <string>
 #include <vector>
 
 #include "model/problem.hpp"
 
 namespace teamtask::exact {
+
+/// The non-increasing upper envelope of a piecewise-linear reward on [start, hi]:
+/// value(t) = max_{s in [t, hi]} c(s) (c(t) itself for t >= hi).
+struct RewardEnvelope {
+  std::vector<double> t;       ///< breakpoints of c on [start, hi], ascending
+  std::vector<double> suffix;  ///< suffix[k] = max_{q >= k} c(t[q])
+  double hi = 0.0;
+  double operator()(const Task& task, double at) const;
+};
 
 /// Everything the labeling needs to extend paths of one agent; index = TaskIndex.
 struct AgentGraph {
@@ -37,14 +54,41 @@ struct AgentGraph {
   /// origin o (start or task), compatible task m and destination d (task or home):
   /// then "cannot reach d directly in time" means "cannot reach d at all".
   bool triangle = false;
+  /// The problem (for rewards other than the default exponential and re-timing).
+  const Problem* problem = nullptr;
+  /// Some task the agent may perform has a reward that can increase with
+  /// time: the labeling scores with the envelopes (optimistic), and columns
+  /// are re-timed by timing::retime_path(dp) for their true scores.
+  bool retime = false;
+  std::vector<char> plain;                 ///< per task: default exponential reward (closed form here)
+  std::vector<RewardEnvelope> envelope;    ///< per task, when retime: the optimistic reward
 
   double tt(TaskIndex j, TaskIndex k) const { return travel[static_cast<std::size_t>(j) * num_tasks + k]; }
   double leg(TaskIndex j, TaskIndex k) const {
     return path_fuel ? leg_fuel[static_cast<std::size_t>(j) * num_tasks + k] : 0.0;
   }
-  /// Reward of task k started at t.
+  /// Reward of task k started at t (when retime: its envelope, an upper
+  /// bound on the reward of any start time >= t, non-increasing in t).
   double reward(TaskIndex k, double t) const;
 };
+
+struct Column;
+/// When g.retime: re-times column c's order exactly (timing::retime_path, dp)
+/// and sets its times and true score (scoring::evaluate_path); keeps
+/// optimistic >= score. No-op otherwise.
+void retime_column(const AgentGraph& g, Column& c);
+
+/// Is agent i's path scoring exact with the rewards as they are and earliest
+/// times (every task it may perform has a non-increasing reward)?
+bool earliest_times_exact(const Problem& problem, AgentIndex i);
+
+/// Throws UnsupportedError naming `method`, a task id and its score kind unless,
+/// for every agent, the tasks it may perform all have non-increasing rewards or
+/// all have piecewise-linear rewards (the kinds `exact` and `lp-bound` solve exactly).
+void require_exact_scores(const Problem& problem, const std::string& method);
+
+/// "linear (slope -0.5)", "revisit (gaussian)", ...: a task's score kind for messages.
+std::string describe_score(const Task& task);
 
 /// Builds the graph of agent i. O(N_t^2) legs, O(N_t^3) for the triangle test
 /// (skipped, i.e. triangle = false, above 400 tasks).

@@ -1,12 +1,17 @@
 #include "solvers/exact/assignment.hpp"
 
+#include <optional>
+
 #include "model/error.hpp"
 #include "scoring/path_score.hpp"
+#include "solvers/exact/agent_graph.hpp"
 #include "solvers/exact/deadline.hpp"
 #include "solvers/exact/exact.hpp"
 #include "solvers/exact/master.hpp"
 #include "solvers/exact/phases.hpp"
 #include "solvers/exact/solution_build.hpp"
+#include "timing/best_time.hpp"
+#include "timing/retime.hpp"
 
 namespace teamtask::exact {
 namespace detail {
@@ -17,11 +22,20 @@ std::vector<Column> single_task_columns(const Problem& problem) {
     for (TaskIndex j = 0; j < problem.num_tasks(); ++j) {
       if (!problem.compatible(i, j)) continue;
       const TaskIndex path[] = {j};
-      const auto times = scoring::earliest_times(problem, i, path);
+      std::optional<std::vector<double>> times;
+      if (problem.reward_non_increasing(j)) {
+        times = scoring::earliest_times(problem, i, path);
+      } else if (const auto chain = timing::make_chain(problem, i, path)) {
+        // The best time in [earliest arrival, min(end, latest return)]:
+        // exact by the closed form (require_assignment checked it exists).
+        const timing::TimedReward best = timing::best_time(problem.task(j), chain->lower[0], chain->upper[0],
+                                                           timing::TimingSolver::closed_form);
+        times = std::vector<double>{best.time};
+      }
       if (!times) continue;
       const double score = scoring::evaluate_path(problem, i, path, *times).score();
       if (score <= 0.0) continue;
-      columns.push_back({.agent = i, .order = {j}, .times = *times, .score = score});
+      columns.push_back({.agent = i, .order = {j}, .times = *times, .score = score, .optimistic = score});
     }
   }
   return columns;
@@ -33,6 +47,18 @@ void require_assignment(const Problem& problem, const std::string& method) {
     throw UnsupportedError("method '" + method + "' solves only max_bundle = 1 (one task per agent); " +
                            "this instance has max_bundle = " + std::to_string(problem.max_bundle()) +
                            ": use --method exact");
+  }
+  for (TaskIndex j = 0; j < problem.num_tasks(); ++j) {
+    const Task& t = problem.task(j);
+    bool used = false;
+    for (AgentIndex i = 0; i < problem.num_agents() && !used; ++i) used = problem.compatible(i, j);
+    if (used && !timing::has_closed_form(t)) {
+      throw UnsupportedError("method '" + method + "' does not support task " + std::to_string(t.id) + "'s " +
+                             describe_score(t) + " score: its best start time has no exact closed form; " +
+                             "accepted: rewards non-increasing in their windows (any kind), piecewise-linear " +
+                             "rewards (linear, piecewise, triangular revisit) and gaussian revisit with one " +
+                             "peak; use sga, cbba or cnp for this instance");
+    }
   }
 }
 

@@ -27,7 +27,7 @@ AgentPricing price_pool(const std::vector<Column>& pool, const std::vector<doubl
   std::vector<std::pair<double, int>> found;
   for (int k = 0; k < static_cast<int>(pool.size()); ++k) {
     const Column& c = pool[static_cast<std::size_t>(k)];
-    double a = c.score;
+    double a = c.optimistic;
     for (const TaskIndex j : c.order) a -= pi[static_cast<std::size_t>(j)];
     out.upper = std::max(out.upper, a);
     if (a > mu + kReducedCostTolerance) found.emplace_back(a, k);

@@ -52,7 +52,7 @@ void keep_best(std::vector<Column>& columns, const std::vector<double>& pi, std:
   std::vector<std::pair<double, std::size_t>> order;
   order.reserve(columns.size());
   for (std::size_t k = 0; k < columns.size(); ++k) {
-    double a = columns[k].score;
+    double a = columns[k].optimistic;
     for (const TaskIndex j : columns[k].order) a -= pi[static_cast<std::size_t>(j)];
     order.emplace_back(-a, k);
   }
@@ -79,11 +79,11 @@ Deadline make_deadline(const Options& options) {
 Context start(const Problem& problem, const Options& /*options*/) {
   Context ctx;
   ctx.incumbent = sga::solve(problem);
-  ctx.incumbent_columns = to_columns(problem, ctx.incumbent);
   ctx.graphs.reserve(static_cast<std::size_t>(problem.num_agents()));
   for (AgentIndex i = 0; i < problem.num_agents(); ++i) {
     ctx.graphs.push_back(build_agent_graph(problem, i));
   }
+  ctx.incumbent_columns = to_columns(problem, ctx.graphs, ctx.incumbent);
   return ctx;
 }
 
@@ -143,7 +143,7 @@ void improve(const Problem& problem, Context& ctx, const std::vector<Column>& co
     Solution s = to_solution(problem, chosen, method);
     if (s.objective > ctx.incumbent.objective) {
       ctx.incumbent = std::move(s);
-      ctx.incumbent_columns = to_columns(problem, ctx.incumbent);
+      ctx.incumbent_columns = to_columns(problem, ctx.graphs, ctx.incumbent);
     }
   }
 }
@@ -152,6 +152,7 @@ void improve(const Problem& problem, Context& ctx, const std::vector<Column>& co
 
 Solution solve(const Problem& problem, const Options& options) {
   require_static_targets(problem, "exact");
+  require_exact_scores(problem, "exact");
   detail::check(options);
   const Deadline deadline = detail::make_deadline(options);
   detail::Context ctx = detail::start(problem, options);
@@ -183,7 +184,7 @@ Solution solve(const Problem& problem, const Options& options) {
       const double thr = z - (root.bound - root.term[ui]) - detail::tolerance(root.bound);
       if (ctx.have_pool) {
         for (const Column& c : ctx.pool[ui]) {
-          double a = c.score;
+          double a = c.optimistic;
           for (const TaskIndex j : c.order) a -= root.pi[static_cast<std::size_t>(j)];
           if (a >= thr) candidates.push_back(c);
         }

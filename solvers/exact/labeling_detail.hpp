@@ -132,7 +132,8 @@ inline double top_sum(std::vector<double>& gains, int slots) {
   return sum;
 }
 
-/// The column of the path ending at label `end` (times and score from the labels).
+/// The column of the path ending at label `end`: times and score from the
+/// labels, re-timed (retime_column) when the agent's rewards may increase.
 inline Column make_column(const AgentGraph& g, const std::vector<Label>& labels, int end) {
   Column c;
   c.agent = g.agent;
@@ -144,6 +145,8 @@ inline Column make_column(const AgentGraph& g, const std::vector<Label>& labels,
   std::reverse(c.times.begin(), c.times.end());
   const Label& last = labels[static_cast<std::size_t>(end)];
   c.score = last.score - closing_fuel(g, last);
+  c.optimistic = c.score;
+  if (g.retime) retime_column(g, c);
   return c;
 }
 

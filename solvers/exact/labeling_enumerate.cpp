@@ -4,6 +4,12 @@
 // at least the score wins (rewards never increase with time, fuel of the rest
 // does not depend on the past). A label is not extended when even its
 // completion bound cannot reach the threshold.
+//
+// When the agent's rewards may increase (g.retime), labels score with the
+// non-increasing envelopes (optimistic); a label ready earlier may then be
+// worse in truth, so there is no dominance: every order whose optimistic
+// bound reaches the threshold is generated and re-timed exactly, and each set
+// keeps its best true order (its optimistic score: the best over its orders).
 
 #include <algorithm>
 #include <unordered_map>
@@ -79,6 +85,10 @@ class Enumerator {
                         l.score - detail::closing_fuel(g_, l) > kPositiveScore &&
                         l.adjusted - detail::closing_fuel(g_, l) >= threshold_;
     if (!closes && l.bound < threshold_) return;
+    if (g_.retime) {
+      push(l, closes, queue);
+      return;
+    }
     // Pareto front of (ready, score) among labels with this set and last task.
     const std::uint64_t key = bits_.hash(scratch_.data()) * 31 + static_cast<std::uint64_t>(l.last);
     std::vector<int>& group = groups_[key];
@@ -98,12 +108,16 @@ class Enumerator {
       }
       ++b;
     }
+    group.push_back(push(l, closes, queue));
+  }
+
+  int push(const Label& l, bool closes, std::vector<int>& queue) {
     const int id = static_cast<int>(labels_.size());
     labels_.push_back(l);
     std::copy(scratch_.begin(), scratch_.end(), bits_.add());
-    group.push_back(id);
     if (closes) closings_.push_back(id);
     queue.push_back(id);
+    return id;
   }
 
   void check_clock() {
@@ -114,6 +128,10 @@ class Enumerator {
     EnumerationResult r;
     r.labels = created_;
     r.complete = !stopped_;
+    if (g_.retime) {
+      r.columns = best_true_orders();
+      return r;
+    }
     // One column per set: the best closed score over its last tasks and orders.
     std::unordered_map<std::uint64_t, std::vector<int>> best;  // set hash -> labels
     for (const int id : closings_) {
@@ -136,6 +154,35 @@ class Enumerator {
     r.columns.reserve(chosen.size());
     for (const int id : chosen) r.columns.push_back(detail::make_column(g_, labels_, id));
     return r;
+  }
+
+  /// Re-timing mode: per set, the closed order of best true score, with the
+  /// best optimistic score over the set's closed orders; sets in order of
+  /// their first closed label.
+  std::vector<Column> best_true_orders() {
+    std::vector<Column> out;
+    std::vector<int> representative;  // a closing label of each output set
+    std::unordered_map<std::uint64_t, std::vector<int>> slots;  // set hash -> output indices
+    for (const int id : closings_) {
+      Column c = detail::make_column(g_, labels_, id);
+      std::vector<int>& slot = slots[bits_.hash(bits_.at(id))];
+      bool placed = false;
+      for (const int k : slot) {
+        if (!bits_.equal(bits_.at(representative[static_cast<std::size_t>(k)]), bits_.at(id))) continue;
+        Column& o = out[static_cast<std::size_t>(k)];
+        const double optimistic = std::max(o.optimistic, c.optimistic);
+        if (c.score > o.score) o = std::move(c);
+        o.optimistic = optimistic;
+        placed = true;
+        break;
+      }
+      if (!placed) {
+        slot.push_back(static_cast<int>(out.size()));
+        representative.push_back(id);
+        out.push_back(std::move(c));
+      }
+    }
+    return out;
   }
 
   const AgentGraph& g_;

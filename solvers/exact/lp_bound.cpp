@@ -2,6 +2,7 @@
 // generation (column_generation.hpp), with a feasible solution from the
 // master MIP over the generated columns (or SGA's when better).
 
+#include "solvers/exact/agent_graph.hpp"
 #include "solvers/exact/exact.hpp"
 #include "solvers/exact/phases.hpp"
 #include "solvers/exact/solution_build.hpp"
@@ -10,6 +11,7 @@ namespace teamtask::exact {
 
 Solution lp_bound(const Problem& problem, const Options& options) {
   require_static_targets(problem, "lp-bound");
+  require_exact_scores(problem, "lp-bound");
   detail::check(options);
   const Deadline deadline = detail::make_deadline(options);
   detail::Context ctx = detail::start(problem, options);

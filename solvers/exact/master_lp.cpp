@@ -35,7 +35,7 @@ void MasterLp::add(const std::vector<Column>& columns) {
     rows.insert(rows.end(), c.order.begin(), c.order.end());
     rows.push_back(num_tasks_ + c.agent);
     starts.push_back(static_cast<CoinBigIndex>(rows.size()));
-    obj.push_back(-c.score);
+    obj.push_back(-c.optimistic);  // the LP relaxes with the optimistic scores
   }
   const std::vector<double> ones(rows.size(), 1.0);
   impl_->lp.addColumns(static_cast<int>(columns.size()), lower.data(), upper.data(), obj.data(),

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "scoring/path_score.hpp"
+#include "solvers/exact/labeling_detail.hpp"
 
 namespace teamtask::exact::detail {
 
@@ -14,22 +16,58 @@ Solution to_solution(const Problem& problem, const std::vector<Column>& chosen,
   for (const Column& c : chosen) {
     AgentPlan& plan = s.plans[static_cast<std::size_t>(c.agent)];
     plan.path = c.order;
-    auto times = scoring::earliest_times(problem, c.agent, c.order);
-    plan.times = times ? *times : c.times;
+    const bool earliest = std::all_of(c.order.begin(), c.order.end(),
+                                      [&](TaskIndex j) { return problem.reward_non_increasing(j); });
+    if (earliest) {
+      auto times = scoring::earliest_times(problem, c.agent, c.order);
+      plan.times = times ? *times : c.times;
+    } else {
+      plan.times = c.times;  // re-timed (retime_column / best time of a single task)
+    }
   }
   s.objective = scoring::objective(problem, s.plans);
   return s;
 }
 
-std::vector<Column> to_columns(const Problem& problem, const Solution& solution) {
+namespace {
+
+/// The labeling's (envelope) score of `order`, or -infinity when the labeling
+/// would not build it.
+double optimistic_score(const AgentGraph& g, const std::vector<TaskIndex>& order) {
+  const std::vector<double> zero(static_cast<std::size_t>(g.num_tasks), 0.0);
+  Label at;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    Label next;
+    if (!extend(g, zero, k == 0 ? nullptr : &at, kNone, order[k], next)) {
+      return -std::numeric_limits<double>::infinity();
+    }
+    at = next;
+  }
+  if (order.empty() || !can_close(g, at)) return -std::numeric_limits<double>::infinity();
+  return at.score - closing_fuel(g, at);
+}
+
+}  // namespace
+
+std::vector<Column> to_columns(const Problem& problem, const std::vector<AgentGraph>& graphs,
+                               const Solution& solution) {
   std::vector<Column> out;
   for (AgentIndex i = 0; i < static_cast<AgentIndex>(solution.plans.size()); ++i) {
     const AgentPlan& p = solution.plans[static_cast<std::size_t>(i)];
     if (p.path.empty()) continue;
-    out.push_back({.agent = i,
-                   .order = p.path,
-                   .times = p.times,
-                   .score = scoring::evaluate_path(problem, i, p.path, p.times).score()});
+    Column c{.agent = i,
+             .order = p.path,
+             .times = p.times,
+             .score = scoring::evaluate_path(problem, i, p.path, p.times).score()};
+    c.optimistic = c.score;
+    const AgentGraph& g = graphs[static_cast<std::size_t>(i)];
+    if (g.retime) {
+      c.optimistic = std::max(c.score, optimistic_score(g, c.order));
+      Column best = c;
+      retime_column(g, best);
+      if (best.score > c.score) c = std::move(best);
+    }
+    out.push_back(std::move(c));
   }
   return out;
 }

@@ -1,7 +1,16 @@
 # exact, lp-bound and assignment against an independent brute-force oracle
-# (brute_force.cpp) on random tiny instances and every instance family.
+# (brute_force.cpp) on random tiny instances and every instance family, with
+# every score kind (score_kinds_test.cpp).
 teamtask_test(test_exact
   SOURCES brute_force.cpp tiny.cpp oracle_test.cpp family_test.cpp assignment_test.cpp
-          time_limit_test.cpp labeling_test.cpp
-  LIBS teamtask_exact teamtask_sga teamtask_scoring teamtask_instances teamtask_verify
-       teamtask_model)
+          time_limit_test.cpp labeling_test.cpp score_kinds_test.cpp
+  LIBS teamtask_exact teamtask_sga teamtask_scoring teamtask_timing teamtask_instances
+       teamtask_verify teamtask_model)
+# The heuristics checked against the proved optimum, when they are built.
+foreach(method cbba cnp)
+  if(TARGET teamtask_${method})
+    string(TOUPPER ${method} upper)
+    target_link_libraries(test_exact PRIVATE teamtask_${method})
+    target_compile_definitions(test_exact PRIVATE TEAMTASK_TEST_${upper})
+  endif()
+endforeach()

@@ -26,6 +26,22 @@ Problem tiny_problem(std::uint64_t seed, const TinyOptions& options);
 Problem family_problem(instances::Family family, int agents, int tasks, std::uint64_t seed,
                        FuelModel fuel, int max_bundle = 0);
 
+/// Score functions for the tasks of an instance (issue 6).
+enum class ScoreMix {
+  linear_rising,       ///< linear, negative slope: the reward grows over the window
+  linear_falling,      ///< linear, positive slope (non-increasing, may reach 0)
+  triangular_one,      ///< triangular revisit, one peak near the window
+  triangular_two,      ///< triangular revisit, two peaks
+  piecewise,           ///< piecewise through 4 random points (not concave in general)
+  mixed,               ///< each task one of the above or exponential with discount 0
+  non_increasing,      ///< each task a non-increasing kind (linear, exponential, piecewise, revisit)
+  gaussian,            ///< gaussian revisit with two peaks (not accepted by exact)
+};
+const char* to_string(ScoreMix mix);
+
+/// `problem` with every task's score drawn from `mix` (deterministic in seed).
+Problem with_scores(const Problem& problem, ScoreMix mix, std::uint64_t seed);
+
 /// verify::check on the solution's record: empty when it holds, else the violation.
 std::string violation(const Problem& problem, const Solution& solution);
 
