@@ -2,8 +2,10 @@
 // Proved optima and upper bounds of SPEC 2 (issue 4), see docs/exact.md.
 //
 // Formulation: set packing over columns, a column being one agent's task set
-// (<= L_t compatible tasks) executed in its best order at the earliest times,
-// scored exactly. Columns come from a full enumeration when it is small, else
+// (<= L_t compatible tasks) executed in its best order at its best times
+// (earliest for non-increasing rewards, else re-timed exactly), scored exactly.
+// Score kinds (issue 6): see require_exact_scores (agent_graph.hpp) and
+// docs/exact.md "Score kinds". Columns come from a full enumeration when it is small, else
 // from column generation with labeling pricing followed by an enumeration of
 // the columns whose reduced cost leaves them a chance to beat the incumbent;
 // the master MIP is solved by CBC.
@@ -29,7 +31,8 @@ struct Options {
 /// `exact`: status `optimal` with bound = objective, or, when the time limit
 /// stops it, `feasible` with the best solution found (at least SGA's) and the
 /// best proved bound. stats.extra: columns, labels, cg_rounds, lp_bound.
-/// Throws UnsupportedError for moving targets, std::invalid_argument for bad options.
+/// Throws UnsupportedError for moving targets or score kinds it cannot solve
+/// exactly (require_exact_scores), std::invalid_argument for bad options.
 Solution solve(const Problem& problem, const Options& options = {});
 
 /// `lp-bound`: status `bound_only`; bound = the LP relaxation of the column
@@ -39,7 +42,8 @@ Solution lp_bound(const Problem& problem, const Options& options = {});
 
 /// `assignment` (L_t = 1 only): the optimal assignment by min-cost flow
 /// (LEMON NetworkSimplex) when LEMON is available, else by the CBC master.
-/// Status `optimal`. Throws UnsupportedError when max_bundle != 1 or targets move.
+/// Status `optimal`. Throws UnsupportedError when max_bundle != 1, targets move, or a
+/// task's best time has no closed form (gaussian revisit with several peaks).
 Solution assignment(const Problem& problem, const Options& options = {});
 
 /// The L_t = 1 optimum by LEMON's NetworkSimplex (min-cost flow). Throws

@@ -9,7 +9,9 @@
 //   Feillet, Dejax, Gendreau & Gueguen (2004); completion bounds prune labels.
 // - enumerate(): every task set whose best order reaches a threshold, each with
 //   its best order and earliest times (dominance only among labels with the
-//   same set and last task, on finish time and score).
+//   same set and last task, on finish time and score). When g.retime, labels
+//   score with the reward envelopes (optimistic), there is no dominance, and
+//   each set's column is its best order re-timed exactly (column.hpp).
 // Both stop at the deadline or label budget and then say so; price() still
 // returns a valid upper bound.
 
@@ -48,7 +50,9 @@ struct EnumerationResult {
 };
 
 /// Every task set of agent g.agent whose best order has score > 0 and adjusted
-/// score >= threshold (threshold = -infinity with pi = 0: all columns).
+/// score >= threshold (threshold = -infinity with pi = 0: all columns); when
+/// g.retime, scores and threshold are the optimistic ones, and every set with
+/// an order of true adjusted score >= threshold gets its best true order.
 EnumerationResult enumerate(const AgentGraph& g, std::span<const double> pi, double threshold,
                             const Deadline& deadline, long long label_budget);
 

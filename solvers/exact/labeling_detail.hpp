@@ -21,6 +21,9 @@ struct Label {
   double ready = 0.0;       ///< finish time of `last`
   double score = 0.0;       ///< rewards - fuel so far (no return leg)
   double adjusted = 0.0;    ///< score - sum of pi over the path
+  /// When g.retime: the true score (rewards - fuel) at these earliest times,
+  /// a lower bound on the prefix's true value (`score` is the optimistic one).
+  double exact = 0.0;
   double bound = 0.0;       ///< adjusted + completion bound
   bool alive = true;        ///< not dominated
   bool extended = false;    ///< children generated (or pruned by bound)
@@ -84,6 +87,7 @@ inline bool extend(const AgentGraph& g, std::span<const double> pi, const Label*
   out.ready = finish;
   out.score = (from == nullptr ? 0.0 : from->score) + gain;
   out.adjusted = (from == nullptr ? 0.0 : from->adjusted) + gain - pi[k];
+  if (g.retime) out.exact = (from == nullptr ? 0.0 : from->exact) + reward_at(g.problem->task(k), t) - fuel;
   out.alive = true;
   out.extended = false;
   return true;

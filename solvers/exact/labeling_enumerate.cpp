@@ -7,9 +7,12 @@
 //
 // When the agent's rewards may increase (g.retime), labels score with the
 // non-increasing envelopes (optimistic); a label ready earlier may then be
-// worse in truth, so there is no dominance: every order whose optimistic
-// bound reaches the threshold is generated and re-timed exactly, and each set
-// keeps its best true order (its optimistic score: the best over its orders).
+// worse in truth, so dominance needs more: M beats L (same set and last task)
+// when it is ready no later and its true score at its earliest times is at
+// least L's optimistic score. Every order whose optimistic bound reaches the
+// threshold is generated unless so dominated, closed orders are re-timed
+// exactly, and each set keeps its best true order (optimistic score: the best
+// over its kept orders).
 
 #include <algorithm>
 #include <unordered_map>
@@ -86,7 +89,7 @@ class Enumerator {
                         l.adjusted - detail::closing_fuel(g_, l) >= threshold_;
     if (!closes && l.bound < threshold_) return;
     if (g_.retime) {
-      push(l, closes, queue);
+      retimed_front(l, closes, queue);
       return;
     }
     // Pareto front of (ready, score) among labels with this set and last task.
@@ -102,6 +105,32 @@ class Enumerator {
       if (m.ready <= l.ready && m.score >= l.score) return;
       if (l.ready <= m.ready && l.score >= m.score) {
         labels_[static_cast<std::size_t>(other)].alive = false;
+        group[b] = group.back();
+        group.pop_back();
+        continue;
+      }
+      ++b;
+    }
+    group.push_back(push(l, closes, queue));
+  }
+
+  /// Re-timing mode: M (same set and last task) dominates L when it is ready
+  /// no later and its true score at earliest times is at least L's
+  /// optimistic score: any schedule of L's order and a completion is beaten
+  /// by M's prefix at earliest times with the same completion times.
+  void retimed_front(const Label& l, bool closes, std::vector<int>& queue) {
+    const std::uint64_t key = bits_.hash(scratch_.data()) * 31 + static_cast<std::uint64_t>(l.last);
+    std::vector<int>& group = groups_[key];
+    for (std::size_t b = 0; b < group.size();) {
+      const int other = group[b];
+      const Label& m = labels_[static_cast<std::size_t>(other)];
+      if (m.last != l.last || !bits_.equal(bits_.at(other), scratch_.data())) {
+        ++b;
+        continue;
+      }
+      if (m.ready <= l.ready && m.exact >= l.score) return;
+      if (l.ready <= m.ready && l.exact >= m.score) {
+        labels_[static_cast<std::size_t>(other)].alive = false;  // its closing too
         group[b] = group.back();
         group.pop_back();
         continue;
@@ -164,6 +193,7 @@ class Enumerator {
     std::vector<int> representative;  // a closing label of each output set
     std::unordered_map<std::uint64_t, std::vector<int>> slots;  // set hash -> output indices
     for (const int id : closings_) {
+      if (!labels_[static_cast<std::size_t>(id)].alive) continue;  // a dominating label closes
       Column c = detail::make_column(g_, labels_, id);
       std::vector<int>& slot = slots[bits_.hash(bits_.at(id))];
       bool placed = false;

@@ -3,8 +3,10 @@
 // tasks). A label's set holds the tasks it visited and those it can no longer
 // reach (Feillet et al. 2004), so M dominates L at the same last task when
 // set(M) is a subset of set(L), count(M) <= count(L), ready(M) <= ready(L) and
-// adjusted(M) >= adjusted(L): rewards never increase with time, so every
-// completion of L is a completion of M that scores at least as much.
+// adjusted(M) >= adjusted(L): the labeling's rewards never increase with time
+// (the rewards themselves, or their non-increasing envelopes when the agent
+// re-times, agent_graph.hpp), so every completion of L is a completion of M
+// that scores at least as much.
 
 #include <algorithm>
 #include <functional>
