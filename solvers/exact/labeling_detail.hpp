@@ -21,6 +21,9 @@ struct Label {
   double ready = 0.0;       ///< finish time of `last`
   double score = 0.0;       ///< rewards - fuel so far (no return leg)
   double adjusted = 0.0;    ///< score - sum of pi over the path
+  /// When g.retime: the true score (rewards - fuel) at these earliest times,
+  /// a lower bound on the prefix's true value (`score` is the optimistic one).
+  double exact = 0.0;
   double bound = 0.0;       ///< adjusted + completion bound
   bool alive = true;        ///< not dominated
   bool extended = false;    ///< children generated (or pruned by bound)
@@ -84,6 +87,7 @@ inline bool extend(const AgentGraph& g, std::span<const double> pi, const Label*
   out.ready = finish;
   out.score = (from == nullptr ? 0.0 : from->score) + gain;
   out.adjusted = (from == nullptr ? 0.0 : from->adjusted) + gain - pi[k];
+  if (g.retime) out.exact = (from == nullptr ? 0.0 : from->exact) + reward_at(g.problem->task(k), t) - fuel;
   out.alive = true;
   out.extended = false;
   return true;
@@ -132,7 +136,8 @@ inline double top_sum(std::vector<double>& gains, int slots) {
   return sum;
 }
 
-/// The column of the path ending at label `end` (times and score from the labels).
+/// The column of the path ending at label `end`: times and score from the
+/// labels, re-timed (retime_column) when the agent's rewards may increase.
 inline Column make_column(const AgentGraph& g, const std::vector<Label>& labels, int end) {
   Column c;
   c.agent = g.agent;
@@ -144,6 +149,8 @@ inline Column make_column(const AgentGraph& g, const std::vector<Label>& labels,
   std::reverse(c.times.begin(), c.times.end());
   const Label& last = labels[static_cast<std::size_t>(end)];
   c.score = last.score - closing_fuel(g, last);
+  c.optimistic = c.score;
+  if (g.retime) retime_column(g, c);
   return c;
 }
 

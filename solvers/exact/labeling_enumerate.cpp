@@ -4,6 +4,15 @@
 // at least the score wins (rewards never increase with time, fuel of the rest
 // does not depend on the past). A label is not extended when even its
 // completion bound cannot reach the threshold.
+//
+// When the agent's rewards may increase (g.retime), labels score with the
+// non-increasing envelopes (optimistic); a label ready earlier may then be
+// worse in truth, so dominance needs more: M beats L (same set and last task)
+// when it is ready no later and its true score at its earliest times is at
+// least L's optimistic score. Every order whose optimistic bound reaches the
+// threshold is generated unless so dominated, closed orders are re-timed
+// exactly, and each set keeps its best true order (optimistic score: the best
+// over its kept orders).
 
 #include <algorithm>
 #include <unordered_map>
@@ -79,6 +88,10 @@ class Enumerator {
                         l.score - detail::closing_fuel(g_, l) > kPositiveScore &&
                         l.adjusted - detail::closing_fuel(g_, l) >= threshold_;
     if (!closes && l.bound < threshold_) return;
+    if (g_.retime) {
+      retimed_front(l, closes, queue);
+      return;
+    }
     // Pareto front of (ready, score) among labels with this set and last task.
     const std::uint64_t key = bits_.hash(scratch_.data()) * 31 + static_cast<std::uint64_t>(l.last);
     std::vector<int>& group = groups_[key];
@@ -98,12 +111,42 @@ class Enumerator {
       }
       ++b;
     }
+    group.push_back(push(l, closes, queue));
+  }
+
+  /// Re-timing mode: M (same set and last task) dominates L when it is ready
+  /// no later and its true score at earliest times is at least L's
+  /// optimistic score: any schedule of L's order and a completion is beaten
+  /// by M's prefix at earliest times with the same completion times.
+  void retimed_front(const Label& l, bool closes, std::vector<int>& queue) {
+    const std::uint64_t key = bits_.hash(scratch_.data()) * 31 + static_cast<std::uint64_t>(l.last);
+    std::vector<int>& group = groups_[key];
+    for (std::size_t b = 0; b < group.size();) {
+      const int other = group[b];
+      const Label& m = labels_[static_cast<std::size_t>(other)];
+      if (m.last != l.last || !bits_.equal(bits_.at(other), scratch_.data())) {
+        ++b;
+        continue;
+      }
+      if (m.ready <= l.ready && m.exact >= l.score) return;
+      if (l.ready <= m.ready && l.exact >= m.score) {
+        labels_[static_cast<std::size_t>(other)].alive = false;  // its closing too
+        group[b] = group.back();
+        group.pop_back();
+        continue;
+      }
+      ++b;
+    }
+    group.push_back(push(l, closes, queue));
+  }
+
+  int push(const Label& l, bool closes, std::vector<int>& queue) {
     const int id = static_cast<int>(labels_.size());
     labels_.push_back(l);
     std::copy(scratch_.begin(), scratch_.end(), bits_.add());
-    group.push_back(id);
     if (closes) closings_.push_back(id);
     queue.push_back(id);
+    return id;
   }
 
   void check_clock() {
@@ -114,6 +157,10 @@ class Enumerator {
     EnumerationResult r;
     r.labels = created_;
     r.complete = !stopped_;
+    if (g_.retime) {
+      r.columns = best_true_orders();
+      return r;
+    }
     // One column per set: the best closed score over its last tasks and orders.
     std::unordered_map<std::uint64_t, std::vector<int>> best;  // set hash -> labels
     for (const int id : closings_) {
@@ -136,6 +183,36 @@ class Enumerator {
     r.columns.reserve(chosen.size());
     for (const int id : chosen) r.columns.push_back(detail::make_column(g_, labels_, id));
     return r;
+  }
+
+  /// Re-timing mode: per set, the closed order of best true score, with the
+  /// best optimistic score over the set's closed orders; sets in order of
+  /// their first closed label.
+  std::vector<Column> best_true_orders() {
+    std::vector<Column> out;
+    std::vector<int> representative;  // a closing label of each output set
+    std::unordered_map<std::uint64_t, std::vector<int>> slots;  // set hash -> output indices
+    for (const int id : closings_) {
+      if (!labels_[static_cast<std::size_t>(id)].alive) continue;  // a dominating label closes
+      Column c = detail::make_column(g_, labels_, id);
+      std::vector<int>& slot = slots[bits_.hash(bits_.at(id))];
+      bool placed = false;
+      for (const int k : slot) {
+        if (!bits_.equal(bits_.at(representative[static_cast<std::size_t>(k)]), bits_.at(id))) continue;
+        Column& o = out[static_cast<std::size_t>(k)];
+        const double optimistic = std::max(o.optimistic, c.optimistic);
+        if (c.score > o.score) o = std::move(c);
+        o.optimistic = optimistic;
+        placed = true;
+        break;
+      }
+      if (!placed) {
+        slot.push_back(static_cast<int>(out.size()));
+        representative.push_back(id);
+        out.push_back(std::move(c));
+      }
+    }
+    return out;
   }
 
   const AgentGraph& g_;
