@@ -28,15 +28,11 @@ namespace {
 
 double tol(double z) { return 1e-6 * std::max(1.0, std::abs(z)); }
 
-/// verify::check's first violation other than objective_mismatch (empty: the
-/// solution is feasible). verify/objective.cpp still scores every task with
-/// the exponential default, so its recomputed objective is wrong for other
-/// kinds; feasibility is checked first (ViolationKind order), and the
-/// objective is compared with scoring::objective by the callers.
+/// verify::check's first violation (empty: the independent checker accepts
+/// the solution, objective included: it has its own rewards of every kind).
 std::string infeasibility(const Problem& p, const Solution& s) {
   const verify::CheckReport r = verify::check(p, to_record(p, s));
-  if (r.ok() || r.violation->kind == verify::ViolationKind::objective_mismatch) return "";
-  return r.violation->message;
+  return r.ok() ? "" : r.violation->message;
 }
 
 /// Does some plan start a task later than its earliest feasible time?
