@@ -49,16 +49,22 @@ constexpr const char* kDefault = R"({
      "agents": 8, "tasks": 40, "max_bundle": 4, "seeds": [1, 2]},
     {"family": "tethered", "agents": [6, 12, 40], "seeds": [1, 2]},
     {"family": ["uniform", "tight-windows", "heterogeneous"], "agents": 20, "tasks": 100,
-     "max_bundle": 5, "seeds": [1, 2], "network": ["full", "tree"]}
+     "max_bundle": 5, "seeds": [1, 2], "network": ["full", "tree"]},
+    {"family": ["uniform", "tight-windows"], "agents": 4, "tasks": 12, "max_bundle": 3,
+     "seeds": [1, 2], "score": ["revisit-triangular", "piecewise", "revisit-gaussian"]}
   ],
   "methods": [
     {"method": "sga"},
+    {"method": "sga", "options": {"timing": "earliest"},
+     "when": {"scores": ["revisit-triangular", "piecewise", "revisit-gaussian"]}},
     {"method": "cbba"},
     {"method": "cbba", "options": {"bid-warping": true}},
     {"method": "cnp"},
     {"method": "cnp", "options": {"subcontract": true}},
-    {"method": "exact", "options": {"time-limit": 30}, "when": {"max_tasks": 40}},
-    {"method": "lp-bound", "options": {"time-limit": 30}},
+    {"method": "exact", "options": {"time-limit": 30},
+     "when": {"max_tasks": 40, "scores": ["exponential", "revisit-triangular", "piecewise"]}},
+    {"method": "lp-bound", "options": {"time-limit": 30},
+     "when": {"scores": ["exponential", "revisit-triangular", "piecewise"]}},
     {"method": "assignment", "when": {"max_bundle": 1}}
   ]
 })";

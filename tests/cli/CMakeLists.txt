@@ -28,3 +28,8 @@ if(EXISTS ${TEAMTASK_TEST_DATA}/bad/EXPECTED.tsv)
     set_tests_properties(cli.bad_input.${fixture} PROPERTIES ENVIRONMENT "${CLI_ENV}" TIMEOUT 60)
   endforeach()
 endif()
+
+# The presets' method filters against the exact methods' acceptance rules.
+if(TARGET teamtask_exact)
+  teamtask_test(test_presets SOURCES presets_test.cpp LIBS teamtask_cli_lib teamtask_exact teamtask_model)
+endif()
