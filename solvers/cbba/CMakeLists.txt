@@ -4,6 +4,7 @@ add_library(teamtask_cbba
   agent_state.cpp
   bundle.cpp
   consensus.cpp
+  lazy_bids.cpp
   release.cpp
   mailbox.cpp
   thread_pool.cpp

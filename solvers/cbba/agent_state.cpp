@@ -5,7 +5,8 @@
 namespace teamtask::cbba {
 
 AgentState::AgentState(const Problem& problem, AgentIndex self)
-    : self_(self),
+    : problem_(&problem),
+      self_(self),
       path_(problem, self),
       z_(static_cast<std::size_t>(problem.num_tasks()), kNone),
       y_(static_cast<std::size_t>(problem.num_tasks()), 0.0),
@@ -13,7 +14,12 @@ AgentState::AgentState(const Problem& problem, AgentIndex self)
       won_head_(static_cast<std::size_t>(problem.num_agents()), kNone),
       won_next_(static_cast<std::size_t>(problem.num_tasks()), kNone),
       won_prev_(static_cast<std::size_t>(problem.num_tasks()), kNone) {
-  levels.resize(static_cast<std::size_t>(problem.max_bundle()));
+  if (problem.fuel_model() == FuelModel::constant) {
+    lazy_bids.emplace(problem, self);
+  } else {
+    levels.resize(static_cast<std::size_t>(problem.max_bundle()));
+  }
+  prefixes_.reserve(static_cast<std::size_t>(problem.max_bundle()) + 1);
 }
 
 void AgentState::unlink(TaskIndex j) {
@@ -51,24 +57,51 @@ void AgentState::set_belief(TaskIndex j, AgentIndex winner, double bid) {
 }
 
 void AgentState::push_bundle(TaskIndex j, double score, double bid, int position, double time) {
-  assert(static_cast<int>(bundle_.size()) < static_cast<int>(levels.size()));
+  assert(static_cast<int>(bundle_.size()) < problem_->max_bundle());
   bundle_.push_back(j);
   bundle_bids_.push_back(bid);
   bundle_scores_.push_back(score);
   bundle_positions_.push_back(position);
+  bundle_times_.push_back(time);
   path_.insert(j, position, time);
 }
 
 void AgentState::truncate_bundle(int n) {
   assert(n >= 0 && n <= static_cast<int>(bundle_.size()));
+  if (n == static_cast<int>(bundle_.size())) return;
+  released_.assign(bundle_.begin() + n, bundle_.end());
   while (static_cast<int>(bundle_.size()) > n) {
     path_.remove(bundle_.back());
     bundle_.pop_back();
     bundle_bids_.pop_back();
     bundle_scores_.pop_back();
     bundle_positions_.pop_back();
+    bundle_times_.pop_back();
   }
   if (valid_levels > n + 1) valid_levels = n + 1;
+  if (prefixes_valid_ > n + 1) prefixes_valid_ = n + 1;
+  if (lazy_bids) lazy_bids->truncate(n, released_);
+}
+
+const scoring::PathState& AgentState::prefix_path(int n) {
+  assert(n >= 0 && n <= static_cast<int>(bundle_.size()));
+  if (n == static_cast<int>(bundle_.size())) return path_;
+  while (prefixes_valid_ <= n) {
+    const auto k = static_cast<std::size_t>(prefixes_valid_);
+    if (k == 0) {
+      if (prefixes_.empty()) prefixes_.emplace_back(*problem_, self_);  // never changes
+    } else {
+      // Replays the insert of b_ik into the prefix k-1 (times never move).
+      if (prefixes_.size() <= k) {
+        prefixes_.push_back(prefixes_[k - 1]);  // capacity reserved: no reallocation
+      } else {
+        prefixes_[k] = prefixes_[k - 1];
+      }
+      prefixes_[k].insert(bundle_[k - 1], bundle_positions_[k - 1], bundle_times_[k - 1]);
+    }
+    ++prefixes_valid_;
+  }
+  return prefixes_[static_cast<std::size_t>(n)];
 }
 
 void AgentState::trim_log(long long e) {

@@ -7,10 +7,12 @@
 
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "model/problem.hpp"
 #include "scoring/insertion.hpp"
+#include "solvers/cbba/lazy_bids.hpp"
 
 namespace teamtask::cbba {
 
@@ -50,6 +52,8 @@ class AgentState {
   const std::vector<double>& bundle_scores() const { return bundle_scores_; }
   /// The path gap bundle()[n] was inserted at (into the prefix of length n).
   const std::vector<int>& bundle_positions() const { return bundle_positions_; }
+  /// The start time of bundle()[n].
+  const std::vector<double>& bundle_times() const { return bundle_times_; }
   /// p_i and tau_i: tasks in execution order with fixed start times.
   const scoring::PathState& path() const { return path_; }
   /// z_i[j]: who agent i believes wins task j, kNone for nobody. Index: task.
@@ -71,10 +75,16 @@ class AgentState {
   /// from the path; z and y are the caller's business (eq. 2.7).
   void truncate_bundle(int n);
 
-  // --- bid cache (bundle.cpp) --------------------------------------------
-  /// levels[d]: c_ij of every still possible task for the prefix b_i1..b_id,
-  /// ascending task; valid for d < valid_levels. Times never move, so a
-  /// truncation back to length d finds its level d intact.
+  /// The path of the bundle prefix b_i1..b_in (n <= |b_i|), built on demand
+  /// and kept until a truncation shortens the bundle below it.
+  const scoring::PathState& prefix_path(int n);
+
+  // --- bid caches (bundle.cpp) -------------------------------------------
+  /// `constant` fuel (marginal gains diminish): the lazy cache, levels unused.
+  std::optional<LazyBids> lazy_bids;
+  /// Other fuel models: levels[d] holds c_ij of every still possible task
+  /// for the prefix b_i1..b_id, ascending task; valid for d < valid_levels.
+  /// Times never move, so a truncation back to length d finds its level d intact.
   std::vector<std::vector<Candidate>> levels;
   int valid_levels = 0;
 
@@ -99,12 +109,17 @@ class AgentState {
   void unlink(TaskIndex j);
   void link(TaskIndex j, AgentIndex a);
 
+  const Problem* problem_;
   AgentIndex self_;
   std::vector<TaskIndex> bundle_;
   std::vector<double> bundle_bids_;
   std::vector<double> bundle_scores_;
   std::vector<int> bundle_positions_;
+  std::vector<double> bundle_times_;
   scoring::PathState path_;
+  std::vector<scoring::PathState> prefixes_;  ///< prefix_path cache, valid below prefixes_valid_
+  int prefixes_valid_ = 0;
+  std::vector<TaskIndex> released_;           ///< scratch of truncate_bundle
   std::vector<AgentIndex> z_;   ///< [task]
   std::vector<double> y_;       ///< [task]
   std::vector<Stamp> s_;        ///< [agent]

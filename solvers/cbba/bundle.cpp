@@ -155,7 +155,36 @@ void compute_level(const Problem& problem, AgentState& agent, int d) {
   agent.valid_levels = d + 1;
 }
 
+namespace {
+
+/// build_bundle with the lazy cache (`constant` fuel, lazy_bids.hpp).
+int build_lazily(const Problem& problem, AgentState& agent, bool bid_warping) {
+  LazyBids& bids = *agent.lazy_bids;
+  if (!bids.started()) bids.start(agent.path());
+  const AgentIndex i = agent.self();
+  const int max_bundle = problem.max_bundle();
+  int added = 0;
+  while (static_cast<int>(agent.bundle().size()) < max_bundle) {
+    const bool capped = bid_warping && !agent.bundle().empty();
+    const LazyBids::BidRule rule{.capped = capped, .cap = capped ? agent.bundle_bids().back() : 0.0};
+    const LazyBids::Pick pick = bids.select(agent.path(), agent.z(), agent.y(), rule);
+    if (pick.task == kNone) break;
+    const scoring::Insertion ins = agent.path().gap_insertion(pick.task, pick.position);
+    assert(ins.feasible() && ins.marginal == pick.score);
+    assert(agent.path().best_insertion(pick.task).position == pick.position);
+    bids.take(pick.task);
+    agent.push_bundle(pick.task, pick.score, pick.bid, ins.position, ins.time);
+    agent.set_belief(pick.task, i, pick.bid);
+    ++added;
+  }
+  bids.end_build();
+  return added;
+}
+
+}  // namespace
+
 int build_bundle(const Problem& problem, AgentState& agent, bool bid_warping) {
+  if (agent.lazy_bids) return build_lazily(problem, agent, bid_warping);
   const AgentIndex i = agent.self();
   const int max_bundle = problem.max_bundle();
   const std::vector<AgentIndex>& z = agent.z();

@@ -1,9 +1,12 @@
 // Bundle building (seed 2.4, eq. 2.2-2.5) on hand-made states.
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "instances/generate.hpp"
 #include "solvers/cbba/agent_state.hpp"
+#include "solvers/cbba/bid_rule.hpp"
 #include "solvers/cbba/bundle.hpp"
 #include "tests/solvers/cbba/fixtures.hpp"
 
@@ -100,11 +103,21 @@ TEST(Bundle, LevelsShrinkAsThePathGrows) {
   });
   AgentState a(p, 0);
   build_bundle(p, a, false);
-  // Level 0 has all four; task 3 is infeasible once task 0 occupies t = 10
-  // and never appears again.
-  EXPECT_EQ(a.levels[0].size(), 4u);
-  EXPECT_EQ(a.levels[1].size(), 2u);  // tasks 1, 2
+  // Task 3 is possible on the empty path and infeasible once task 0 occupies
+  // t = 10 (its bound 70 comes up at depth 3, after tasks 1 and 2): dropped.
   EXPECT_EQ(a.bundle(), (V{0, 1, 2}));
+  ASSERT_TRUE(a.lazy_bids.has_value());
+  std::vector<LazyBids::Record> history;
+  a.lazy_bids->history(3, history);
+  ASSERT_EQ(history.size(), 2u);
+  EXPECT_TRUE(history[0].alive());
+  EXPECT_EQ(history[0].depth, 0);
+  EXPECT_EQ(history[0].score, 70.0);
+  EXPECT_FALSE(history[1].alive());
+  EXPECT_EQ(history[1].depth, 3);
+  // Tasks 1 and 2 were evaluated once more each (at the depth they were
+  // picked); nothing else was recomputed.
+  EXPECT_EQ(a.lazy_bids->evaluations(), 4 + 3);
 }
 
 // Path fuel: task A (x = 100, value 150) costs 100, c = 50; task B (x = 110,
@@ -150,7 +163,7 @@ TEST(Bundle, WarpedBidMustStillBeatTheWinner) {
   EXPECT_EQ(b.bundle(), (V{0, 1}));
 }
 
-// The cached level of every depth (best gap kept with its runner-up, refreshed
+// The path fuel model keeps exact levels: the cached level of every depth (best gap kept with its runner-up, refreshed
 // from the two new gaps) equals a fresh best_insertion into that prefix, also
 // after truncations and rebuilds with some tasks taken by another agent.
 TEST(Bundle, CachedLevelsEqualFreshBestInsertion) {
@@ -158,7 +171,7 @@ TEST(Bundle, CachedLevelsEqualFreshBestInsertion) {
   int checked = 0;
   for (const Family family : {Family::uniform, Family::clustered, Family::tight_windows,
                               Family::heterogeneous, Family::return_deadline}) {
-    for (const FuelModel fuel : {FuelModel::constant, FuelModel::path}) {
+    for (const FuelModel fuel : {FuelModel::path}) {  // constant: lazy cache, next test
       for (std::uint64_t seed = 1; seed <= 4; ++seed) {
         const Problem p = instances::generate({.family = family, .agents = 3, .tasks = 60,
                                                .seed = seed, .max_bundle = 8, .fuel_model = fuel});
@@ -193,6 +206,81 @@ TEST(Bundle, CachedLevelsEqualFreshBestInsertion) {
     }
   }
   EXPECT_GT(checked, 1000);
+}
+
+/// The pick of eq. 2.4 at depth d computed from scratch: a fresh
+/// best_insertion of every task into the prefix, winnable against (z0, y0).
+TaskIndex fresh_pick(const Problem& p, AgentState& a, int d, const std::vector<AgentIndex>& z0,
+                     const std::vector<double>& y0, bool warping, double& score) {
+  const scoring::PathState prefix = a.prefix_path(d);
+  TaskIndex best = kNone;
+  for (TaskIndex j = 0; j < p.num_tasks(); ++j) {
+    if (!p.compatible(a.self(), j)) continue;
+    if (std::find(a.bundle().begin(), a.bundle().begin() + d, j) != a.bundle().begin() + d) continue;
+    const scoring::Insertion ins = prefix.best_insertion(j);
+    if (!ins.feasible()) continue;
+    const double c = ins.marginal;
+    const double bid = (warping && d > 0) ? std::min(c, a.bundle_bids()[static_cast<std::size_t>(d - 1)]) : c;
+    if (!(bid > 0.0) || !beats(bid, a.self(), y0[j], z0[j])) continue;
+    if (best == kNone || c > score) {
+      best = j;
+      score = c;
+    }
+  }
+  return best;
+}
+
+// Constant fuel: the lazy cache (bounds from shorter prefixes, refreshed at
+// the top) picks exactly what a fresh evaluation of every task picks, at
+// every depth, after truncations and with beliefs that make some tasks
+// winnable only at some depths; with and without bid warping.
+TEST(Bundle, LazyPicksEqualFreshGreedy) {
+  using instances::Family;
+  int checked = 0;
+  for (const Family family : {Family::uniform, Family::clustered, Family::tight_windows,
+                              Family::heterogeneous, Family::return_deadline}) {
+    for (const bool warping : {false, true}) {
+      for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+        const Problem p = instances::generate({.family = family, .agents = 3, .tasks = 60,
+                                               .seed = seed, .max_bundle = 8});
+        for (AgentIndex i = 0; i < p.num_agents(); ++i) {
+          AgentState a(p, i);
+          ASSERT_TRUE(a.lazy_bids.has_value());
+          const AgentIndex other = i == 0 ? 1 : 0;
+          for (int pass = 0; pass < 4; ++pass) {
+            const std::vector<AgentIndex> z0 = a.z();
+            const std::vector<double> y0 = a.y();
+            const int from = static_cast<int>(a.bundle().size());
+            build_bundle(p, a, warping);
+            const int size = static_cast<int>(a.bundle().size());
+            for (int d = from; d <= size && d < p.max_bundle(); ++d) {
+              double score = 0.0;
+              const TaskIndex want = fresh_pick(p, a, d, z0, y0, warping, score);
+              if (d == size) {
+                EXPECT_EQ(want, kNone) << p.name() << " d=" << d;
+                continue;
+              }
+              EXPECT_EQ(want, a.bundle()[static_cast<std::size_t>(d)]) << p.name() << " d=" << d;
+              EXPECT_EQ(score, a.bundle_scores()[static_cast<std::size_t>(d)]) << p.name() << " d=" << d;
+              ++checked;
+            }
+            // Next pass: release the back half; the first choice goes to
+            // another agent for good, every third task to a modest bid that
+            // only high-value tasks beat.
+            const std::vector<TaskIndex> built = a.bundle();
+            const int keep = size / 2;
+            for (int n = keep; n < size; ++n) a.set_belief(built[static_cast<std::size_t>(n)], kNone, 0.0);
+            a.truncate_bundle(keep);
+            if (keep < size) a.set_belief(built[static_cast<std::size_t>(keep)], other, 1e12);
+            for (TaskIndex j = pass; j < p.num_tasks(); j += 3) {
+              if (a.z()[j] != i) a.set_belief(j, other, 20.0 + 10.0 * pass);
+            }
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 500);
 }
 
 }  // namespace

@@ -88,7 +88,9 @@ TEST_F(Release, LaterTaskOutbidByAMessageKeepsItsWinner) {
 TEST_F(Release, RebuildAfterReleaseUsesTheCachedPrefixLevel) {
   agent.set_belief(1, 1, 95.0);
   release_outbid(agent);
-  EXPECT_EQ(agent.valid_levels, 2);  // level 1 (prefix [0]) survived the truncation
+  // Constant fuel: the lazy cache keeps its records for the prefixes [] and [0].
+  ASSERT_TRUE(agent.lazy_bids.has_value());
+  EXPECT_EQ(agent.lazy_bids->deepest(), 1);
   EXPECT_EQ(build_bundle(problem, agent, false), 2);
   EXPECT_EQ(agent.bundle(), (V{0, 2, 3}));
   EXPECT_EQ(times(), (T{10, 30, 40}));

@@ -1,0 +1,205 @@
+#include "solvers/cbba/lazy_bids.hpp"
+
+#include <cassert>
+
+#include "solvers/cbba/bid_rule.hpp"
+
+namespace teamtask::cbba {
+
+LazyBids::LazyBids(const Problem& problem, AgentIndex self)
+    : problem_(&problem),
+      self_(self),
+      head_(static_cast<std::size_t>(problem.num_tasks()), -1),
+      heap_pos_(static_cast<std::size_t>(problem.num_tasks()), -1),
+      in_bundle_(static_cast<std::size_t>(problem.num_tasks()), 0) {}
+
+void LazyBids::start(const scoring::PathState& path) {
+  assert(!started_ && path.size() == 0);
+  started_ = true;
+  for (TaskIndex j = 0; j < problem_->num_tasks(); ++j) {
+    if (!problem_->compatible(self_, j)) continue;
+    const scoring::Insertion ins = path.gap_insertion(j, 0);  // the only gap
+    ++evaluations_;
+    if (!ins.feasible() || !(ins.marginal > 0.0)) continue;  // never a candidate
+    push_record(j, 0, ins);
+    heap_pos_[j] = static_cast<int>(heap_.size());
+    heap_.push_back({ins.marginal, j});
+  }
+  for (int n = static_cast<int>(heap_.size()) / 2 - 1; n >= 0; --n) sift_down(n);
+}
+
+void LazyBids::push_record(TaskIndex j, int depth, const scoring::Insertion& ins) {
+  const bool alive = ins.feasible() && ins.marginal > 0.0;
+  records_.push_back(Record{.score = alive ? ins.marginal : 0.0,
+                            .task = j,
+                            .position = alive ? ins.position : kNone,
+                            .depth = depth,
+                            .prev = head_[j]});
+  head_[j] = static_cast<int>(records_.size()) - 1;
+}
+
+void LazyBids::refresh(TaskIndex j, const scoring::PathState& path) {
+  const scoring::Insertion ins = path.best_insertion(j);
+  ++evaluations_;
+  push_record(j, path.size(), ins);
+  const Record& r = head(j);
+  if (!r.alive()) {
+    heap_remove(j);  // infeasible now or c_ij <= 0: never again at this depth or deeper
+    return;
+  }
+  const int n = heap_pos_[j];
+  heap_[static_cast<std::size_t>(n)].score = r.score;
+  sift_up(n);
+  sift_down(heap_pos_[j]);
+}
+
+bool LazyBids::winnable(TaskIndex j, double c, std::span<const AgentIndex> z,
+                        std::span<const double> y, const BidRule& rule) const {
+  // The bid is monotone in c, and so is `beats`: a bound that is not
+  // winnable proves the exact c_ij is not either.
+  const double bid = rule.bid(c);
+  return bid > 0.0 && beats(bid, self_, y[j], z[j]);
+}
+
+int LazyBids::uncertain_below(const Entry& top, int depth, std::span<const AgentIndex> z,
+                              std::span<const double> y, const BidRule& rule) {
+  // Every other candidate ranks behind `top` by its key, an upper bound of
+  // its c_ij; only a bound within the slack of top's exact c_ij that is not
+  // exact yet and could be winnable needs a look (usually none).
+  stack_.clear();
+  const int size = static_cast<int>(heap_.size());
+  for (int c = 1; c <= 2 && c < size; ++c) stack_.push_back(c);
+  while (!stack_.empty()) {
+    const int n = stack_.back();
+    stack_.pop_back();
+    const Entry& e = heap_[static_cast<std::size_t>(n)];
+    if (!may_exceed(e.score, top.score)) continue;  // nor anything below it
+    if (head(e.task).depth != depth && winnable(e.task, e.score, z, y, rule)) return n;
+    for (int c = 2 * n + 1; c <= 2 * n + 2 && c < size; ++c) stack_.push_back(c);
+  }
+  return -1;
+}
+
+LazyBids::Pick LazyBids::select(const scoring::PathState& path, std::span<const AgentIndex> z,
+                                std::span<const double> y, const BidRule& rule) {
+  const int depth = path.size();
+  while (!heap_.empty()) {
+    const Entry top = heap_.front();
+    const Record& r = head(top.task);
+    if (!winnable(top.task, r.score, z, y, rule)) {
+      // Beliefs of tasks outside the bundle do not change during a build and
+      // the warping cap only falls: not winnable for the rest of this build.
+      heap_remove(top.task);
+      aside_.push_back(top.task);
+      continue;
+    }
+    if (r.depth != depth) {
+      refresh(top.task, path);
+      continue;
+    }
+    const int n = uncertain_below(top, depth, z, y, rule);
+    if (n >= 0) {
+      refresh(heap_[static_cast<std::size_t>(n)].task, path);
+      continue;
+    }
+    return Pick{.task = top.task, .position = r.position, .score = r.score, .bid = rule.bid(r.score)};
+  }
+  return {};
+}
+
+void LazyBids::take(TaskIndex j) {
+  heap_remove(j);
+  in_bundle_[j] = 1;
+}
+
+void LazyBids::end_build() {
+  for (const TaskIndex j : aside_) heap_push(j);
+  aside_.clear();
+}
+
+void LazyBids::truncate(int n, std::span<const TaskIndex> released) {
+  assert(aside_.empty());
+  for (const TaskIndex j : released) in_bundle_[j] = 0;
+  // The arena's depths never decrease, so the records deeper than n (for
+  // prefixes that no longer exist) are exactly its tail.
+  while (!records_.empty() && records_.back().depth > n) {
+    const TaskIndex j = records_.back().task;
+    head_[j] = records_.back().prev;
+    records_.pop_back();
+    restore(j);
+  }
+  for (const TaskIndex j : released) restore(j);
+}
+
+void LazyBids::restore(TaskIndex j) {
+  if (in_bundle_[j] || head_[j] < 0) return;
+  const Record& h = head(j);
+  if (!h.alive()) return;  // dead for this prefix too (was never put back)
+  const int n = heap_pos_[j];
+  if (n < 0) {
+    heap_push(j);
+    return;
+  }
+  heap_[static_cast<std::size_t>(n)].score = h.score;  // an older, larger bound
+  sift_up(n);
+}
+
+void LazyBids::history(TaskIndex j, std::vector<Record>& out) const {
+  out.clear();
+  for (int r = head_[j]; r >= 0; r = records_[static_cast<std::size_t>(r)].prev) {
+    out.push_back(records_[static_cast<std::size_t>(r)]);
+  }
+  for (std::size_t a = 0, b = out.size(); a + 1 < b; ++a, --b) std::swap(out[a], out[b - 1]);
+}
+
+// --- indexed binary max-heap ---------------------------------------------
+
+void LazyBids::place(int n, const Entry& e) {
+  heap_[static_cast<std::size_t>(n)] = e;
+  heap_pos_[e.task] = n;
+}
+
+void LazyBids::sift_up(int n) {
+  const Entry e = heap_[static_cast<std::size_t>(n)];
+  while (n > 0) {
+    const int parent = (n - 1) / 2;
+    if (!ahead(e, heap_[static_cast<std::size_t>(parent)])) break;
+    place(n, heap_[static_cast<std::size_t>(parent)]);
+    n = parent;
+  }
+  place(n, e);
+}
+
+void LazyBids::sift_down(int n) {
+  const Entry e = heap_[static_cast<std::size_t>(n)];
+  const int size = static_cast<int>(heap_.size());
+  while (true) {
+    int c = 2 * n + 1;
+    if (c >= size) break;
+    if (c + 1 < size && ahead(heap_[static_cast<std::size_t>(c + 1)], heap_[static_cast<std::size_t>(c)])) ++c;
+    if (!ahead(heap_[static_cast<std::size_t>(c)], e)) break;
+    place(n, heap_[static_cast<std::size_t>(c)]);
+    n = c;
+  }
+  place(n, e);
+}
+
+void LazyBids::heap_push(TaskIndex j) {
+  heap_.push_back({head(j).score, j});
+  heap_pos_[j] = static_cast<int>(heap_.size()) - 1;
+  sift_up(static_cast<int>(heap_.size()) - 1);
+}
+
+void LazyBids::heap_remove(TaskIndex j) {
+  const int n = heap_pos_[j];
+  assert(n >= 0);
+  heap_pos_[j] = -1;
+  const Entry last = heap_.back();
+  heap_.pop_back();
+  if (n == static_cast<int>(heap_.size())) return;
+  place(n, last);
+  sift_up(n);
+  sift_down(heap_pos_[last.task]);
+}
+
+}  // namespace teamtask::cbba

@@ -1,0 +1,130 @@
+#pragma once
+// Lazy bid cache for the `constant` fuel model: the "accelerated greedy" of
+// Minoux (1978) applied to CBBA's bundle building (seed eq. 2.2-2.5).
+//
+// Under `constant` fuel the marginal fuel of a task is fixed and every gap of
+// a longer prefix is a gap of the shorter one or a piece of one with a later
+// earliest start, so c_ij never increases as the bundle grows (the property
+// docs/cbba.md already uses to drop tasks with c_ij <= 0 for good). A c_ij
+// computed for a shorter prefix is therefore an upper bound for the current
+// one. The candidates sit in a max-heap keyed by their latest c_ij; selection
+// refreshes only the top ones until the top is exact for the current prefix
+// and winnable. The pick is exactly eq. 2.4 over exact c_ij (highest c_ij,
+// lowest task on ties); a task within a relative 1e-9 of the pick is always
+// refreshed, so rounding in the bound cannot change it.
+//
+// Every evaluation is kept as a record (depth, c_ij, gap) on a per-task stack;
+// the records form one arena whose depths never decrease, so a truncation of
+// the bundle to length n pops exactly the records deeper than n and every
+// remaining one is again exact for its own prefix and an upper bound for the
+// current one.
+
+#include <algorithm>
+#include <cmath>
+#include <span>
+#include <vector>
+
+#include "model/problem.hpp"
+#include "scoring/insertion.hpp"
+
+namespace teamtask::cbba {
+
+/// May a c_ij whose upper bound is `bound` reach `c`? The bound is exact in
+/// exact arithmetic; the relative slack of 1e-9 absorbs rounding in the
+/// window arithmetic (a bound within it is always recomputed).
+inline bool may_exceed(double bound, double c) {
+  return bound + 1e-9 * std::max(1.0, std::abs(bound)) >= c;
+}
+
+class LazyBids {
+ public:
+  /// c_ij of one task for the bundle prefix of length `depth`.
+  struct Record {
+    double score;      ///< c_ij, when alive
+    TaskIndex task;
+    int position;      ///< best gap (SPEC 3); kNone: infeasible or c_ij <= 0 (dead at depth >= this)
+    int depth;         ///< prefix length it was computed for
+    int prev;          ///< older record of the same task, -1
+    bool alive() const { return position != kNone; }
+  };
+  /// The selection of eq. 2.4 at the current depth (task kNone: nothing winnable).
+  struct Pick {
+    TaskIndex task = kNone;
+    int position = kNone;
+    double score = 0.0;
+    double bid = 0.0;
+  };
+  /// What a bundle-building rule may bid: bid(c) = c or min(c, cap) (warping).
+  struct BidRule {
+    bool capped = false;
+    double cap = 0.0;
+    double bid(double c) const { return capped && cap < c ? cap : c; }
+  };
+
+  LazyBids(const Problem& problem, AgentIndex self);
+
+  /// Whether depth 0 has been evaluated (start()).
+  bool started() const { return started_; }
+  /// Evaluates every compatible task on the empty path (depth 0); tasks that
+  /// are infeasible or score <= 0 there are never candidates.
+  void start(const scoring::PathState& path);
+
+  /// eq. 2.4 at depth path.size(): the winnable task (bid > 0 beating
+  /// (y_ij, z_ij), SPEC 3) with the highest exact c_ij, lowest task on ties.
+  /// Candidates found not winnable are set aside until end_build().
+  Pick select(const scoring::PathState& path, std::span<const AgentIndex> z,
+              std::span<const double> y, const BidRule& rule);
+  /// The pick enters the bundle (leaves the candidates).
+  void take(TaskIndex j);
+  /// Returns the candidates set aside by select() (beliefs change between builds).
+  void end_build();
+  /// The bundle was truncated to length n; `released` are the tasks that left it.
+  void truncate(int n, std::span<const TaskIndex> released);
+
+  /// The records of task j, oldest (depth 0) first, into `out` (cleared).
+  void history(TaskIndex j, std::vector<Record>& out) const;
+  /// Depth of the newest record (-1 when none): every record is for a prefix this long or shorter.
+  int deepest() const { return records_.empty() ? -1 : records_.back().depth; }
+  /// Number of evaluations of c_ij so far (a statistic).
+  long long evaluations() const { return evaluations_; }
+
+ private:
+  struct Entry {
+    double score;
+    TaskIndex task;
+  };
+  static bool ahead(const Entry& a, const Entry& b) {
+    return a.score > b.score || (a.score == b.score && a.task < b.task);
+  }
+  const Record& head(TaskIndex j) const { return records_[static_cast<std::size_t>(head_[j])]; }
+  void push_record(TaskIndex j, int depth, const scoring::Insertion& ins);
+  /// Evaluates j on the current path (depth path.size()) and re-keys it.
+  void refresh(TaskIndex j, const scoring::PathState& path);
+  /// Puts j back among the candidates after a truncation (if alive, not in the bundle).
+  void restore(TaskIndex j);
+  /// The node of the heap that must be refreshed before `top` is certain, -1 if none.
+  int uncertain_below(const Entry& top, int depth, std::span<const AgentIndex> z,
+                      std::span<const double> y, const BidRule& rule);
+  bool winnable(TaskIndex j, double c, std::span<const AgentIndex> z, std::span<const double> y,
+                const BidRule& rule) const;
+
+  void heap_push(TaskIndex j);
+  void heap_remove(TaskIndex j);
+  void sift_up(int n);
+  void sift_down(int n);
+  void place(int n, const Entry& e);
+
+  const Problem* problem_;
+  AgentIndex self_;
+  bool started_ = false;
+  long long evaluations_ = 0;
+  std::vector<Record> records_;     ///< arena, depths non-decreasing
+  std::vector<int> head_;           ///< [task] newest record, -1: never a candidate
+  std::vector<Entry> heap_;         ///< candidates, max-heap by (c_ij desc, task asc)
+  std::vector<int> heap_pos_;       ///< [task] index in heap_, -1 when not in it
+  std::vector<char> in_bundle_;     ///< [task]
+  std::vector<TaskIndex> aside_;    ///< not winnable in the current build
+  std::vector<int> stack_;          ///< scratch of uncertain_below
+};
+
+}  // namespace teamtask::cbba
