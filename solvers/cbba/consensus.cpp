@@ -29,7 +29,9 @@ const char* to_string(Row row) {
   return "?";
 }
 
-Row classify(AgentIndex k, AgentIndex z_kj, AgentIndex i, AgentIndex z_ij) {
+namespace {
+
+inline Row classify_row(AgentIndex k, AgentIndex z_kj, AgentIndex i, AgentIndex z_ij) {
   // Receiver column: 0 = i, 1 = k, 2 = third agent, 3 = none.
   auto column = [&](AgentIndex z) { return z == i ? 0 : z == k ? 1 : z == kNone ? 3 : 2; };
   const int c = column(z_ij);
@@ -42,8 +44,9 @@ Row classify(AgentIndex k, AgentIndex z_kj, AgentIndex i, AgentIndex z_ij) {
   return z_ij == z_kj ? Row::m_m : Row::m_n;
 }
 
-Action decide(AgentIndex k, const BeliefView& sender, AgentIndex i, const BeliefView& receiver,
-              TaskIndex j) {
+/// decide(), inlined into the message loops.
+inline Action decide_row(AgentIndex k, const BeliefView& sender, AgentIndex i,
+                         const BeliefView& receiver, TaskIndex j) {
   const AgentIndex zk = sender.z[j];
   const AgentIndex zi = receiver.z[j];
   const double yk = sender.y[j];
@@ -53,7 +56,7 @@ Action decide(AgentIndex k, const BeliefView& sender, AgentIndex i, const Belief
   auto older = [&](AgentIndex a) { return receiver.s[a] > sender.s[a]; };
   auto higher = [&] { return beats(yk, zk, yi, zi); };
 
-  switch (classify(k, zk, i, zi)) {
+  switch (classify_row(k, zk, i, zi)) {
     case Row::k_i: return higher() ? Action::update : Action::leave;
     case Row::k_k: return Action::update;
     case Row::k_m: return (newer(zi) || higher()) ? Action::update : Action::leave;
@@ -80,6 +83,17 @@ Action decide(AgentIndex k, const BeliefView& sender, AgentIndex i, const Belief
     case Row::none_none: return Action::leave;
   }
   return Action::leave;
+}
+
+}  // namespace
+
+Row classify(AgentIndex k, AgentIndex z_kj, AgentIndex i, AgentIndex z_ij) {
+  return classify_row(k, z_kj, i, z_ij);
+}
+
+Action decide(AgentIndex k, const BeliefView& sender, AgentIndex i, const BeliefView& receiver,
+              TaskIndex j) {
+  return decide_row(k, sender, i, receiver, j);
 }
 
 void ReceiverMemory::init(const Problem& problem, AgentIndex self) {
@@ -132,50 +146,51 @@ void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Messa
       stable ? static_cast<long long>(msg.delta.size()) + (now - prev_mark)
              : 2 * static_cast<long long>(msg.known.size()) + static_cast<long long>(si_size(receiver));
   const bool dense = scan == ConsensusScan::exhaustive || sparse_work >= nt;
+  const AgentIndex* zk = msg.z.data();
+  const double* yk = msg.y.data();
+  const AgentIndex* zi = receiver.z().data();  // set_belief never reallocates z, y
+  const double* yi = receiver.y().data();
+  const BeliefView mine = view_of(receiver);
+  auto apply = [&](TaskIndex j) {
+    ++counters.decisions;
+    switch (decide_row(k, sender, i, mine, j)) {
+      case Action::leave: break;
+      case Action::update: receiver.set_belief(j, zk[j], yk[j]); break;
+      case Action::reset: receiver.set_belief(j, kNone, 0.0); break;
+    }
+  };
+  // Equal rows (same z and y) never change anything (k/k, m/m update to the
+  // same value; i/i, none/none leave).
+  auto equal = [&](TaskIndex j) { return zk[j] == zi[j] && yk[j] == yi[j]; };
   if (dense) {
-    const AgentIndex* zk = msg.z.data();
-    const double* yk = msg.y.data();
-    const AgentIndex* zi = receiver.z().data();
-    const double* yi = receiver.y().data();
-    const BeliefView mine = view_of(receiver);
     for (TaskIndex j = 0; j < static_cast<TaskIndex>(nt); ++j) {
-      if (zk[j] == zi[j] && yk[j] == yi[j]) continue;
-      ++counters.decisions;
-      switch (decide(k, sender, i, mine, j)) {
-        case Action::leave: break;
-        case Action::update: receiver.set_belief(j, zk[j], yk[j]); break;
-        case Action::reset: receiver.set_belief(j, kNone, 0.0); break;
-      }
+      if (!equal(j)) apply(j);
     }
   } else if (stable) {
     // Timestamps are shift-invariant now: a row that neither side changed
     // since this neighbour's previous message gives last round's outcome,
-    // which changed nothing.
-    for (TaskIndex j : msg.delta) want(memory, j);
-    for (long long e = prev_mark; e < now; ++e) want(memory, receiver.logged(e));
+    // which changed nothing. Each listed row is decided at its first visit
+    // when not equal (a row only changes when it is decided, so an equal row
+    // stays equal; `seen` keeps a decided row from being decided again).
+    auto consider = [&](TaskIndex j) {
+      if (equal(j) || memory.seen[j] == memory.serial) return;
+      memory.seen[j] = memory.serial;
+      apply(j);
+    };
+    for (const TaskIndex j : msg.delta) consider(j);
+    for (long long e = prev_mark; e < now; ++e) consider(receiver.logged(e));
   } else {
     // Every row the sender has an opinion on, plus the sender-none rows that
-    // act: none/k (receiver thinks k) and none/m with s_km > s_im.
+    // act: none/k (receiver thinks k) and none/m with s_km > s_im. Listed
+    // first: deciding edits the per-winner lists being walked.
     for (TaskIndex j : msg.known) want(memory, j);
     collect_won(receiver, memory, k);
     const std::vector<Stamp>& si = receiver.s();
     for (AgentIndex m = 0; m < static_cast<AgentIndex>(si.size()); ++m) {
       if (m != i && m != k && msg.s[m] > si[m]) collect_won(receiver, memory, m);
     }
-  }
-
-  const BeliefView mine = view_of(receiver);
-  const AgentIndex* zi = receiver.z().data();
-  const double* yi = receiver.y().data();
-  for (const TaskIndex j : memory.todo) {
-    // Equal rows never change anything (k/k, m/m update to the same value;
-    // i/i, none/none leave).
-    if (msg.z[j] == zi[j] && msg.y[j] == yi[j]) continue;
-    ++counters.decisions;
-    switch (decide(k, sender, i, mine, j)) {
-      case Action::leave: break;
-      case Action::update: receiver.set_belief(j, msg.z[j], msg.y[j]); break;
-      case Action::reset: receiver.set_belief(j, kNone, 0.0); break;
+    for (const TaskIndex j : memory.todo) {
+      if (!equal(j)) apply(j);
     }
   }
 
