@@ -98,6 +98,7 @@ Action decide(AgentIndex k, const BeliefView& sender, AgentIndex i, const Belief
 
 void ReceiverMemory::init(const Problem& problem, AgentIndex self) {
   mark.assign(problem.neighbours(self).size(), -1);
+  raised.assign(problem.neighbours(self).size(), {});
   seen.assign(static_cast<std::size_t>(problem.num_tasks()), 0);
   serial = 0;
   todo.clear();
@@ -196,11 +197,23 @@ void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Messa
 
   // eq. 2.6 after the message: direct neighbour k -> this round; everyone
   // else -> the newest stamp heard (s only grows, so max over neighbours is
-  // the running max over messages).
+  // the running max over messages). In a static network, once the
+  // receiver's stamps have been complete since round - 2, s_in before this
+  // message and s_kn are both round - (a constant of i, k, n and the slot),
+  // so s_kn > s_in holds for the same n as last round: only those are merged.
   std::vector<Stamp>& s = receiver.s_mut();
-  const Stamp own = s[i];
-  for (std::size_t n = 0; n < s.size(); ++n) s[n] = std::max(s[n], msg.s[n]);
-  s[i] = own;
+  std::vector<AgentIndex>& raised = memory.raised[static_cast<std::size_t>(slot)];
+  const bool steady = scan == ConsensusScan::sparse && receiver.complete_since <= round - 2;
+  if (steady) {
+    for (const AgentIndex n : raised) s[n] = std::max(s[n], msg.s[n]);
+  } else {
+    raised.clear();
+    for (AgentIndex n = 0; n < static_cast<AgentIndex>(s.size()); ++n) {
+      if (n == i || !(msg.s[n] > s[n])) continue;
+      s[n] = msg.s[n];
+      raised.push_back(n);
+    }
+  }
   s[k] = round;
   memory.mark[static_cast<std::size_t>(slot)] = now;
 }

@@ -53,6 +53,9 @@ Action decide(AgentIndex k, const BeliefView& sender, AgentIndex i, const Belief
 /// neighbour's message in the previous round.
 struct ReceiverMemory {
   std::vector<long long> mark;        ///< [neighbour slot] event clock, -1 before round 1
+  /// [neighbour slot] the agents n whose stamp s_in that neighbour's message
+  /// raised (s_kn > s_in) when it was last merged.
+  std::vector<std::vector<AgentIndex>> raised;
   std::vector<std::uint32_t> seen;    ///< [task] serial of the message that listed it
   std::uint32_t serial = 0;           ///< current message serial
   std::vector<TaskIndex> todo;        ///< scratch: tasks to decide for this message
@@ -70,6 +73,9 @@ struct ConsensusCounters {
 /// s_kn) for n != i and s_ik = round. With ConsensusScan::sparse only the
 /// tasks whose row can change anything are decided (docs/cbba.md proves the
 /// equivalence); the result is the same as with ConsensusScan::exhaustive.
+/// Once the receiver's stamps have been complete since round - 2 the sparse
+/// scan merges only the stamps this neighbour raised last round (the raised
+/// set is shift-invariant then, docs/cbba.md); exhaustive merges all.
 void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Message& msg,
              Stamp round, ConsensusScan scan, ConsensusCounters& counters);
 

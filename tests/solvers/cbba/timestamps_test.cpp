@@ -2,6 +2,7 @@
 // timestamps, and messages processed one after the other in ascending sender
 // id, each against the receiver's state left by the previous one.
 
+#include <algorithm>
 #include <array>
 
 #include <gtest/gtest.h>
@@ -136,6 +137,58 @@ TEST_F(Line, SparseScanMatchesExhaustiveOnTheSameMessages) {
   // Everyone agrees in the end: the highest bid per task.
   for (AgentIndex i = 0; i < 3; ++i) {
     EXPECT_EQ(agents[i].z(), (std::vector<AgentIndex>{2, 0, 1, 0}));
+  }
+}
+
+// Once an agent's stamps have been complete for two rounds the sparse scan
+// merges only the stamps each neighbour raised in the previous round. On a
+// tree and on a ring (stamps complete at different rounds per agent) the
+// stamps equal the literal merge after every message, for many rounds.
+TEST(SteadyStamps, EqualTheFullMergeAfterEveryMessage) {
+  const std::vector<std::vector<std::pair<int, int>>> graphs{
+      {{0, 1}, {1, 2}, {1, 3}, {3, 4}, {4, 5}, {2, 6}},
+      {{0, 1}, {1, 2}, {2, 3}, {3, 4}, {4, 5}, {5, 6}, {6, 0}}};
+  for (const auto& edges : graphs) {
+    const Problem p = testing::line_problem(7, 4, edges);
+    std::vector<AgentState> lit, lazy;
+    std::vector<ReceiverMemory> lit_memory(7), lazy_memory(7);
+    std::vector<Message> lit_outbox(7), lazy_outbox(7);
+    for (AgentIndex i = 0; i < 7; ++i) {
+      lit.emplace_back(p, i);
+      lazy.emplace_back(p, i);
+      lit_memory[i].init(p, i);
+      lazy_memory[i].init(p, i);
+      init_message(p, i, lit_outbox[i]);
+      init_message(p, i, lazy_outbox[i]);
+    }
+    ConsensusCounters counters;
+    int steady_checks = 0;
+    for (Stamp round = 1; round <= 14; ++round) {
+      for (AgentIndex i = 0; i < 7; ++i) {
+        lit[i].s_mut()[i] = lazy[i].s_mut()[i] = round;
+        publish(lit[i], round, lit_outbox[i]);
+        publish(lazy[i], round, lazy_outbox[i]);
+      }
+      for (AgentIndex i = 0; i < 7; ++i) {
+        const auto& nb = p.neighbours(i);
+        for (std::size_t slot = 0; slot < nb.size(); ++slot) {
+          receive(lit[i], lit_memory[i], static_cast<int>(slot), lit_outbox[nb[slot]], round,
+                  ConsensusScan::exhaustive, counters);
+          receive(lazy[i], lazy_memory[i], static_cast<int>(slot), lazy_outbox[nb[slot]], round,
+                  ConsensusScan::sparse, counters);
+          ASSERT_EQ(lit[i].s(), lazy[i].s()) << "round " << round << " agent " << i;
+          if (lazy[i].complete_since <= round - 2) ++steady_checks;
+        }
+        // As the runner does at the end of the consensus phase.
+        for (AgentState* a : {&lit[i], &lazy[i]}) {
+          if (a->complete_since == kNever &&
+              std::all_of(a->s().begin(), a->s().end(), [](Stamp x) { return x > 0; })) {
+            a->complete_since = round;
+          }
+        }
+      }
+    }
+    EXPECT_GT(steady_checks, 50);
   }
 }
 
