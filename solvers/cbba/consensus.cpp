@@ -209,7 +209,7 @@ void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Messa
   } else {
     raised.clear();
     for (AgentIndex n = 0; n < static_cast<AgentIndex>(s.size()); ++n) {
-      if (n == i || !(msg.s[n] > s[n])) continue;
+      if (n == i || n == k || !(msg.s[n] > s[n])) continue;  // s_ik: set below
       s[n] = msg.s[n];
       raised.push_back(n);
     }
