@@ -54,6 +54,7 @@ void AgentState::set_belief(TaskIndex j, AgentIndex winner, double bid) {
   }
   y_[j] = bid;
   log_.push_back(j);
+  if (lazy_bids) lazy_bids->belief_changed(j);
 }
 
 void AgentState::push_bundle(TaskIndex j, double score, double bid, int position, double time) {

@@ -177,7 +177,6 @@ int build_lazily(const Problem& problem, AgentState& agent, bool bid_warping) {
     agent.set_belief(pick.task, i, pick.bid);
     ++added;
   }
-  bids.end_build();
   return added;
 }
 

@@ -11,7 +11,8 @@ LazyBids::LazyBids(const Problem& problem, AgentIndex self)
       self_(self),
       head_(static_cast<std::size_t>(problem.num_tasks()), -1),
       heap_pos_(static_cast<std::size_t>(problem.num_tasks()), -1),
-      in_bundle_(static_cast<std::size_t>(problem.num_tasks()), 0) {}
+      in_bundle_(static_cast<std::size_t>(problem.num_tasks()), 0),
+      parked_(static_cast<std::size_t>(problem.num_tasks()), 0) {}
 
 void LazyBids::start(const scoring::PathState& path) {
   assert(!started_ && path.size() == 0);
@@ -87,10 +88,10 @@ LazyBids::Pick LazyBids::select(const scoring::PathState& path, std::span<const 
     const Entry top = heap_.front();
     const Record& r = head(top.task);
     if (!winnable(top.task, r.score, z, y, rule)) {
-      // Beliefs of tasks outside the bundle do not change during a build and
-      // the warping cap only falls: not winnable for the rest of this build.
-      heap_remove(top.task);
-      aside_.push_back(top.task);
+      // Stays not winnable while its belief and bound stay (the bound only
+      // falls between truncations) and the cap does not rise (deeper
+      // depths have lower caps; only a truncation raises one).
+      park(top.task, rule.capped);
       continue;
     }
     if (r.depth != depth) {
@@ -112,14 +113,26 @@ void LazyBids::take(TaskIndex j) {
   in_bundle_[j] = 1;
 }
 
-void LazyBids::end_build() {
-  for (const TaskIndex j : aside_) heap_push(j);
-  aside_.clear();
+void LazyBids::park(TaskIndex j, bool capped) {
+  heap_remove(j);
+  parked_[j] = 1;
+  // Without a cap the bound alone is not winnable, whatever the cap later.
+  if (capped) parked_list_.push_back(j);
+}
+
+void LazyBids::unpark(TaskIndex j) {
+  parked_[j] = 0;
+  heap_push(j);
 }
 
 void LazyBids::truncate(int n, std::span<const TaskIndex> released) {
-  assert(aside_.empty());
   for (const TaskIndex j : released) in_bundle_[j] = 0;
+  // The caps of the rebuilt depths may be higher: every task parked under
+  // a cap is a candidate again.
+  for (const TaskIndex j : parked_list_) {
+    if (parked_[j]) unpark(j);
+  }
+  parked_list_.clear();
   // The arena's depths never decrease, so the records deeper than n (for
   // prefixes that no longer exist) are exactly its tail.
   while (!records_.empty() && records_.back().depth > n) {
@@ -135,6 +148,7 @@ void LazyBids::restore(TaskIndex j) {
   if (in_bundle_[j] || head_[j] < 0) return;
   const Record& h = head(j);
   if (!h.alive()) return;  // dead for this prefix too (was never put back)
+  parked_[j] = 0;          // a larger bound: decided again
   const int n = heap_pos_[j];
   if (n < 0) {
     heap_push(j);

@@ -71,13 +71,17 @@ class LazyBids {
 
   /// eq. 2.4 at depth path.size(): the winnable task (bid > 0 beating
   /// (y_ij, z_ij), SPEC 3) with the highest exact c_ij, lowest task on ties.
-  /// Candidates found not winnable are set aside until end_build().
+  /// Candidates found not winnable are parked (out of the heap) until
+  /// something that decides their winnability changes: their belief
+  /// (belief_changed), their bound or, with a bid cap, the cap (truncate).
   Pick select(const scoring::PathState& path, std::span<const AgentIndex> z,
               std::span<const double> y, const BidRule& rule);
   /// The pick enters the bundle (leaves the candidates).
   void take(TaskIndex j);
-  /// Returns the candidates set aside by select() (beliefs change between builds).
-  void end_build();
+  /// (z_ij, y_ij) of task j changed: a parked j becomes a candidate again.
+  void belief_changed(TaskIndex j) {
+    if (parked_[j]) unpark(j);
+  }
   /// The bundle was truncated to length n; `released` are the tasks that left it.
   void truncate(int n, std::span<const TaskIndex> released);
 
@@ -102,6 +106,8 @@ class LazyBids {
   void refresh(TaskIndex j, const scoring::PathState& path);
   /// Puts j back among the candidates after a truncation (if alive, not in the bundle).
   void restore(TaskIndex j);
+  void park(TaskIndex j, bool capped);
+  void unpark(TaskIndex j);
   /// The node of the heap that must be refreshed before `top` is certain, -1 if none.
   int uncertain_below(const Entry& top, int depth, std::span<const AgentIndex> z,
                       std::span<const double> y, const BidRule& rule);
@@ -123,7 +129,8 @@ class LazyBids {
   std::vector<Entry> heap_;         ///< candidates, max-heap by (c_ij desc, task asc)
   std::vector<int> heap_pos_;       ///< [task] index in heap_, -1 when not in it
   std::vector<char> in_bundle_;     ///< [task]
-  std::vector<TaskIndex> aside_;    ///< not winnable in the current build
+  std::vector<char> parked_;        ///< [task] alive, not in the bundle, known not winnable
+  std::vector<TaskIndex> parked_list_;  ///< tasks parked under a bid cap (some unparked since)
   std::vector<int> stack_;          ///< scratch of uncertain_below
 };
 
