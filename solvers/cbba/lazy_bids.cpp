@@ -9,6 +9,7 @@ namespace teamtask::cbba {
 LazyBids::LazyBids(const Problem& problem, AgentIndex self)
     : problem_(&problem),
       self_(self),
+      score0_(static_cast<std::size_t>(problem.num_tasks()), 0.0),
       head_(static_cast<std::size_t>(problem.num_tasks()), -1),
       heap_pos_(static_cast<std::size_t>(problem.num_tasks()), -1),
       in_bundle_(static_cast<std::size_t>(problem.num_tasks()), 0),
@@ -22,7 +23,7 @@ void LazyBids::start(const scoring::PathState& path) {
     const scoring::Insertion ins = path.gap_insertion(j, 0);  // the only gap
     ++evaluations_;
     if (!ins.feasible() || !(ins.marginal > 0.0)) continue;  // never a candidate
-    push_record(j, 0, ins);
+    score0_[j] = ins.marginal;
     heap_pos_[j] = static_cast<int>(heap_.size());
     heap_.push_back({ins.marginal, j});
   }
@@ -30,6 +31,7 @@ void LazyBids::start(const scoring::PathState& path) {
 }
 
 void LazyBids::push_record(TaskIndex j, int depth, const scoring::Insertion& ins) {
+  assert(depth > 0);  // depth 0 is exact for every candidate from the start
   const bool alive = ins.feasible() && ins.marginal > 0.0;
   records_.push_back(Record{.score = alive ? ins.marginal : 0.0,
                             .task = j,
@@ -43,7 +45,7 @@ void LazyBids::refresh(TaskIndex j, const scoring::PathState& path) {
   const scoring::Insertion ins = path.best_insertion(j);
   ++evaluations_;
   push_record(j, path.size(), ins);
-  const Record& r = head(j);
+  const Record r = head(j);
   if (!r.alive()) {
     heap_remove(j);  // infeasible now or c_ij <= 0: never again at this depth or deeper
     return;
@@ -86,7 +88,7 @@ LazyBids::Pick LazyBids::select(const scoring::PathState& path, std::span<const 
   const int depth = path.size();
   while (!heap_.empty()) {
     const Entry top = heap_.front();
-    const Record& r = head(top.task);
+    const Record r = head(top.task);
     if (!winnable(top.task, r.score, z, y, rule)) {
       // Stays not winnable while its belief and bound stay (the bound only
       // falls between truncations) and the cap does not rise (deeper
@@ -145,8 +147,8 @@ void LazyBids::truncate(int n, std::span<const TaskIndex> released) {
 }
 
 void LazyBids::restore(TaskIndex j) {
-  if (in_bundle_[j] || head_[j] < 0) return;
-  const Record& h = head(j);
+  if (in_bundle_[j] || !(score0_[j] > 0.0)) return;
+  const Record h = head(j);
   if (!h.alive()) return;  // dead for this prefix too (was never put back)
   parked_[j] = 0;          // a larger bound: decided again
   const int n = heap_pos_[j];
@@ -160,9 +162,11 @@ void LazyBids::restore(TaskIndex j) {
 
 void LazyBids::history(TaskIndex j, std::vector<Record>& out) const {
   out.clear();
+  if (!(score0_[j] > 0.0)) return;  // never a candidate
   for (int r = head_[j]; r >= 0; r = records_[static_cast<std::size_t>(r)].prev) {
     out.push_back(records_[static_cast<std::size_t>(r)]);
   }
+  out.push_back(Record{.score = score0_[j], .task = j, .position = 0, .depth = 0, .prev = -1});
   for (std::size_t a = 0, b = out.size(); a + 1 < b; ++a, --b) std::swap(out[a], out[b - 1]);
 }
 

@@ -13,11 +13,11 @@
 // lowest task on ties); a task within a relative 1e-9 of the pick is always
 // refreshed, so rounding in the bound cannot change it.
 //
-// Every evaluation is kept as a record (depth, c_ij, gap) on a per-task stack;
-// the records form one arena whose depths never decrease, so a truncation of
-// the bundle to length n pops exactly the records deeper than n and every
-// remaining one is again exact for its own prefix and an upper bound for the
-// current one.
+// Every evaluation is kept as a record (depth, c_ij, gap) on a per-task stack:
+// the depth-0 value in a dense array (it is never popped), the deeper ones in
+// one arena whose depths never decrease, so a truncation of the bundle to
+// length n pops exactly the records deeper than n and every remaining one is
+// again exact for its own prefix and an upper bound for the current one.
 
 #include <algorithm>
 #include <cmath>
@@ -44,7 +44,7 @@ class LazyBids {
     TaskIndex task;
     int position;      ///< best gap (SPEC 3); kNone: infeasible or c_ij <= 0 (dead at depth >= this)
     int depth;         ///< prefix length it was computed for
-    int prev;          ///< older record of the same task, -1
+    int prev;          ///< older record of the same task in the arena, -1: the depth-0 one
     bool alive() const { return position != kNone; }
   };
   /// The selection of eq. 2.4 at the current depth (task kNone: nothing winnable).
@@ -87,8 +87,9 @@ class LazyBids {
 
   /// The records of task j, oldest (depth 0) first, into `out` (cleared).
   void history(TaskIndex j, std::vector<Record>& out) const;
-  /// Depth of the newest record (-1 when none): every record is for a prefix this long or shorter.
-  int deepest() const { return records_.empty() ? -1 : records_.back().depth; }
+  /// Depth of the newest record (0: only the depth-0 values): every record
+  /// is for a prefix this long or shorter.
+  int deepest() const { return records_.empty() ? 0 : records_.back().depth; }
   /// Number of evaluations of c_ij so far (a statistic).
   long long evaluations() const { return evaluations_; }
 
@@ -100,7 +101,11 @@ class LazyBids {
   static bool ahead(const Entry& a, const Entry& b) {
     return a.score > b.score || (a.score == b.score && a.task < b.task);
   }
-  const Record& head(TaskIndex j) const { return records_[static_cast<std::size_t>(head_[j])]; }
+  /// Task j's newest record (j a candidate: score0_[j] > 0).
+  Record head(TaskIndex j) const {
+    if (head_[j] < 0) return Record{.score = score0_[j], .task = j, .position = 0, .depth = 0, .prev = -1};
+    return records_[static_cast<std::size_t>(head_[j])];
+  }
   void push_record(TaskIndex j, int depth, const scoring::Insertion& ins);
   /// Evaluates j on the current path (depth path.size()) and re-keys it.
   void refresh(TaskIndex j, const scoring::PathState& path);
@@ -124,8 +129,9 @@ class LazyBids {
   AgentIndex self_;
   bool started_ = false;
   long long evaluations_ = 0;
-  std::vector<Record> records_;     ///< arena, depths non-decreasing
-  std::vector<int> head_;           ///< [task] newest record, -1: never a candidate
+  std::vector<double> score0_;      ///< [task] c_ij on the empty path, 0: never a candidate
+  std::vector<Record> records_;     ///< arena of the records at depth >= 1, depths non-decreasing
+  std::vector<int> head_;           ///< [task] newest arena record, -1: only the depth-0 one
   std::vector<Entry> heap_;         ///< candidates, max-heap by (c_ij desc, task asc)
   std::vector<int> heap_pos_;       ///< [task] index in heap_, -1 when not in it
   std::vector<char> in_bundle_;     ///< [task]
