@@ -188,7 +188,8 @@ void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Messa
     collect_won(receiver, memory, k);
     const std::vector<Stamp>& si = receiver.s();
     for (AgentIndex m = 0; m < static_cast<AgentIndex>(si.size()); ++m) {
-      if (m != i && m != k && msg.s[m] > si[m]) collect_won(receiver, memory, m);
+      // m == k again lists nothing new (`want` lists a task once).
+      if (msg.s[m] > si[m] && m != i) collect_won(receiver, memory, m);
     }
     for (const TaskIndex j : memory.todo) {
       if (!equal(j)) apply(j);
@@ -207,11 +208,19 @@ void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Messa
   if (steady) {
     for (const AgentIndex n : raised) s[n] = std::max(s[n], msg.s[n]);
   } else {
+    // s_ik is this round (set first: the sender's own stamp is not above
+    // it, so k is not listed) and s_ii is not merged (restored after).
     raised.clear();
+    const Stamp own = s[i];
+    s[k] = std::max(s[k], round);
     for (AgentIndex n = 0; n < static_cast<AgentIndex>(s.size()); ++n) {
-      if (n == i || n == k || !(msg.s[n] > s[n])) continue;  // s_ik: set below
+      if (!(msg.s[n] > s[n])) continue;
       s[n] = msg.s[n];
       raised.push_back(n);
+    }
+    if (s[i] != own) {
+      s[i] = own;
+      raised.erase(std::find(raised.begin(), raised.end(), i));
     }
   }
   s[k] = round;
