@@ -120,6 +120,20 @@ TEST(Bundle, LevelsShrinkAsThePathGrows) {
   EXPECT_EQ(a.lazy_bids->evaluations(), 4 + 3);
 }
 
+// A task that could not be won is parked by the lazy cache; a change of its
+// belief brings it back for the next build.
+TEST(Bundle, ParkedTaskReturnsWhenItsBeliefChanges) {
+  const Problem p = testing::line_problem(2);
+  AgentState a(p, 0);
+  a.set_belief(0, 1, 150.0);  // beyond reach of agent 0's 100
+  build_bundle(p, a, false);
+  EXPECT_EQ(a.bundle(), (V{1, 2, 3}));
+  a.set_belief(0, kNone, 0.0);  // agent 1 let it go
+  EXPECT_EQ(build_bundle(p, a, false), 1);
+  EXPECT_EQ(a.bundle(), (V{1, 2, 3, 0}));
+  EXPECT_EQ(times_of(a), (T{10, 20, 30, 40}));
+}
+
 // Path fuel: task A (x = 100, value 150) costs 100, c = 50; task B (x = 110,
 // value 80) alone costs 110 (c < 0) but after A only 10 more (c = 70 > 50).
 Problem growing_gain_problem() {
