@@ -16,11 +16,14 @@ namespace teamtask::cbba {
 /// With warping the ranking uses c_ij while the shared bid is warped
 /// (Johnson, Choi, Ponda & How 2012). Returns the number of tasks added.
 ///
-/// Bids are cached per bundle depth (AgentState::levels): c_ij only changes
-/// when the path changes, and since the feasible windows only shrink as tasks
-/// are inserted, a level is computed from the tasks still possible one level
-/// up. Under the `constant` model marginal gains diminish, so tasks whose
-/// score is <= 0 are dropped for deeper levels as well.
+/// Under the `constant` model marginal gains diminish: bids come from the
+/// lazy cache (AgentState::lazy_bids, lazy_bids.hpp), which recomputes only
+/// the candidates whose bound from a shorter prefix could still win. Under
+/// other models bids are cached per bundle depth (AgentState::levels): c_ij
+/// only changes when the path changes, and since the feasible windows only
+/// shrink as tasks are inserted, a level is computed from the tasks still
+/// possible one level up. Either way the picks are those of a fresh
+/// evaluation of every task.
 int build_bundle(const Problem& problem, AgentState& agent, bool bid_warping);
 
 /// The level-d candidates (exposed for tests): recomputes levels[d] for the

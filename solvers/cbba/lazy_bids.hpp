@@ -3,8 +3,9 @@
 // Minoux (1978) applied to CBBA's bundle building (seed eq. 2.2-2.5).
 //
 // Under `constant` fuel the marginal fuel of a task is fixed and every gap of
-// a longer prefix is a gap of the shorter one or a piece of one with a later
-// earliest start, so c_ij never increases as the bundle grows (the property
+// a longer prefix is a gap of the shorter one or a piece of one (same or
+// later earliest start, same or earlier latest one), and rewards never grow
+// with time, so c_ij never increases as the bundle grows (the property
 // docs/cbba.md already uses to drop tasks with c_ij <= 0 for good). A c_ij
 // computed for a shorter prefix is therefore an upper bound for the current
 // one. The candidates sit in a max-heap keyed by their latest c_ij; selection

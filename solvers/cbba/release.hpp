@@ -27,8 +27,9 @@ namespace teamtask::cbba {
 /// the agent's own bid, so z = none, y = 0 (as eq. 2.7). Without this an
 /// agent can keep a choice made against a winning bid that was withdrawn a
 /// round later, and CBBA settles on a fixed point that is not SGA's.
-/// Uses the per-depth bid cache (AgentState::levels). Returns the number of
-/// tasks released.
+/// Uses the bid cache (AgentState::lazy_bids, made exact on the prefix path
+/// where its bound could still beat the choice, or AgentState::levels).
+/// Returns the number of tasks released.
 int release_stale(AgentState& agent, long long since, bool bid_warping);
 
 }  // namespace teamtask::cbba
