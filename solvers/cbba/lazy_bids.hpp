@@ -86,6 +86,8 @@ class LazyBids {
   /// The bundle was truncated to length n; `released` are the tasks that left it.
   void truncate(int n, std::span<const TaskIndex> released);
 
+  /// c_ij of task j on the empty path, a bound at every depth (0: never a candidate).
+  double bound0(TaskIndex j) const { return score0_[j]; }
   /// The records of task j, oldest (depth 0) first, into `out` (cleared).
   void history(TaskIndex j, std::vector<Record>& out) const;
   /// Depth of the newest record (0: only the depth-0 values): every record

@@ -83,6 +83,10 @@ int first_stale_lazily(AgentState& agent, long long since, bool bid_warping) {
     if (agent.z()[j] == i) continue;  // in the bundle
     const AgentIndex zj = agent.z()[j];
     const double yj = agent.y()[j];
+    // Its largest bound does not win (the usual case: another agent's
+    // higher bid just arrived): no depth can make it the pick.
+    const double top = bids.bound0(j);
+    if (!(top > 0.0 && beats(top, i, yj, zj))) continue;
     bids.history(j, history);
     std::size_t r = 0;
     for (int n = 0; n < first_stale && !history.empty(); ++n) {
