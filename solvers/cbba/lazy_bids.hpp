@@ -1,0 +1,146 @@
+#pragma once
+// Lazy bid cache for the `constant` fuel model: the "accelerated greedy" of
+// Minoux (1978) applied to CBBA's bundle building (seed eq. 2.2-2.5).
+//
+// Under `constant` fuel the marginal fuel of a task is fixed and every gap of
+// a longer prefix is a gap of the shorter one or a piece of one (same or
+// later earliest start, same or earlier latest one), and rewards never grow
+// with time, so c_ij never increases as the bundle grows (the property
+// docs/cbba.md already uses to drop tasks with c_ij <= 0 for good). A c_ij
+// computed for a shorter prefix is therefore an upper bound for the current
+// one. The candidates sit in a max-heap keyed by their latest c_ij; selection
+// refreshes only the top ones until the top is exact for the current prefix
+// and winnable. The pick is exactly eq. 2.4 over exact c_ij (highest c_ij,
+// lowest task on ties); a task within a relative 1e-9 of the pick is always
+// refreshed, so rounding in the bound cannot change it.
+//
+// Every evaluation is kept as a record (depth, c_ij, gap) on a per-task stack:
+// the depth-0 value in a dense array (it is never popped), the deeper ones in
+// one arena whose depths never decrease, so a truncation of the bundle to
+// length n pops exactly the records deeper than n and every remaining one is
+// again exact for its own prefix and an upper bound for the current one.
+
+#include <algorithm>
+#include <cmath>
+#include <span>
+#include <vector>
+
+#include "model/problem.hpp"
+#include "scoring/insertion.hpp"
+
+namespace teamtask::cbba {
+
+/// May a c_ij whose upper bound is `bound` reach `c`? The bound is exact in
+/// exact arithmetic; the relative slack of 1e-9 absorbs rounding in the
+/// window arithmetic (a bound within it is always recomputed).
+inline bool may_exceed(double bound, double c) {
+  return bound + 1e-9 * std::max(1.0, std::abs(bound)) >= c;
+}
+
+class LazyBids {
+ public:
+  /// c_ij of one task for the bundle prefix of length `depth`.
+  struct Record {
+    double score;      ///< c_ij, when alive
+    TaskIndex task;
+    int position;      ///< best gap (SPEC 3); kNone: infeasible or c_ij <= 0 (dead at depth >= this)
+    int depth;         ///< prefix length it was computed for
+    int prev;          ///< older record of the same task in the arena, -1: the depth-0 one
+    bool alive() const { return position != kNone; }
+  };
+  /// The selection of eq. 2.4 at the current depth (task kNone: nothing winnable).
+  struct Pick {
+    TaskIndex task = kNone;
+    int position = kNone;
+    double score = 0.0;
+    double bid = 0.0;
+  };
+  /// What a bundle-building rule may bid: bid(c) = c or min(c, cap) (warping).
+  struct BidRule {
+    bool capped = false;
+    double cap = 0.0;
+    double bid(double c) const { return capped && cap < c ? cap : c; }
+  };
+
+  LazyBids(const Problem& problem, AgentIndex self);
+
+  /// Whether depth 0 has been evaluated (start()).
+  bool started() const { return started_; }
+  /// Evaluates every compatible task on the empty path (depth 0); tasks that
+  /// are infeasible or score <= 0 there are never candidates.
+  void start(const scoring::PathState& path);
+
+  /// eq. 2.4 at depth path.size(): the winnable task (bid > 0 beating
+  /// (y_ij, z_ij), SPEC 3) with the highest exact c_ij, lowest task on ties.
+  /// Candidates found not winnable are parked (out of the heap) until
+  /// something that decides their winnability changes: their belief
+  /// (belief_changed), their bound or, with a bid cap, the cap (truncate).
+  Pick select(const scoring::PathState& path, std::span<const AgentIndex> z,
+              std::span<const double> y, const BidRule& rule);
+  /// The pick enters the bundle (leaves the candidates).
+  void take(TaskIndex j);
+  /// (z_ij, y_ij) of task j changed: a parked j becomes a candidate again.
+  void belief_changed(TaskIndex j) {
+    if (parked_[j]) unpark(j);
+  }
+  /// The bundle was truncated to length n; `released` are the tasks that left it.
+  void truncate(int n, std::span<const TaskIndex> released);
+
+  /// c_ij of task j on the empty path, a bound at every depth (0: never a candidate).
+  double bound0(TaskIndex j) const { return score0_[j]; }
+  /// The records of task j, oldest (depth 0) first, into `out` (cleared).
+  void history(TaskIndex j, std::vector<Record>& out) const;
+  /// Depth of the newest record (0: only the depth-0 values): every record
+  /// is for a prefix this long or shorter.
+  int deepest() const { return records_.empty() ? 0 : records_.back().depth; }
+  /// Number of evaluations of c_ij so far (a statistic).
+  long long evaluations() const { return evaluations_; }
+
+ private:
+  struct Entry {
+    double score;
+    TaskIndex task;
+  };
+  static bool ahead(const Entry& a, const Entry& b) {
+    return a.score > b.score || (a.score == b.score && a.task < b.task);
+  }
+  /// Task j's newest record (j a candidate: score0_[j] > 0).
+  Record head(TaskIndex j) const {
+    if (head_[j] < 0) return Record{.score = score0_[j], .task = j, .position = 0, .depth = 0, .prev = -1};
+    return records_[static_cast<std::size_t>(head_[j])];
+  }
+  void push_record(TaskIndex j, int depth, const scoring::Insertion& ins);
+  /// Evaluates j on the current path (depth path.size()) and re-keys it.
+  void refresh(TaskIndex j, const scoring::PathState& path);
+  /// Puts j back among the candidates after a truncation (if alive, not in the bundle).
+  void restore(TaskIndex j);
+  void park(TaskIndex j, bool capped);
+  void unpark(TaskIndex j);
+  /// The node of the heap that must be refreshed before `top` is certain, -1 if none.
+  int uncertain_below(const Entry& top, int depth, std::span<const AgentIndex> z,
+                      std::span<const double> y, const BidRule& rule);
+  bool winnable(TaskIndex j, double c, std::span<const AgentIndex> z, std::span<const double> y,
+                const BidRule& rule) const;
+
+  void heap_push(TaskIndex j);
+  void heap_remove(TaskIndex j);
+  void sift_up(int n);
+  void sift_down(int n);
+  void place(int n, const Entry& e);
+
+  const Problem* problem_;
+  AgentIndex self_;
+  bool started_ = false;
+  long long evaluations_ = 0;
+  std::vector<double> score0_;      ///< [task] c_ij on the empty path, 0: never a candidate
+  std::vector<Record> records_;     ///< arena of the records at depth >= 1, depths non-decreasing
+  std::vector<int> head_;           ///< [task] newest arena record, -1: only the depth-0 one
+  std::vector<Entry> heap_;         ///< candidates, max-heap by (c_ij desc, task asc)
+  std::vector<int> heap_pos_;       ///< [task] index in heap_, -1 when not in it
+  std::vector<char> in_bundle_;     ///< [task]
+  std::vector<char> parked_;        ///< [task] alive, not in the bundle, known not winnable
+  std::vector<TaskIndex> parked_list_;  ///< tasks parked under a bid cap (some unparked since)
+  std::vector<int> stack_;          ///< scratch of uncertain_below
+};
+
+}  // namespace teamtask::cbba
