@@ -17,6 +17,7 @@ namespace {
 struct ReportArgs {
   std::string dir;
   std::string title;
+  bool quiet = false;  ///< file names only, no summary table
 };
 
 /// Characters of UTF-8 text (the "no value" dash is one character, three bytes).
@@ -36,8 +37,9 @@ std::string pad_right(const std::string& text, std::size_t width) {
   return text + std::string(w < width ? width - w : 0, ' ');
 }
 
-void print_summary(const report::ReportFiles& files) {
+void print_summary(const report::ReportFiles& files, bool quiet) {
   std::cout << "report: " << files.html << "\n        " << files.markdown << "\n";
+  if (quiet) return;
   std::size_t width = 6;
   for (const report::MethodSummary& m : files.summary.methods) {
     width = std::max(width, display_width(m.key.label()));
@@ -54,7 +56,7 @@ void print_summary(const report::ReportFiles& files) {
 
 void run_report(const ReportArgs& args) {
   try {
-    print_summary(report::write_report({.dir = args.dir, .title = args.title}));
+    print_summary(report::write_report({.dir = args.dir, .title = args.title}), args.quiet);
   } catch (const report::PlotError& e) {
     // The environment lacks a working gnuplot: a usage problem, exit 2.
     throw UnsupportedError(std::string("report: ") + e.what());
@@ -70,6 +72,7 @@ void add_report(CLI::App& app) {
   cmd->add_option("dir", args->dir, "Campaign folder holding results.csv (and scaling.csv)")
       ->required();
   cmd->add_option("--title", args->title, "Report title (default: 'teamtask report: <dir>')");
+  cmd->add_flag("--quiet", args->quiet, "Print only the report's file names (the campaign printed the summary)");
   cmd->callback([args] { run_report(*args); });
 }
 

@@ -8,4 +8,4 @@ cd "$(dirname "$0")/.."
 TEAMTASK=${TEAMTASK:-build/cli/teamtask}
 OUT=${1:-out/main}
 "$TEAMTASK" campaign --preset default --out "$OUT" --jobs "$(nproc)"
-"$TEAMTASK" report "$OUT"
+"$TEAMTASK" report --quiet "$OUT"  # the campaign already printed the summary
