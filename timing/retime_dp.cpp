@@ -79,6 +79,7 @@ Retimed retime_sampled_dp(const Problem& problem, const Chain& chain) {
     std::sort(at.begin(), at.end());
     at.erase(std::unique(at.begin(), at.end()), at.end());
     std::vector<ScorePoint> points;
+    points.reserve(at.size());
     for (const double t : at) points.push_back({t, reward_at(task, t)});
     rewards.emplace_back(std::move(points));
   }

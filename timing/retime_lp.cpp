@@ -42,7 +42,8 @@ Retimed retime_lp(const Problem& problem, const Chain& chain) {
   }
   for (int k = 0; k + 1 < m; ++k) add_row({k + 1, k}, {1.0, -1.0}, chain.gap[k], inf);
 
-  std::vector<double> col_lo(2 * m, -inf), col_hi(2 * m, inf), obj(2 * m, 0.0);
+  const auto columns = static_cast<std::size_t>(2 * m);
+  std::vector<double> col_lo(columns, -inf), col_hi(columns, inf), obj(columns, 0.0);
   for (int k = 0; k < m; ++k) {
     col_lo[k] = chain.lower[k];
     col_hi[k] = chain.upper[k];
