@@ -1,6 +1,7 @@
 #include "scoring/repair.hpp"
 
 #include "scoring/path_score.hpp"
+#include "timing/retime.hpp"
 
 namespace teamtask::scoring {
 
@@ -25,6 +26,13 @@ AgentPlan repair_plan(const Problem& problem, AgentIndex i, AgentPlan plan) {
   while (!plan.path.empty()) {
     if (auto times = earliest_times(problem, i, plan.path)) {
       plan.times = std::move(*times);
+      // Rewards that may rise: the order's best times, not its earliest
+      // (timing/retime.hpp; the same times when rewards never increase).
+      if (!problem.rewards_non_increasing()) {
+        if (auto best = timing::retime_path(problem, i, plan.path, timing::RetimeMethod::automatic, plan.times)) {
+          plan.times = std::move(best->times);
+        }
+      }
       return plan;
     }
     plan.path.pop_back();

@@ -16,7 +16,8 @@ namespace teamtask::scoring {
 bool times_feasible(const Problem& problem, AgentIndex i, const AgentPlan& plan);
 
 /// `plan` if its times are feasible; otherwise the same order at its earliest
-/// feasible times; if that order has none, its longest feasible prefix.
+/// feasible times (at its best times, timing::retime_path, when some reward
+/// may rise); if that order has none, its longest feasible prefix.
 AgentPlan repair_plan(const Problem& problem, AgentIndex i, AgentPlan plan);
 
 /// Leaves each task in at most one plan: the agent whose `bid(i, j)` beats

@@ -33,6 +33,18 @@ TEST(Repair, InfeasibleTimesAreReplacedByEarliestTimes) {
   EXPECT_EQ(fixed.times, (std::vector<double>{10, 20}));
 }
 
+TEST(Repair, RisingRewardsAreRepairedToTheirBestTimes) {
+  // Task 1 peaks at t = 200 (triangular, half-width 50): the repaired order
+  // waits for the peak instead of starting at its earliest time 20.
+  Problem::Data d = axis_problem(1).data();
+  d.tasks[1].score = {.kind = ScoreFunction::Kind::revisit, .shape = ScoreFunction::Shape::triangular,
+                      .peaks = {{.time = 200.0, .width = 50.0}}};
+  const Problem p(std::move(d));
+  const AgentPlan fixed = repair_plan(p, 0, AgentPlan{{0, 1}, {10, 12}});
+  EXPECT_TRUE(times_feasible(p, 0, fixed));
+  EXPECT_EQ(fixed.times, (std::vector<double>{10, 200}));
+}
+
 TEST(Repair, ConflictsStayWithTheHighestBidderTiesToLowestIndex) {
   const Problem p = axis_problem(3);
   std::vector<AgentPlan> plans{{{0, 1}, {10, 20}}, {{1}, {20}}, {{0, 2}, {10, 30}}};
