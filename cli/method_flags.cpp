@@ -41,6 +41,9 @@ void add_method_flags(CLI::App& cmd, MethodOptions& options) {
   cmd.add_flag("--record-insertions", options.record_insertions,
                "SGA/CBBA/CNP: write every insertion (window, time, reward) to the solution as "
                "x-insertions, for verify --timing");
+  cmd.add_flag("--progress", options.progress,
+               "CBBA: report the round and the number of agents still changing on stderr, "
+               "at most once a second (long runs)");
   cmd.add_flag("--retime", options.retime,
                "Re-time every final path to its best times for the same order "
                "(docs/timing.md); the solution keeps the better times");

@@ -1,5 +1,9 @@
 #include "cli/methods.hpp"
 
+#include <chrono>
+#include <iostream>
+#include <memory>
+
 #include "scoring/path_score.hpp"
 #include "scoring/retime_plans.hpp"
 #include "solvers/sga/sga.hpp"
@@ -21,6 +25,20 @@ namespace {
 scoring::InsertionTiming insertion_timing(const MethodOptions& o) {
   return o.timing == "earliest" ? scoring::InsertionTiming::earliest : scoring::InsertionTiming::optimal;
 }
+/// `--progress` for CBBA: "cbba: round R, A of N agents changed, T s" on
+/// stderr, at most once a second, and once more at the end.
+std::function<void(long long, int)> round_progress(int agents) {
+  const auto started = std::chrono::steady_clock::now();
+  auto last = std::make_shared<std::chrono::steady_clock::time_point>(started);
+  return [=](long long round, int changed) {
+    const auto now = std::chrono::steady_clock::now();
+    if (changed != 0 && now - *last < std::chrono::seconds(1)) return;
+    *last = now;
+    std::cerr << "cbba: round " << round << ", " << changed << " of " << agents << " agents changed, "
+              << std::chrono::duration<double>(now - started).count() << " s\n";
+  };
+}
+
 /// `--retime`: the method's plans, re-timed to their best times afterwards.
 auto with_retime(std::function<Solution(const Problem&, const MethodOptions&)> run) {
   return [run = std::move(run)](const Problem& p, const MethodOptions& o) {
@@ -62,10 +80,12 @@ const std::vector<MethodInfo>& methods() {
     m.push_back({.name = "cbba",
                  .summary = "consensus-based bundle algorithm (decentralized, SPEC 3)",
                  .run = [](const Problem& p, const MethodOptions& o) {
-                   return cbba::solve(p, {.threads = o.threads,
-                                          .max_rounds = o.max_rounds,
-                                          .bid_warping = o.bid_warping,
-                                          .record_insertions = o.record_insertions});
+                   cbba::Options c{.threads = o.threads,
+                                   .max_rounds = o.max_rounds,
+                                   .bid_warping = o.bid_warping,
+                                   .record_insertions = o.record_insertions};
+                   if (o.progress) c.on_round = round_progress(p.num_agents());
+                   return cbba::solve(p, c);
                  }});
 #endif
 #ifdef TEAMTASK_HAVE_exact

@@ -25,6 +25,7 @@ struct MethodOptions {
   std::string timing = "optimal";  ///< SGA/CNP insertion timing: optimal (eq. 2.2) or earliest (--timing)
   bool record_insertions = false;  ///< SGA/CBBA/CNP: keep every insertion for verify --timing
   bool retime = false;             ///< re-time every final path optimally (timing/retime.hpp)
+  bool progress = false;           ///< CBBA: a progress line on stderr at most once a second
   /// Problems with the options (empty: valid).
   std::vector<std::string> validate() const;
 };

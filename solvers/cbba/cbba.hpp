@@ -3,6 +3,7 @@
 // Choi, Brunet & How 2009) with the reproducibility rules of SPEC 3.
 // docs/cbba.md describes the algorithm as implemented.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,9 @@ struct Options {
   bool release_stale = true;
   /// Fill Solution::insertions with every insertion any agent made (verify --timing).
   bool record_insertions = false;
+  /// Called after every round with (round, agents whose state changed); for
+  /// progress output on long runs. Never influences the result.
+  std::function<void(long long round, int changed)> on_round;
   /// Every problem with the options, one sentence each (empty: valid).
   std::vector<std::string> validate() const;
 };

@@ -127,7 +127,9 @@ Solution solve(const Problem& problem, const Options& options) {
       consensus_phase(problem, agent, outbox, round, options);
       changed[static_cast<std::size_t>(i)] = agent.state.events() != agent.round_start;
     });
-    if (std::none_of(changed.begin(), changed.end(), [](char c) { return c != 0; })) {
+    const auto moved = static_cast<int>(std::count(changed.begin(), changed.end(), char{1}));
+    if (options.on_round) options.on_round(round, moved);
+    if (moved == 0) {
       converged = true;
       break;
     }

@@ -93,6 +93,22 @@ TEST(CbbaThreads, SameResultForAnyThreadCount) {
   }
 }
 
+TEST(CbbaProgress, OneCallPerExecutedRoundEndingWithNoChange) {
+  const Problem p = instances::generate({.agents = 12, .tasks = 60, .seed = 4, .network = NetworkShape::line});
+  std::vector<std::pair<long long, int>> calls;
+  Options o;
+  o.on_round = [&](long long round, int changed) { calls.emplace_back(round, changed); };
+  const Solution watched = solve(p, o);
+  const Solution plain = solve(p);
+  EXPECT_EQ(watched.plans, plain.plans);
+  ASSERT_EQ(static_cast<double>(calls.size()), watched.stats.extra.at("rounds_executed"));
+  for (std::size_t k = 0; k < calls.size(); ++k) {
+    EXPECT_EQ(calls[k].first, static_cast<long long>(k + 1));
+    EXPECT_EQ(calls[k].second == 0, k + 1 == calls.size()) << "round " << k + 1;
+    EXPECT_LE(calls[k].second, p.num_agents());
+  }
+}
+
 TEST(CbbaCbaa, TetheredFamilyIsOneTaskPerUav) {
   for (const NetworkShape shape : {NetworkShape::full, NetworkShape::line, NetworkShape::star}) {
     const Problem p = instances::generate(
