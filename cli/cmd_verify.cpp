@@ -9,6 +9,7 @@
 
 #include "cli/commands.hpp"
 #include "io/json_io.hpp"
+#include "scoring/path_score.hpp"
 #include "timing/retime.hpp"
 #include "verify/check.hpp"
 #include "verify/timing.hpp"
@@ -37,8 +38,7 @@ bool report_paths(const Problem& problem, const SolutionRecord& record) {
     const AgentIndex i = problem.agent_index(a.id);
     std::vector<TaskIndex> order;
     for (const int id : a.path) order.push_back(problem.task_index(id));
-    double here = 0.0;
-    for (std::size_t k = 0; k < order.size(); ++k) here += reward_at(problem.task(order[k]), a.times[k]);
+    const double here = scoring::evaluate_path(problem, i, order, a.times).reward;
     const auto r = timing::retime_path(problem, i, order, timing::RetimeMethod::automatic, a.times);
     if (!r) continue;  // cannot happen after check(): the order is feasible
     ++paths;

@@ -32,7 +32,8 @@ double peak_shape(ScoreFunction::Shape shape, double x) {
                                                  : std::max(0.0, 1.0 - std::abs(x));
 }
 
-/// Linear interpolation through `points`, constant beyond both ends.
+}  // namespace
+
 double interpolate(const std::vector<ScorePoint>& points, double t) {
   if (t <= points.front().t) return points.front().r;
   if (t >= points.back().t) return points.back().r;
@@ -42,8 +43,6 @@ double interpolate(const std::vector<ScorePoint>& points, double t) {
   const ScorePoint& a = *(next - 1);
   return a.r + (b.r - a.r) * ((t - a.t) / (b.t - a.t));
 }
-
-}  // namespace
 
 double reward_at(const Task& task, double t) {
   const ScoreFunction& f = task.score;

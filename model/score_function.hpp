@@ -52,6 +52,10 @@ struct ScoreFunction {
   friend bool operator==(const ScoreFunction&, const ScoreFunction&) = default;
 };
 
+/// Linear interpolation through `points` (t strictly increasing, at least
+/// one), constant beyond both ends: the `piecewise` reward.
+double interpolate(const std::vector<ScorePoint>& points, double t);
+
 const char* to_string(ScoreFunction::Kind kind);
 const char* to_string(ScoreFunction::Shape shape);
 

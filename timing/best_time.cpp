@@ -55,20 +55,24 @@ TimingSolver preferred_solver(const Task& task) {
 
 TimedReward best_time(const Task& task, double lo, double hi, TimingSolver solver) {
   hi = std::max(lo, hi);
-  if (solver == TimingSolver::automatic) solver = preferred_solver(task);
   if (solver == TimingSolver::global) return best_time_global(task, lo, hi);
-  if (!has_closed_form(task)) {
-    throw std::invalid_argument(std::string("no closed-form timing for a ") +
-                                to_string(task.score.kind) + " score with several peaks");
-  }
+  // The closed forms, in the order of has_closed_form (one pass: this is
+  // the inner loop of bundle building).
   const ScoreFunction& f = task.score;
   if (reward_non_increasing(task)) return at(task, lo);
   if (f.kind == ScoreFunction::Kind::linear) return at(task, hi);  // slope < 0: increasing
   if (reward_piecewise_linear(task)) return best_breakpoint(task, lo, hi);
-  // Gaussian revisit with one active peak: unimodal, maximal nearest the peak.
-  const auto peak = std::find_if(f.peaks.begin(), f.peaks.end(),
-                                 [](const ScorePeak& p) { return p.weight > 0.0; });
-  return at(task, peak == f.peaks.end() ? lo : std::clamp(peak->time, lo, hi));
+  if (active_peaks(f) <= 1) {
+    // Gaussian revisit with one active peak: unimodal, maximal nearest the peak.
+    const auto peak = std::find_if(f.peaks.begin(), f.peaks.end(),
+                                   [](const ScorePeak& p) { return p.weight > 0.0; });
+    return at(task, peak == f.peaks.end() ? lo : std::clamp(peak->time, lo, hi));
+  }
+  if (solver == TimingSolver::closed_form) {
+    throw std::invalid_argument(std::string("no closed-form timing for a ") +
+                                to_string(task.score.kind) + " score with several peaks");
+  }
+  return best_time_global(task, lo, hi);
 }
 
 }  // namespace teamtask::timing

@@ -5,15 +5,7 @@
 
 namespace teamtask::timing {
 
-double PiecewiseLinear::operator()(double t) const {
-  if (t <= points_.front().t) return points_.front().r;
-  if (t >= points_.back().t) return points_.back().r;
-  const auto next = std::upper_bound(points_.begin(), points_.end(), t,
-                                     [](double v, const ScorePoint& p) { return v < p.t; });
-  const ScorePoint& b = *next;
-  const ScorePoint& a = *(next - 1);
-  return a.r + (b.r - a.r) * ((t - a.t) / (b.t - a.t));
-}
+double PiecewiseLinear::operator()(double t) const { return interpolate(points_, t); }
 
 PiecewiseLinear PiecewiseLinear::restricted(double a, double b) const {
   assert(a <= b);

@@ -60,6 +60,11 @@ double total_reward(const Problem& problem, const Chain& chain, std::span<const 
   return sum;
 }
 
+void make_feasible(const Chain& chain, std::vector<double>& times) {
+  for (int k = 0; k < chain.size(); ++k) times[k] = std::clamp(times[k], chain.lower[k], chain.upper[k]);
+  for (int k = 1; k < chain.size(); ++k) times[k] = std::max(times[k], times[k - 1] + chain.gap[k - 1]);
+}
+
 Retimed retime_earliest(const Problem& problem, const Chain& chain) {
   Retimed r{.times = chain.lower, .method = RetimeMethod::earliest};
   r.reward = total_reward(problem, chain, r.times);

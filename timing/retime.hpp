@@ -68,6 +68,9 @@ Retimed retime_ascent(const Problem& problem, const Chain& chain, std::span<cons
 /// (a global heuristic for non-piecewise-linear rewards; not a proof).
 Retimed retime_sampled_dp(const Problem& problem, const Chain& chain);
 double total_reward(const Problem& problem, const Chain& chain, std::span<const double> times);
+/// Clamps `times` into the chain's ranges, then pushes each forwards to
+/// keep the separations gap_k (times from local solvers or callers).
+void make_feasible(const Chain& chain, std::vector<double>& times);
 /// Is the reward concave on the task's window (piecewise linear, slopes non-increasing)?
 bool concave_piecewise_linear(const Task& task);
 /// Is the reward twice continuously differentiable (exponential, gaussian revisit)?

@@ -20,11 +20,7 @@ Retimed retime_ascent(const Problem& problem, const Chain& chain, std::span<cons
   const int m = chain.size();
   Retimed out{.times = start.empty() ? chain.lower : std::vector<double>(start.begin(), start.end()),
               .proved = false, .method = RetimeMethod::ascent};
-  for (int k = 0; k < m; ++k) out.times[k] = std::clamp(out.times[k], chain.lower[k], chain.upper[k]);
-  // A given start may violate the separations: re-propagate forwards.
-  for (int k = 1; k < m; ++k) {
-    out.times[k] = std::max(out.times[k], out.times[k - 1] + chain.gap[k - 1]);
-  }
+  make_feasible(chain, out.times);  // a given start may break the separations
   out.reward = total_reward(problem, chain, out.times);
   for (int sweep = 0; sweep < kMaxSweeps; ++sweep) {
     const double before = out.reward;

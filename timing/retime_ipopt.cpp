@@ -217,10 +217,10 @@ Retimed retime_ipopt(const Problem& problem, const Chain& chain, std::span<const
     if (app->Initialize("") == Ipopt::Solve_Succeeded) app->OptimizeTNLP(nlp);
   }
   if (nlp->succeeded) {
-    for (int k = 0; k < m; ++k) out.times[k] = std::clamp(nlp->solution[k], chain.lower[k], chain.upper[k]);
-    // Interior-point iterates satisfy the separations up to Ipopt's tolerance:
-    // push forwards so the times are feasible exactly.
-    for (int k = 1; k < m; ++k) out.times[k] = std::max(out.times[k], out.times[k - 1] + chain.gap[k - 1]);
+    // Interior-point iterates satisfy the constraints up to Ipopt's
+    // tolerance: clamp and push forwards so the times are feasible exactly.
+    out.times.assign(nlp->solution.begin(), nlp->solution.begin() + m);
+    make_feasible(chain, out.times);
   }
   out.reward = total_reward(problem, chain, out.times);
   return out;

@@ -88,11 +88,17 @@ class Enumerator {
                         l.score - detail::closing_fuel(g_, l) > kPositiveScore &&
                         l.adjusted - detail::closing_fuel(g_, l) >= threshold_;
     if (!closes && l.bound < threshold_) return;
-    if (g_.retime) {
-      retimed_front(l, closes, queue);
-      return;
-    }
-    // Pareto front of (ready, score) among labels with this set and last task.
+    // Rewards never increase: L's score is what it proves. Re-timing mode:
+    // only its true score at earliest times is proved (the score bounds it).
+    front(l, closes, queue, g_.retime ? &Label::exact : &Label::score);
+  }
+
+  /// Pareto front of (ready, score) among labels with this set and last
+  /// task: M dominates L when it is ready no later and its proved score
+  /// (`proved`) is at least L's score. In re-timing mode (proved = exact)
+  /// any schedule of L's order and a completion is beaten by M's prefix at
+  /// earliest times with the same completion times.
+  void front(const Label& l, bool closes, std::vector<int>& queue, double Label::*proved) {
     const std::uint64_t key = bits_.hash(scratch_.data()) * 31 + static_cast<std::uint64_t>(l.last);
     std::vector<int>& group = groups_[key];
     for (std::size_t b = 0; b < group.size();) {
@@ -102,34 +108,8 @@ class Enumerator {
         ++b;  // hash collision
         continue;
       }
-      if (m.ready <= l.ready && m.score >= l.score) return;
-      if (l.ready <= m.ready && l.score >= m.score) {
-        labels_[static_cast<std::size_t>(other)].alive = false;
-        group[b] = group.back();
-        group.pop_back();
-        continue;
-      }
-      ++b;
-    }
-    group.push_back(push(l, closes, queue));
-  }
-
-  /// Re-timing mode: M (same set and last task) dominates L when it is ready
-  /// no later and its true score at earliest times is at least L's
-  /// optimistic score: any schedule of L's order and a completion is beaten
-  /// by M's prefix at earliest times with the same completion times.
-  void retimed_front(const Label& l, bool closes, std::vector<int>& queue) {
-    const std::uint64_t key = bits_.hash(scratch_.data()) * 31 + static_cast<std::uint64_t>(l.last);
-    std::vector<int>& group = groups_[key];
-    for (std::size_t b = 0; b < group.size();) {
-      const int other = group[b];
-      const Label& m = labels_[static_cast<std::size_t>(other)];
-      if (m.last != l.last || !bits_.equal(bits_.at(other), scratch_.data())) {
-        ++b;
-        continue;
-      }
-      if (m.ready <= l.ready && m.exact >= l.score) return;
-      if (l.ready <= m.ready && l.exact >= m.score) {
+      if (m.ready <= l.ready && m.*proved >= l.score) return;
+      if (l.ready <= m.ready && l.*proved >= m.score) {
         labels_[static_cast<std::size_t>(other)].alive = false;  // its closing too
         group[b] = group.back();
         group.pop_back();
