@@ -21,6 +21,14 @@ endif()
 option(TEAMTASK_BUILD_TESTS "Build the test suite" ON)
 option(TEAMTASK_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
 option(TEAMTASK_WERROR "Treat warnings as errors" OFF)
+# Sanitizers for the whole build, e.g. "address,undefined" or "thread"
+# (scripts/run-sanitizers.sh). Empty: none.
+set(TEAMTASK_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list (empty: none)")
+if(TEAMTASK_SANITIZE)
+  add_compile_options(-fsanitize=${TEAMTASK_SANITIZE} -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${TEAMTASK_SANITIZE})
+endif()
 
 add_library(teamtask_warnings INTERFACE)
 target_compile_options(teamtask_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow

@@ -1,4 +1,4 @@
-// Importers for the public orienteering benchmarks (shared/benchmarks/README.md,
+// Importers for the public orienteering benchmarks (data/benchmarks/README.md,
 // optw_toptw/TOPTW_format.txt, top_chao/TOP_format.txt).
 #include "instances/import.hpp"
 

@@ -1,7 +1,7 @@
 # tests/ mirrors the source tree: one folder per module.
 set(TEAMTASK_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
-set(TEAMTASK_BENCHMARKS_DIR ${PROJECT_SOURCE_DIR}/../shared/benchmarks CACHE PATH
-    "Folder of the public benchmark instances (shared/benchmarks)")
+set(TEAMTASK_BENCHMARKS_DIR ${PROJECT_SOURCE_DIR}/data/benchmarks CACHE PATH
+    "Folder of the public benchmark instances (data/benchmarks)")
 
 # teamtask_test(NAME SOURCES... LIBS libs...): one gtest executable, its tests
 # registered with CTest; TEAMTASK_TEST_DATA and TEAMTASK_BENCHMARKS_DIR are
@@ -17,7 +17,7 @@ function(teamtask_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(module model io timing scoring instances verify solvers cli report)
+foreach(module model io timing scoring instances verify solvers cli report repo)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

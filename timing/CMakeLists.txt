@@ -4,7 +4,7 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CBC REQUIRED IMPORTED_TARGET cbc)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
-# The C++ build of NLopt (a plain find picks a reduced C build: shared/DEPENDENCIES.md).
+# The C++ build of NLopt (a plain find picks a reduced C build: docs/dependencies.md).
 find_package(NLopt CONFIG REQUIRED HINTS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx)
 
 add_library(teamtask_timing

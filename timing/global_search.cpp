@@ -13,7 +13,7 @@
 namespace teamtask::timing {
 namespace {
 
-constexpr int kDirectEvaluations = 300;  ///< ~50 us (shared/DEPENDENCIES.md)
+constexpr int kDirectEvaluations = 300;  ///< ~50 us (docs/dependencies.md)
 constexpr int kPolishEvaluations = 60;
 constexpr double kTimeTolerance = 1e-9;  ///< absolute, s
 

@@ -4,7 +4,7 @@
 // The objective is concave when every smooth reward is concave on its
 // window, and then Ipopt's KKT point is the optimum; otherwise it is a local
 // optimum (callers start it from a good point and mark it not proved).
-// Ipopt 3.11 with MUMPS is not thread-safe (shared/DEPENDENCIES.md): every
+// Ipopt 3.11 with MUMPS is not thread-safe (docs/dependencies.md): every
 // solve holds one process-wide mutex.
 
 #include <IpIpoptApplication.hpp>

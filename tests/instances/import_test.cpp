@@ -1,4 +1,4 @@
-// Importers of the public orienteering benchmarks (shared/benchmarks).
+// Importers of the public orienteering benchmarks (data/benchmarks/README.md).
 #include "instances/import.hpp"
 
 #include <gtest/gtest.h>
