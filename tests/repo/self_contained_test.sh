@@ -18,16 +18,17 @@ fi
 # and is not scanned; this test file names the patterns, so it is skipped too.
 pattern='\.\./shared|\.\./\.\./shared|/work/|shared/(SPEC|STYLE|DEPENDENCIES|benchmarks|seed)'
 fail=0
+scan=()
 for f in "${files[@]}"; do
   case "$f" in
     data/benchmarks/*|tests/repo/self_contained_test.sh) continue ;;
   esac
-  [ -f "$f" ] || continue
-  if hits=$(grep -nIE "$pattern" "$f" 2>/dev/null); then
-    while IFS= read -r line; do echo "outside path: $f:$line"; done <<<"$hits"
-    fail=1
-  fi
+  [ -f "$f" ] && scan+=("$f")
 done
+if hits=$(printf '%s\0' "${scan[@]}" | xargs -0 grep -nIHE "$pattern" 2>/dev/null); then
+  while IFS= read -r line; do echo "outside path: $line"; done <<<"$hits"
+  fail=1
+fi
 [ -d data/benchmarks/optw_toptw ] && [ -d data/benchmarks/top_chao ] ||
   { echo "FAIL: data/benchmarks/{optw_toptw,top_chao} missing"; fail=1; }
 if [ $fail -ne 0 ]; then echo "FAIL: the repository refers outside itself"; exit 1; fi
