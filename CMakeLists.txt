@@ -28,6 +28,10 @@ if(TEAMTASK_SANITIZE)
   add_compile_options(-fsanitize=${TEAMTASK_SANITIZE} -fno-omit-frame-pointer
                       -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${TEAMTASK_SANITIZE})
+  # GCC's flow analysis under sanitizer instrumentation reports uninitialised
+  # values that are not (in LEMON's and libstdc++'s headers); the Release
+  # build keeps the warning.
+  add_compile_options(-Wno-maybe-uninitialized)
 endif()
 
 add_library(teamtask_warnings INTERFACE)

@@ -7,5 +7,11 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 TEAMTASK=${TEAMTASK:-build/cli/teamtask}
 OUT=${1:-out/main}
-"$TEAMTASK" campaign --preset default --out "$OUT" --jobs "$(nproc)"
-"$TEAMTASK" report --quiet "$OUT"  # the campaign already printed the summary
+# A campaign that finds unverified or contradicted rows exits 1 after writing
+# every result: the report is still written (it lists them), then that status.
+status=0
+"$TEAMTASK" campaign --preset default --out "$OUT" --jobs "$(nproc)" || status=$?
+if [ "$status" -le 1 ]; then
+  "$TEAMTASK" report --quiet "$OUT"  # the campaign already printed the summary
+fi
+exit "$status"
