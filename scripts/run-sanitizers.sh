@@ -32,7 +32,11 @@ for kind in "${kinds[@]}"; do
       export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
       # Fewer micro-instances in the randomised cross-checks: same code paths.
       export TEAMTASK_MICRO_COUNT=${TEAMTASK_MICRO_COUNT:-300}
-      (cd "$dir" && ctest --output-on-failure --parallel "$JOBS" --timeout 900)
+      (cd "$dir" && ctest --output-on-failure --parallel "$JOBS" --timeout 900 -E 'mpi')
+      # MPI's run-time leaks from plugins it loads and unloads (dlopen), which
+      # leave no module name to suppress: the MPI tests run without LeakSanitizer.
+      (cd "$dir" && ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0" \
+        ctest --output-on-failure --timeout 900 -R 'mpi')
       ;;
     tsan)
       dir="$BUILD_ROOT/build-tsan"
