@@ -2,7 +2,7 @@
 add_library(teamtask_cli_lib methods.cpp cmd_generate.cpp cmd_import.cpp cmd_solve.cpp
   cmd_verify.cpp cmd_gap.cpp cmd_methods.cpp method_flags.cpp cmd_campaign.cpp
   campaign/config.cpp campaign/presets.cpp campaign/jobs.cpp campaign/runner.cpp
-  campaign/summary.cpp cmd_bench.cpp bench/scaling.cpp arguments.cpp)
+  campaign/summary.cpp cmd_bench.cpp bench/scaling.cpp arguments.cpp exit_status.cpp)
 teamtask_target(teamtask_cli_lib)
 target_link_libraries(teamtask_cli_lib PUBLIC teamtask_model CLI11::CLI11
   PRIVATE teamtask_io teamtask_instances teamtask_verify teamtask_scoring teamtask_timing teamtask_sga)

@@ -4,12 +4,13 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
-#include "model/error.hpp"
+#include "cli/exit_status.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{
       "teamtask: benchmark and verify decentralized task allocation (CBBA, CNP) for UAV teams\n"
-      "Exit status: 0 success, 1 a verification that fails, 2 bad input or usage."};
+      "Exit status: 0 success, 1 a verification that fails, 2 bad input or usage, 3 internal "
+      "error (e.g. a proved bound below a verified objective)."};
   app.require_subcommand(1);
   app.set_version_flag("--version", "teamtask 0.1.0");
   teamtask::cli::add_generate(app);
@@ -34,18 +35,8 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const teamtask::cli::VerificationFailed& e) {
     return e.exit_code;
-  } catch (const teamtask::InputError& e) {
-    std::cerr << "teamtask: error: " << e.what() << "\n";
-    return 2;
-  } catch (const teamtask::UnsupportedError& e) {
-    std::cerr << "teamtask: error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "teamtask: error: " << e.what() << "\n";
-    return 2;
   } catch (const std::exception& e) {
-    std::cerr << "teamtask: internal error: " << e.what() << "\n";
-    return 3;
+    return teamtask::cli::report_error(e, std::cerr);
   }
   return 0;
 }

@@ -17,6 +17,20 @@ void add_method_flags(CLI::App& cmd, MethodOptions& options) {
   cmd.add_option("--max-rounds", options.max_rounds,
                  "Round limit of CBBA/CNP (0: the method's default)")
       ->default_val(0);
+  cmd.add_option("--max-labels", options.max_labels,
+                 "exact/lp-bound: labels of all labeling phases together, a deterministic work "
+                 "limit (0: none; docs/exact.md)")
+      ->default_val(0);
+  cmd.add_option("--max-nodes", options.max_nodes,
+                 "exact/lp-bound: CBC branch-and-bound nodes per master MIP (0: none)")
+      ->default_val(0);
+  cmd.add_option("--max-columns", options.max_columns,
+                 "exact/lp-bound: columns of the restricted master LP and of each master MIP "
+                 "(0: none)")
+      ->default_val(0);
+  cmd.add_option("--max-cg-rounds", options.max_cg_rounds,
+                 "exact/lp-bound: column-generation rounds (0: none)")
+      ->default_val(0);
   cmd.add_flag("--bid-warping", options.bid_warping,
                "CBBA: bid min(c_ij, previous bid) so that the 'path' fuel model converges");
   cmd.add_option("--seed", options.seed, "Random seed of stochastic methods")->default_val(1);

@@ -22,6 +22,16 @@
 
 namespace teamtask::cli {
 namespace {
+#ifdef TEAMTASK_HAVE_exact
+exact::Options exact_options(const MethodOptions& o) {
+  return {.time_limit_s = o.time_limit_s,
+          .threads = o.threads,
+          .max_labels = o.max_labels,
+          .max_nodes = o.max_nodes,
+          .max_columns = o.max_columns,
+          .max_cg_rounds = o.max_cg_rounds};
+}
+#endif
 scoring::InsertionTiming insertion_timing(const MethodOptions& o) {
   return o.timing == "earliest" ? scoring::InsertionTiming::earliest : scoring::InsertionTiming::optimal;
 }
@@ -58,6 +68,10 @@ std::vector<std::string> MethodOptions::validate() const {
   if (!(time_limit_s > 0.0)) problems.emplace_back("--time-limit must be > 0");
   if (threads < 1) problems.emplace_back("--threads must be >= 1");
   if (max_rounds < 0) problems.emplace_back("--max-rounds must be >= 0");
+  if (max_labels < 0) problems.emplace_back("--max-labels must be >= 0");
+  if (max_nodes < 0) problems.emplace_back("--max-nodes must be >= 0");
+  if (max_columns < 0) problems.emplace_back("--max-columns must be >= 0");
+  if (max_cg_rounds < 0) problems.emplace_back("--max-cg-rounds must be >= 0");
   if (timing != "optimal" && timing != "earliest") {
     problems.emplace_back("--timing must be optimal or earliest, got '" + timing + "'");
   }
@@ -94,13 +108,13 @@ const std::vector<MethodInfo>& methods() {
                             "'feasible' with a proved bound at --time-limit; score kinds: "
                             "non-increasing or piecewise linear per agent (docs/exact.md)",
                  .run = [](const Problem& p, const MethodOptions& o) {
-                   return exact::solve(p, {.time_limit_s = o.time_limit_s, .threads = o.threads});
+                   return exact::solve(p, exact_options(o));
                  }});
     m.push_back({.name = "lp-bound",
                  .summary = "upper bound from the LP relaxation of the column formulation "
                             "(status bound_only) with a feasible solution",
                  .run = [](const Problem& p, const MethodOptions& o) {
-                   return exact::lp_bound(p, {.time_limit_s = o.time_limit_s, .threads = o.threads});
+                   return exact::lp_bound(p, exact_options(o));
                  }});
     m.push_back({.name = "assignment",
                  .summary = "optimal assignment for max_bundle = 1 by min-cost flow (LEMON)",

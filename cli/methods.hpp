@@ -16,6 +16,11 @@ struct MethodOptions {
   double time_limit_s = 60.0;  ///< wall-clock limit of exact methods (s)
   int threads = 1;             ///< worker threads (results never depend on it)
   int max_rounds = 0;          ///< CBBA/CNP round limit; 0 = the method's default
+  /// exact/lp-bound deterministic work limits (docs/exact.md "Work limits"; 0: none).
+  long long max_labels = 0;
+  int max_nodes = 0;
+  long long max_columns = 0;
+  int max_cg_rounds = 0;
   bool bid_warping = false;    ///< CBBA bid warping (SPEC 3)
   std::uint64_t seed = 1;      ///< random seed of stochastic methods (message loss...)
   bool subcontract = false;    ///< CNP: sub-contracting passes (--subcontract)

@@ -32,4 +32,12 @@ class UnsupportedError : public std::runtime_error {
   explicit UnsupportedError(const std::string& what) : std::runtime_error(what) {}
 };
 
+/// A broken internal invariant that the program detected instead of hiding,
+/// e.g. a proved upper bound below a verified objective. The message names
+/// the numbers involved. The CLI maps it to exit status 3 ("internal error").
+class InternalError : public std::logic_error {
+ public:
+  explicit InternalError(const std::string& what) : std::logic_error(what) {}
+};
+
 }  // namespace teamtask

@@ -13,6 +13,7 @@ add_library(teamtask_exact
   master_cbc.cpp
   column_generation.cpp
   solution_build.cpp
+  tolerance.cpp
   exact.cpp
   lp_bound.cpp
   assignment.cpp)

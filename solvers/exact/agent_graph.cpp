@@ -100,13 +100,15 @@ namespace {
 
 constexpr int kTriangleTestLimit = 400;
 
-bool triangle_holds(const AgentGraph& g, const std::vector<TaskIndex>& tasks) {
-  if (g.num_tasks > kTriangleTestLimit) return false;
+/// The largest violation delta >= 0 of the triangle inequality with durations
+/// (agent_graph.hpp) over `tasks`, or +infinity above kTriangleTestLimit tasks.
+double triangle_gap(const AgentGraph& g, const std::vector<TaskIndex>& tasks) {
+  if (g.num_tasks > kTriangleTestLimit) return std::numeric_limits<double>::infinity();
+  double gap = 0.0;
   for (const TaskIndex m : tasks) {
     for (const TaskIndex k : tasks) {  // origin = agent start
-      if (k != m && g.travel_from_start[m] + g.duration[m] + g.tt(m, k) <
-                        g.travel_from_start[k] - kTimeTolerance) {
-        return false;
+      if (k != m) {
+        gap = std::max(gap, g.travel_from_start[k] - (g.travel_from_start[m] + g.duration[m] + g.tt(m, k)));
       }
     }
     for (const TaskIndex j : tasks) {
@@ -114,12 +116,25 @@ bool triangle_holds(const AgentGraph& g, const std::vector<TaskIndex>& tasks) {
       const double via = g.tt(j, m) + g.duration[m];
       for (const TaskIndex k : tasks) {
         if (k == m || k == j) continue;
-        if (via + g.tt(m, k) < g.tt(j, k) - kTimeTolerance) return false;
+        gap = std::max(gap, g.tt(j, k) - (via + g.tt(m, k)));
       }
-      if (g.has_return && via + g.travel_home[m] < g.travel_home[j] - kTimeTolerance) return false;
+      if (g.has_return) gap = std::max(gap, g.travel_home[j] - (via + g.travel_home[m]));
     }
   }
-  return true;
+  return gap;
+}
+
+/// Rounding of the sums along a path, relative to the largest time involved:
+/// a few ulps per addition, far above what double arithmetic can lose.
+double rounding_allowance(const AgentGraph& g, const std::vector<TaskIndex>& tasks) {
+  double scale = std::max({1.0, std::abs(g.avail), g.has_return ? std::abs(g.return_by) : 0.0});
+  for (const TaskIndex j : tasks) {
+    double longest = 0.0;
+    for (const TaskIndex k : tasks) longest = std::max(longest, g.tt(j, k));
+    scale = std::max(scale, std::abs(g.end_time[j]) + g.duration[j] + g.travel_from_start[j] +
+                                g.travel_home[j] + longest);
+  }
+  return 64.0 * std::numeric_limits<double>::epsilon() * scale;
 }
 
 }  // namespace
@@ -189,7 +204,23 @@ AgentGraph build_agent_graph(const Problem& problem, AgentIndex i) {
     g.min_in_travel[k] = std::isfinite(best_t) ? best_t : 0.0;
     g.min_in_fuel[k] = std::isfinite(best_f) ? best_f : 0.0;
   }
-  g.triangle = triangle_holds(g, compatible);
+  const double gap = triangle_gap(g, compatible);
+  g.triangle = std::isfinite(gap);
+  if (g.triangle) {
+    const int between = std::max(0, std::min(g.max_bundle, static_cast<int>(compatible.size())) - 1);
+    g.slack = between * (gap + rounding_allowance(g, compatible));
+  }
+  double min_start = std::numeric_limits<double>::infinity();
+  for (const TaskIndex m : compatible) min_start = std::min(min_start, g.travel_from_start[m]);
+  g.earliest.assign(nn, 0.0);
+  for (const TaskIndex j : compatible) {
+    // First leg >= min_start and last leg >= min_in_travel when j is not
+    // first; with the triangle measured, direct minus the slack.
+    const double direct = g.avail + g.travel_from_start[j];
+    double arrive = std::min(direct, g.avail + min_start + g.min_in_travel[j]);
+    if (g.triangle) arrive = std::max(arrive, direct - g.slack);
+    g.earliest[static_cast<std::size_t>(j)] = std::max(g.start_time[j], arrive);
+  }
   g.problem = &problem;
   g.plain.assign(nn, 0);
   for (TaskIndex j = 0; j < n; ++j) {
@@ -205,8 +236,7 @@ AgentGraph build_agent_graph(const Problem& problem, AgentIndex i) {
       // (window end, return deadline), up to the tolerance.
       e.hi = t.end + kTimeTolerance;
       if (g.has_return) {
-        const double back = g.triangle ? g.travel_home[j] : 0.0;
-        e.hi = std::min(e.hi, g.return_by - t.duration - back + kTimeTolerance);
+        e.hi = std::min(e.hi, g.return_by - t.duration - g.home_bound(j) + kTimeTolerance);
       }
       e.hi = std::max(e.hi, t.start);
       for (const ScorePoint& p : reward_breakpoints(t)) {
@@ -221,18 +251,11 @@ AgentGraph build_agent_graph(const Problem& problem, AgentIndex i) {
       }
     }
   }
-  double min_start = std::numeric_limits<double>::infinity();
-  for (const TaskIndex m : compatible) min_start = std::min(min_start, g.travel_from_start[m]);
-  // A task is usable when some path could contain it. Without the triangle
-  // inequality only safe lower bounds on its start time are used.
+  // A task is usable when some path could contain it (lower bounds only).
   for (const TaskIndex j : compatible) {
-    const double direct = g.avail + g.travel_from_start[j];
-    const double arrive =
-        g.triangle ? direct : std::min(direct, g.avail + min_start + g.min_in_travel[j]);
-    const double t = std::max(g.start_time[j], arrive);
-    if (t > g.end_time[j] + kTimeTolerance) continue;
-    const double back = g.triangle ? g.travel_home[j] : 0.0;
-    if (g.has_return && t + g.duration[j] + back > g.return_by + kTimeTolerance) continue;
+    const double t = g.earliest[static_cast<std::size_t>(j)];
+    if (late(t, g.end_time[j])) continue;
+    if (g.has_return && late(t + g.duration[j] + g.home_bound(j), g.return_by)) continue;
     g.usable[j] = 1;
     g.tasks.push_back(j);
   }

@@ -10,6 +10,7 @@
 // envelope r^(t) = max_{s in [t, hi]} c(s) (an optimistic score), and every
 // column is re-timed exactly by timing::retime_path(dp) for its true score.
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -50,10 +51,19 @@ struct AgentGraph {
   std::vector<double> home_fuel;          ///< path model with return: fuel * d(j, home); zeros otherwise
   std::vector<double> min_in_travel;      ///< per task k: min over compatible m != k of travel(m, k)
   std::vector<double> min_in_fuel;        ///< per task k: path model min over m != k of leg_fuel(m, k); 0 otherwise
-  /// travel(o,m) + duration(m) + travel(m,d) >= travel(o,d) - tolerance for every
-  /// origin o (start or task), compatible task m and destination d (task or home):
-  /// then "cannot reach d directly in time" means "cannot reach d at all".
+  /// Was the triangle inequality measured (not above 400 tasks)? Then
+  /// `slack` is finite and direct legs give lower bounds (docs/exact.md,
+  /// "Tolerances"): for every origin o (start or task), compatible task m and
+  /// destination d (task or home),
+  ///   travel(o,m) + duration(m) + travel(m,d) >= travel(o,d) - delta,
+  /// delta >= 0 measured, so going from o to d through r tasks takes at
+  /// least travel(o,d) - r * delta.
   bool triangle = false;
+  /// (max tasks between two of a path) * (delta + floating-point allowance):
+  /// what a direct leg may overestimate a detour through other tasks by.
+  double slack = 0.0;
+  /// Per task: a lower bound on its start time on any path of the agent.
+  std::vector<double> earliest;
   /// The problem (for rewards other than the default exponential and re-timing).
   const Problem* problem = nullptr;
   /// Some task the agent may perform has a reward that can increase with
@@ -67,10 +77,26 @@ struct AgentGraph {
   double leg(TaskIndex j, TaskIndex k) const {
     return path_fuel ? leg_fuel[static_cast<std::size_t>(j) * num_tasks + k] : 0.0;
   }
+  /// Lower bound on the travel time from task j to task k on any path,
+  /// directly or through other tasks.
+  double travel_bound(TaskIndex j, TaskIndex k) const {
+    const double fallback = min_in_travel[static_cast<std::size_t>(k)];
+    return triangle ? std::max(fallback, tt(j, k) - slack) : fallback;
+  }
+  /// Lower bound on the travel time from task k home, directly or through other tasks.
+  double home_bound(TaskIndex k) const {
+    return triangle ? std::max(0.0, travel_home[static_cast<std::size_t>(k)] - slack) : 0.0;
+  }
   /// Reward of task k started at t (when retime: its envelope, an upper
   /// bound on the reward of any start time >= t, non-increasing in t).
   double reward(TaskIndex k, double t) const;
 };
+
+/// SPEC 2's feasibility test of a time against its limit (window end,
+/// return deadline): late when t > limit + kTimeTolerance. The only place
+/// the time tolerance enters the exact solver; every pruning rule applies it
+/// to a proved lower bound on the actual time (docs/exact.md, "Tolerances").
+inline bool late(double t, double limit) { return t > limit + kTimeTolerance; }
 
 struct Column;
 /// When g.retime: re-times column c's order exactly (timing::retime_path, dp)

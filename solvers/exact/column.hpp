@@ -22,7 +22,4 @@ struct Column {
   double optimistic = 0.0;       ///< >= score: the labeling's (envelope) score of the set
 };
 
-/// Tolerance of the solver's objective comparisons (absolute, scaled by max(1, |z|)).
-inline constexpr double kObjectiveTolerance = 1e-6;
-
 }  // namespace teamtask::exact

@@ -83,14 +83,31 @@ RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& gra
     if (known.insert(key_of(c)).second) fresh.push_back(c);
   }
   lp.add(fresh);
+  lp.set_iteration_limit(options.lp_iteration_limit);
   // Heuristic (beam) pricing while it finds columns, exact pricing otherwise.
   bool heuristic = options.beam > 0 && pool == nullptr;
   for (result.rounds = 0; result.rounds < options.max_rounds; ++result.rounds) {
-    lp.solve();
+    if (result.rounds > 0 && options.max_labels > 0 && pool == nullptr &&
+        (options.max_labels - result.labels) / na < 1) {
+      result.work_limited = true;  // not one label left per agent
+      break;
+    }
+    if (!lp.solve()) {
+      // Duals of a non-optimal LP are not used for a bound (docs/exact.md).
+      result.lp_status = lp.status();
+      break;
+    }
     result.lp_value = lp.objective();
     const std::vector<double> pi = lp.task_duals();
     const std::vector<double> mu = lp.agent_duals();
     std::vector<AgentPricing> priced(static_cast<std::size_t>(na));
+    // Each agent's pricing may use an equal share of what max_labels leaves
+    // at the round's start (the same for any number of threads); the first
+    // round prices with at least one label per agent, so there is a bound.
+    const long long budget =
+        options.max_labels > 0
+            ? std::max(1LL, std::min(options.label_budget, (options.max_labels - result.labels) / na))
+            : options.label_budget;
     std::vector<char> complete(static_cast<std::size_t>(na), 1);
     for_agents(na, options.threads, [&](int i) {
       const auto ui = static_cast<std::size_t>(i);
@@ -99,7 +116,7 @@ RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& gra
         return;
       }
       PricingResult r = price(graphs[ui], pi, mu[ui], options.columns_per_agent, deadline,
-                              options.label_budget, heuristic ? options.beam : 0);
+                              budget, heuristic ? options.beam : 0);
       complete[ui] = r.complete ? 1 : 0;
       priced[ui].upper = r.upper_bound;
       priced[ui].labels = r.labels;
@@ -146,7 +163,14 @@ RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& gra
       ++result.rounds;
       break;
     }
+    if ((options.max_labels > 0 && result.labels >= options.max_labels) ||
+        (options.max_columns > 0 && lp.size() >= options.max_columns)) {
+      result.work_limited = true;
+      ++result.rounds;
+      break;
+    }
   }
+  if (result.rounds >= options.max_rounds) result.work_limited = true;
   result.columns = lp.columns();
   return result;
 }

@@ -25,6 +25,15 @@ struct RootOptions {
   int max_rounds = 10'000;             ///< safety cap on rounds
   /// Beam width of the heuristic pricing tried before the exact one (0: none).
   int beam = 300;
+  /// Labels of all pricing calls together (0: no cap), a deterministic work
+  /// limit: once reached, generation stops after the round (bound still valid).
+  long long max_labels = 0;
+  /// Columns of the restricted master (0: no cap): generation stops once it
+  /// holds this many.
+  long long max_columns = 0;
+  /// Clp simplex iterations per master solve (0: no cap). A master LP that
+  /// stops short of optimality stops the generation (see RootResult::lp_status).
+  int lp_iteration_limit = 0;
 };
 
 struct RootResult {
@@ -36,11 +45,17 @@ struct RootResult {
   bool converged = false;        ///< exact pricing found no improving column
   int rounds = 0;
   long long labels = 0;          ///< labels created by pricing
+  /// Clp's status of the last master solve; non-zero: that LP was not
+  /// optimal, the generation stopped there and its duals were not used
+  /// (bound from the rounds before; +infinity when there were none).
+  int lp_status = 0;
+  bool work_limited = false;     ///< max_rounds, max_labels or max_columns stopped it
 };
 
 /// Column generation from `initial` columns. `pool`, when given, holds every
 /// column of each agent (by agent index) and replaces the labeling. Stops at
-/// convergence or the deadline; the bound is valid in both cases.
+/// convergence, a work limit, a non-optimal master LP or the deadline; the
+/// bound is valid in every case (+infinity when no master LP was optimal).
 RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& graphs,
                       const std::vector<Column>& initial,
                       const std::vector<std::vector<Column>>* pool, const Deadline& deadline,

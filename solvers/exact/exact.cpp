@@ -17,11 +17,13 @@
 #include <set>
 #include <stdexcept>
 
+#include "model/error.hpp"
 #include "solvers/exact/column_generation.hpp"
 #include "solvers/exact/labeling.hpp"
 #include "solvers/exact/master.hpp"
 #include "solvers/exact/phases.hpp"
 #include "solvers/exact/solution_build.hpp"
+#include "solvers/exact/tolerance.hpp"
 #include "solvers/sga/sga.hpp"
 
 namespace teamtask::exact {
@@ -32,6 +34,10 @@ std::vector<std::string> Options::validate() const {
   if (threads < 1) problems.emplace_back("threads must be >= 1");
   if (enumeration_budget < 0) problems.emplace_back("enumeration budget must be >= 0");
   if (gap_enumeration_budget < 0) problems.emplace_back("gap enumeration budget must be >= 0");
+  if (max_labels < 0) problems.emplace_back("--max-labels must be >= 0");
+  if (max_nodes < 0) problems.emplace_back("--max-nodes must be >= 0");
+  if (max_columns < 0) problems.emplace_back("--max-columns must be >= 0");
+  if (max_cg_rounds < 0) problems.emplace_back("--max-cg-rounds must be >= 0");
   return problems;
 }
 
@@ -63,6 +69,16 @@ void keep_best(std::vector<Column>& columns, const std::vector<double>& pi, std:
   kept.reserve(keep);
   for (const auto& entry : order) kept.push_back(std::move(columns[entry.second]));
   columns = std::move(kept);
+}
+
+long long labels_left(const Context& ctx, const Options& options, long long budget) {
+  if (options.max_labels <= 0) return budget;
+  return std::min(budget, std::max(0LL, options.max_labels - ctx.labels));
+}
+
+std::size_t column_cap(const Options& options, std::size_t otherwise) {
+  if (options.max_columns <= 0) return otherwise;
+  return std::min(otherwise, static_cast<std::size_t>(options.max_columns));
 }
 
 void check(const Options& options) {
@@ -100,7 +116,8 @@ bool enumerate_pool(Context& ctx, const Options& options, const Deadline& deadli
   }
   if (sets > kPoolSetsPerLabel * static_cast<double>(options.enumeration_budget)) return false;
   const Deadline share = deadline.share(0.3);
-  long long left = options.enumeration_budget;
+  long long left = labels_left(ctx, options, options.enumeration_budget);
+  if (left <= 0) return false;
   ctx.pool.assign(ctx.graphs.size(), {});
   const std::vector<double> zero(ctx.graphs.empty() ? 0 : static_cast<std::size_t>(ctx.graphs[0].num_tasks), 0.0);
   for (std::size_t i = 0; i < ctx.graphs.size(); ++i) {
@@ -121,23 +138,40 @@ bool enumerate_pool(Context& ctx, const Options& options, const Deadline& deadli
 RootResult root(const Problem& problem, Context& ctx, const Options& options,
                 const Deadline& deadline) {
   RootOptions ro{.threads = options.threads};
+  ro.label_budget = std::max(1LL, labels_left(ctx, options, ro.label_budget));
+  if (options.max_labels > 0) ro.max_labels = std::max(1LL, options.max_labels - ctx.labels);
+  if (options.max_cg_rounds > 0) ro.max_rounds = options.max_cg_rounds;
+  ro.max_columns = options.max_columns;
   RootResult r = solve_root(problem, ctx.graphs, ctx.incumbent_columns,
                             ctx.have_pool ? &ctx.pool : nullptr, deadline, ro);
   ctx.labels += r.labels;
+  if (r.lp_status != 0 && !std::isfinite(r.bound)) {
+    throw InternalError("exact: Clp stopped the first restricted master LP with status " +
+                        std::to_string(r.lp_status) + " (not optimal): no bound can be claimed");
+  }
+  if (r.work_limited || (options.max_labels > 0 && ctx.labels >= options.max_labels)) {
+    ctx.work_limited = true;
+  }
   return r;
 }
 
-void improve(const Problem& problem, Context& ctx, const std::vector<Column>& columns,
-             double seconds, const std::string& method) {
+void improve(const Problem& problem, Context& ctx, const Options& options,
+             const std::vector<Column>& columns, double seconds, const std::string& method) {
   std::vector<Column> all = ctx.incumbent_columns;
   std::vector<int> start(all.size());
   for (std::size_t k = 0; k < all.size(); ++k) start[k] = static_cast<int>(k);
   all.insert(all.end(), columns.begin(), columns.end());
   const MipResult mip = solve_master_mip(problem.num_tasks(), problem.num_agents(), all,
-                                         {.seconds = seconds, .start = start});
+                                         {.seconds = seconds, .max_nodes = options.max_nodes,
+                                          .start = start});
   ctx.last_mip = mip;
   ctx.last_mip_valid = true;
-  if (mip.objective > ctx.incumbent.objective + tolerance(ctx.incumbent.objective)) {
+  ctx.mip_nodes += mip.nodes;
+  if (mip.node_limited) ctx.work_limited = true;
+  if (mip.time_limited) ctx.mip_time_limited = true;
+  // Any verified improvement is kept: the MIP's bound is certified against
+  // its own objective (tolerance.hpp), so the incumbent must not lag behind it.
+  if (mip.objective > ctx.incumbent.objective) {
     std::vector<Column> chosen;
     for (const int k : mip.chosen) chosen.push_back(all[static_cast<std::size_t>(k)]);
     Solution s = to_solution(problem, chosen, method);
@@ -146,6 +180,18 @@ void improve(const Problem& problem, Context& ctx, const std::vector<Column>& co
       ctx.incumbent_columns = to_columns(problem, ctx.graphs, ctx.incumbent);
     }
   }
+}
+
+void record_limits(Solution& out, const Options& options, const Context& ctx,
+                   const Deadline& deadline) {
+  out.stats.extra["work_limited"] = ctx.work_limited ? 1.0 : 0.0;
+  out.stats.extra["time_limited"] = deadline.expired() || ctx.mip_time_limited ? 1.0 : 0.0;
+  out.options["time_limit_s"] = std::to_string(options.time_limit_s);
+  out.options["threads"] = std::to_string(options.threads);
+  if (options.max_labels > 0) out.options["max_labels"] = std::to_string(options.max_labels);
+  if (options.max_nodes > 0) out.options["max_nodes"] = std::to_string(options.max_nodes);
+  if (options.max_columns > 0) out.options["max_columns"] = std::to_string(options.max_columns);
+  if (options.max_cg_rounds > 0) out.options["max_cg_rounds"] = std::to_string(options.max_cg_rounds);
 }
 
 }  // namespace detail
@@ -162,26 +208,27 @@ Solution solve(const Problem& problem, const Options& options) {
   const double t_pool = deadline.elapsed();
   const RootResult root = detail::root(problem, ctx, options, deadline.share(0.5));
   const double t_root = deadline.elapsed();
+  require_consistent(root.bound, ctx.incumbent.objective, "exact: the Lagrangian bound");
   if (deadline.remaining() > kMinMipSeconds) {
-    detail::improve(problem, ctx, root.columns, deadline.share(0.2).remaining(), "exact");
+    std::vector<Column> first = root.columns;
+    detail::keep_best(first, root.pi, detail::column_cap(options, first.size()));
+    detail::improve(problem, ctx, options, first, deadline.share(0.2).remaining(), "exact");
   }
   const double t_mip = deadline.elapsed();
 
+  // `bound`: the best proved upper bound on the optimum so far.
   double bound = root.bound;
   double t_gap = t_mip;
-  bool complete = false;
   long long gap_columns = 0;
   const double z = ctx.incumbent.objective;
-  if (bound <= z + detail::tolerance(z)) {
-    complete = true;  // the LP bound already proves the incumbent
-  } else if (!deadline.expired()) {
+  if (!proves_optimal(bound, z) && !deadline.expired()) {
     // Columns that can still appear in a solution better than z.
     std::vector<Column> candidates;
-    complete = true;
+    bool complete = true;
     const Deadline share = deadline.share(0.6);
     for (int i = 0; i < na && complete; ++i) {
       const auto ui = static_cast<std::size_t>(i);
-      const double thr = z - (root.bound - root.term[ui]) - detail::tolerance(root.bound);
+      const double thr = z - (root.bound - root.term[ui]) - objective_tolerance(root.bound);
       if (ctx.have_pool) {
         for (const Column& c : ctx.pool[ui]) {
           double a = c.optimistic;
@@ -189,42 +236,58 @@ Solution solve(const Problem& problem, const Options& options) {
           if (a >= thr) candidates.push_back(c);
         }
       } else {
-        EnumerationResult r = enumerate(ctx.graphs[ui], root.pi, thr, share,
-                                        options.gap_enumeration_budget);
+        const long long budget = detail::labels_left(ctx, options, options.gap_enumeration_budget);
+        if (budget <= 0) {
+          complete = false;
+          ctx.work_limited = true;
+          break;
+        }
+        EnumerationResult r = enumerate(ctx.graphs[ui], root.pi, thr, share, budget);
         ctx.labels += r.labels;
         complete = r.complete;
+        if (!r.complete && r.labels >= budget && budget < options.gap_enumeration_budget) {
+          ctx.work_limited = true;  // stopped by max_labels, not by its own budget
+        }
         candidates.insert(candidates.end(), std::make_move_iterator(r.columns.begin()),
                           std::make_move_iterator(r.columns.end()));
       }
     }
+    const std::size_t cap = detail::column_cap(options, std::numeric_limits<std::size_t>::max());
+    if (complete && candidates.size() > cap) {
+      complete = false;  // the master would be too large: no proof from it
+      ctx.work_limited = true;
+    }
     if (!complete) {
       // Still useful for a better incumbent: the most promising columns and
       // what the root generated.
-      detail::keep_best(candidates, root.pi, kIncompleteMipColumns);
+      detail::keep_best(candidates, root.pi, std::min(kIncompleteMipColumns, cap));
       candidates.insert(candidates.end(), root.columns.begin(), root.columns.end());
+      detail::keep_best(candidates, root.pi, cap);
     }
     gap_columns = static_cast<long long>(candidates.size());
     t_gap = deadline.elapsed();
     if (deadline.remaining() > kMinMipSeconds) {
-      detail::improve(problem, ctx, candidates, deadline.remaining(), "exact");
-    } else {
-      complete = false;
-    }
-    if (complete) {
-      bound = std::min(bound, std::max(z, ctx.last_mip.bound));
-      if (!ctx.last_mip.optimal) complete = false;
+      detail::improve(problem, ctx, options, candidates, deadline.remaining(), "exact");
+      // Every solution better than z uses candidate columns only when the
+      // enumeration was complete: then the MIP's proved bound bounds the
+      // optimum (the MIP holds z's columns, so its bound is >= z).
+      if (complete) {
+        require_consistent(ctx.last_mip.bound, ctx.incumbent.objective,
+                           "exact: CBC's bound over the complete gap columns");
+        bound = std::min(bound, ctx.last_mip.bound);
+      }
     }
   }
 
   Solution out = ctx.incumbent;
   out.method = "exact";
-  const double tol = detail::tolerance(out.objective);
-  if (complete || bound <= out.objective + tol) {
+  require_consistent(bound, out.objective, "exact: the proved bound");
+  if (proves_optimal(bound, out.objective)) {
     out.status = Status::optimal;
-    out.bound = out.objective;
+    out.bound = out.objective;  // certified within objective_tolerance (tolerance.hpp)
   } else {
     out.status = Status::feasible;
-    out.bound = std::max(bound, out.objective);
+    out.bound = bound;
   }
   out.stats.runtime_s = deadline.elapsed();
   out.stats.extra["time_enumeration_s"] = t_pool;
@@ -237,9 +300,9 @@ Solution solve(const Problem& problem, const Options& options) {
   out.stats.extra["root_columns"] = static_cast<double>(root.columns.size());
   out.stats.extra["gap_columns"] = static_cast<double>(gap_columns);
   out.stats.extra["labels"] = static_cast<double>(ctx.labels);
+  out.stats.extra["mip_nodes"] = static_cast<double>(ctx.mip_nodes);
   out.stats.extra["full_enumeration"] = ctx.have_pool ? 1.0 : 0.0;
-  out.options["time_limit_s"] = std::to_string(options.time_limit_s);
-  out.options["threads"] = std::to_string(options.threads);
+  detail::record_limits(out, options, ctx, deadline);
   return out;
 }
 

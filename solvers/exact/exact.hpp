@@ -24,13 +24,23 @@ struct Options {
   long long enumeration_budget = 50'000;
   /// Labels allowed per agent when enumerating the columns within the gap.
   long long gap_enumeration_budget = 4'000'000;
+  /// Deterministic work limits (docs/exact.md, "Work limits"; 0: none). A
+  /// run stopped by one of them gives the same status, bound and objective on
+  /// every machine and under any load; time_limit_s stays as a safety net.
+  long long max_labels = 0;   ///< labels of all labeling phases together
+  int max_nodes = 0;          ///< CBC branch-and-bound nodes per master MIP
+  long long max_columns = 0;  ///< columns of the restricted master LP and of each master MIP
+  int max_cg_rounds = 0;      ///< column-generation rounds
   /// Problems with the options (empty: valid).
   std::vector<std::string> validate() const;
 };
 
-/// `exact`: status `optimal` with bound = objective, or, when the time limit
-/// stops it, `feasible` with the best solution found (at least SGA's) and the
-/// best proved bound. stats.extra: columns, labels, cg_rounds, lp_bound.
+/// `exact`: status `optimal` with bound = objective (the proved bound is
+/// within objective_tolerance of it, tolerance.hpp), or, when a work limit or
+/// the time limit stops it, `feasible` with the best solution found (at least
+/// SGA's) and the best proved bound. stats.extra: columns, labels, cg_rounds,
+/// lp_bound, mip_nodes, work_limited, time_limited. Throws InternalError
+/// when a proved bound lies below the verified objective (never clamps).
 /// Throws UnsupportedError for moving targets or score kinds it cannot solve
 /// exactly (require_exact_scores), std::invalid_argument for bad options.
 Solution solve(const Problem& problem, const Options& options = {});

@@ -72,12 +72,9 @@ inline bool extend(const AgentGraph& g, std::span<const double> pi, const Label*
   const double travel = from == nullptr ? g.travel_from_start[k] : g.tt(from->last, k);
   const double ready = from == nullptr ? g.avail : from->ready;
   const double t = std::max(g.start_time[k], ready + travel);
-  if (t > g.end_time[k] + kTimeTolerance) return false;
+  if (late(t, g.end_time[k])) return false;
   const double finish = t + g.duration[k];
-  if (g.has_return) {
-    const double back = g.triangle ? g.travel_home[k] : 0.0;
-    if (finish + back > g.return_by + kTimeTolerance) return false;
-  }
+  if (g.has_return && late(finish + g.home_bound(k), g.return_by)) return false;
   const double fuel = (!g.path_fuel || from == nullptr) ? g.task_fuel[k] : g.leg(from->last, k);
   const double gain = g.reward(k, t) - fuel;
   out.parent = from_index;
@@ -95,26 +92,22 @@ inline bool extend(const AgentGraph& g, std::span<const double> pi, const Label*
 
 /// Closing the path at `l`: feasible when home is reached by return_by.
 inline bool can_close(const AgentGraph& g, const Label& l) {
-  return !g.has_return || l.ready + g.travel_home[l.last] <= g.return_by + kTimeTolerance;
+  return !g.has_return || !late(l.ready + g.travel_home[l.last], g.return_by);
 }
 /// Fuel of the return leg (path model with return_by), else 0.
 inline double closing_fuel(const AgentGraph& g, const Label& l) { return g.home_fuel[l.last]; }
 
 /// Lower bound on the start time of task m if it follows `l` (possibly after others).
 inline double earliest_next(const AgentGraph& g, const Label& l, TaskIndex m) {
-  const double travel = g.triangle ? g.tt(l.last, m) : g.min_in_travel[m];
-  return std::max(g.start_time[m], l.ready + travel);
+  return std::max(g.start_time[m], l.ready + g.travel_bound(l.last, m));
 }
 
-/// Is m out of reach after `l` (window missed or no return possible)?
+/// Is m out of reach after `l` (window missed or no return possible)? `t`
+/// is a lower bound on m's start time (earliest_next).
 inline bool unreachable(const AgentGraph& g, const Label& l, TaskIndex m, double t) {
-  if (t > g.end_time[m] + kTimeTolerance) return true;
-  if (g.has_return) {
-    const double back = g.triangle ? g.travel_home[m] : 0.0;
-    if (t + g.duration[m] + back > g.return_by + kTimeTolerance) return true;
-  }
   (void)l;
-  return false;
+  return late(t, g.end_time[m]) ||
+         (g.has_return && late(t + g.duration[m] + g.home_bound(m), g.return_by));
 }
 
 /// Upper bound of the gain of task m after `l` starting no earlier than t.

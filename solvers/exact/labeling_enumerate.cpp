@@ -42,6 +42,7 @@ class Enumerator {
     std::vector<int> level;
     scratch_.assign(static_cast<std::size_t>(bits_.words()), 0);
     for (const TaskIndex k : g_.tasks) {
+      if (stopped_) break;
       Label l;
       if (detail::extend(g_, pi_, nullptr, kNone, k, l)) add(l, kNone, level);
     }

@@ -36,9 +36,11 @@ class Pricer {
   PricingResult run() {
     std::vector<int> level;
     for (const TaskIndex k : g_.tasks) {
+      if (stopped_) break;
       Label l;
       if (detail::extend(g_, pi_, nullptr, kNone, k, l)) add(l, nullptr, level);
     }
+    first_level_done_ = !stopped_;
     std::vector<int> next;
     while (!level.empty() && !stopped_) {
       if (beam_ > 0 && static_cast<int>(level.size()) > beam_) {
@@ -179,12 +181,14 @@ class Pricer {
       for (const Label& l : labels_) {
         if (l.alive && !l.extended) r.upper_bound = std::max(r.upper_bound, l.bound);
       }
-      if (labels_.empty() && created_ == 0) {
-        // Stopped before the first label: the root's completion bound.
+      if (!first_level_done_) {
+        // Stopped before every first label existed: the root's completion bound.
         std::vector<double> gains;
         for (const TaskIndex m : g_.tasks) {
-          const double t = std::max(g_.start_time[m], g_.avail + g_.travel_from_start[m]);
-          const double gain = g_.reward(m, t) - g_.task_fuel[m] - pi_[m];
+          // Earliest possible start and least fuel of m anywhere on a path.
+          const double t = g_.earliest[static_cast<std::size_t>(m)];
+          const double fuel = g_.path_fuel ? std::min(g_.task_fuel[m], g_.min_in_fuel[m]) : g_.task_fuel[m];
+          const double gain = g_.reward(m, t) - fuel - pi_[m];
           if (gain > 0.0) gains.push_back(gain);
         }
         r.upper_bound = std::max(r.upper_bound, detail::top_sum(gains, g_.max_bundle));
@@ -199,6 +203,7 @@ class Pricer {
   int max_columns_;
   int beam_;  ///< 0: exact; else labels extended per level
   bool truncated_ = false;  ///< the beam left labels open
+  bool first_level_done_ = false;  ///< every one-task label was created
   const Deadline& deadline_;
   long long budget_;
   BitStore bits_;

@@ -6,6 +6,7 @@
 #include "solvers/exact/exact.hpp"
 #include "solvers/exact/phases.hpp"
 #include "solvers/exact/solution_build.hpp"
+#include "solvers/exact/tolerance.hpp"
 
 namespace teamtask::exact {
 
@@ -18,21 +19,24 @@ Solution lp_bound(const Problem& problem, const Options& options) {
   detail::enumerate_pool(ctx, options, deadline);
   const RootResult root = detail::root(problem, ctx, options, deadline.share(0.85));
   if (deadline.remaining() > 0.02) {
-    detail::improve(problem, ctx, root.columns, deadline.remaining(), "lp-bound");
+    std::vector<Column> columns = root.columns;
+    detail::keep_best(columns, root.pi, detail::column_cap(options, columns.size()));
+    detail::improve(problem, ctx, options, columns, deadline.remaining(), "lp-bound");
   }
 
   Solution out = ctx.incumbent;
   out.method = "lp-bound";
   out.status = Status::bound_only;
-  out.bound = std::max(root.bound, out.objective);
+  require_consistent(root.bound, out.objective, "lp-bound: the Lagrangian bound");
+  out.bound = root.bound;
   out.stats.runtime_s = deadline.elapsed();
   out.stats.extra["lp_value"] = root.lp_value;
   out.stats.extra["cg_rounds"] = root.rounds;
   out.stats.extra["converged"] = root.converged ? 1.0 : 0.0;
   out.stats.extra["root_columns"] = static_cast<double>(root.columns.size());
   out.stats.extra["labels"] = static_cast<double>(ctx.labels);
-  out.options["time_limit_s"] = std::to_string(options.time_limit_s);
-  out.options["threads"] = std::to_string(options.threads);
+  out.stats.extra["mip_nodes"] = static_cast<double>(ctx.mip_nodes);
+  detail::record_limits(out, options, ctx, deadline);
   return out;
 }
 

@@ -25,8 +25,14 @@ class MasterLp {
   void add(const Column& column);
   /// Appends columns in one batch.
   void add(const std::vector<Column>& columns);
-  /// Re-optimises; false when Clp did not reach optimality.
+  /// Re-optimises; false when Clp did not reach optimality (then status()
+  /// says why, and objective and duals prove nothing).
   bool solve();
+  /// Clp's status of the last solve(): 0 optimal, 1 infeasible, 2 unbounded,
+  /// 3 iteration limit, 4 errors.
+  int status() const;
+  /// Caps Clp's simplex iterations per solve() (0: no cap).
+  void set_iteration_limit(int iterations);
   int size() const { return static_cast<int>(columns_.size()); }
   const std::vector<Column>& columns() const { return columns_; }
   /// Value of the LP (maximisation) after solve().
@@ -50,12 +56,19 @@ class MasterLp {
 struct MipResult {
   std::vector<int> chosen;  ///< indices of the columns with x_k = 1
   double objective = 0.0;   ///< value of `chosen`
-  double bound = 0.0;       ///< proved upper bound on the MIP over these columns
-  bool optimal = false;     ///< proved optimal within the time limit
+  /// Proved upper bound on the MIP over these columns: max(CBC's best
+  /// possible value, objective + tol) (nodes pruned by the cutoff increment).
+  double bound = 0.0;
+  /// CBC proved optimality and bound <= objective + tol(objective).
+  bool optimal = false;
+  long long nodes = 0;      ///< branch-and-bound nodes CBC processed
+  bool node_limited = false;  ///< MipOptions::max_nodes stopped CBC
+  bool time_limited = false;  ///< the wall clock stopped the root LP or CBC
 };
 
 struct MipOptions {
-  double seconds = 60.0;        ///< wall-clock limit
+  double seconds = 60.0;        ///< wall-clock limit (safety net)
+  int max_nodes = 0;            ///< CBC node limit, a deterministic work limit (0: none)
   std::vector<int> start;       ///< a feasible set of column indices to start from
 };
 

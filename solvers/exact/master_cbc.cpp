@@ -1,4 +1,6 @@
+#include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "CbcModel.hpp"
 #include "CglClique.hpp"
@@ -6,6 +8,7 @@
 #include "CoinPackedMatrix.hpp"
 #include "OsiClpSolverInterface.hpp"
 #include "solvers/exact/master.hpp"
+#include "solvers/exact/tolerance.hpp"
 
 namespace teamtask::exact {
 namespace {
@@ -58,6 +61,21 @@ MipResult solve_master_mip(int num_tasks, int num_agents, const std::vector<Colu
   OsiClpSolverInterface solver;
   silence(solver);
   load(solver, num_tasks, num_agents, columns);
+  // The root LP, solved here under the time limit: CBC does not check its
+  // clock inside it (docs/exact.md, "Work limits"). CBC then starts from
+  // this optimal basis.
+  solver.getModelPtr()->setMaximumWallSeconds(std::max(0.01, options.seconds));
+  const auto lp_started = std::chrono::steady_clock::now();
+  solver.initialSolve();
+  const double lp_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - lp_started).count();
+  if (!solver.isProvenOptimal()) {
+    // Nothing proved: keep the start, no bound beyond it.
+    result.time_limited = true;
+    result.bound = std::numeric_limits<double>::infinity();
+    return result;
+  }
+  solver.getModelPtr()->setMaximumWallSeconds(-1.0);
 
   CbcModel model(solver);
   model.setLogLevel(0);
@@ -73,8 +91,17 @@ MipResult solve_master_mip(int num_tasks, int num_agents, const std::vector<Colu
   clique.setRowCliqueReport(false);
   model.addCutGenerator(&clique, -1, "Clique");
   model.addCutGenerator(&probing, -1, "Probing");
+  // docs/exact.md "Tolerances": CBC proves its optimum only up to these, and
+  // tol(start) <= tol(z) for every z >= start, so what it proves holds
+  // within tol(z) of the final objective z.
+  const double tol = objective_tolerance(start_value);
+  model.setCutoffIncrement(tol);       // default 1e-5 would hide smaller improvements
+  model.setAllowableGap(tol);
+  model.setAllowableFractionGap(0.0);  // the absolute gap above is already tol(start)
+  model.setIntegerTolerance(kObjectiveTolerance);
   model.setUseElapsedTime(true);
-  model.setMaximumSeconds(std::max(0.01, options.seconds));
+  model.setMaximumSeconds(std::max(0.01, options.seconds - lp_seconds));
+  if (options.max_nodes > 0) model.setMaximumNodes(options.max_nodes);
   {  // the start (possibly empty, value 0) is the first incumbent
     std::vector<double> x(columns.size(), 0.0);
     for (const int k : options.start) x[static_cast<std::size_t>(k)] = 1.0;
@@ -93,12 +120,22 @@ MipResult solve_master_mip(int num_tasks, int num_agents, const std::vector<Colu
       }
     }
   }
-  result.optimal = model.isProvenOptimal();
-  const double possible = -model.getBestPossibleObjValue();
-  result.bound = result.optimal ? std::max(result.objective, possible) : possible;
-  if (!std::isfinite(result.bound) || result.bound < result.objective) {
-    result.bound = std::max(result.bound, result.objective);
+  result.nodes = model.getNodeCount();
+  result.node_limited = model.isNodeLimitReached();
+  result.time_limited = model.isSecondsLimitReached();
+  const bool proven = model.isProvenOptimal();
+  // What CBC proved: open nodes are bounded by its best possible value,
+  // nodes it pruned by the cutoff by (incumbent at the time + tol) <=
+  // objective + tol. A missing best possible proves nothing unless the
+  // search is complete.
+  double possible = -model.getBestPossibleObjValue();
+  if (!std::isfinite(possible) || std::abs(possible) >= 1e50) {
+    possible = proven ? -std::numeric_limits<double>::infinity()
+                      : std::numeric_limits<double>::infinity();
   }
+  result.bound = std::max(possible, result.objective + tol);
+  // CBC's claim, re-checked against what it proved.
+  result.optimal = proven && proves_optimal(result.bound, result.objective);
   return result;
 }
 

@@ -47,8 +47,14 @@ bool MasterLp::solve() {
   ClpSimplex& lp = impl_->lp;
   if (columns_.empty()) return true;
   lp.primal(1);  // warm start from the current basis
-  if (lp.status() != 0) lp.dual();
+  if (lp.status() != 0 && lp.status() != 3) lp.dual();
   return lp.status() == 0;
+}
+
+int MasterLp::status() const { return columns_.empty() ? 0 : impl_->lp.status(); }
+
+void MasterLp::set_iteration_limit(int iterations) {
+  impl_->lp.setMaximumIterations(iterations > 0 ? iterations : 2'147'483'647);
 }
 
 double MasterLp::objective() const { return columns_.empty() ? 0.0 : -impl_->lp.objectiveValue(); }

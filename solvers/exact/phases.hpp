@@ -23,8 +23,18 @@ struct Context {
   long long labels = 0;                    ///< labels created so far
   MipResult last_mip;                      ///< result of the last improve()
   bool last_mip_valid = false;
+  long long mip_nodes = 0;                 ///< CBC nodes over all improve() calls
+  bool work_limited = false;               ///< a work limit (Options) cut a phase short
+  bool mip_time_limited = false;           ///< CBC or its root LP stopped at the clock
 };
 
+/// `budget`, or less when options.max_labels leaves fewer labels.
+long long labels_left(const Context& ctx, const Options& options, long long budget);
+/// `otherwise`, or options.max_columns when smaller and set.
+std::size_t column_cap(const Options& options, std::size_t otherwise);
+/// The work-limit and time-limit flags and the options into `out`.
+void record_limits(Solution& out, const Options& options, const Context& ctx,
+                   const Deadline& deadline);
 /// Keeps the `keep` columns of best adjusted score (score - pi), in their order.
 void keep_best(std::vector<Column>& columns, const std::vector<double>& pi, std::size_t keep);
 /// Throws std::invalid_argument when the options are not valid.
@@ -39,8 +49,9 @@ bool enumerate_pool(Context& ctx, const Options& options, const Deadline& deadli
 /// Root column generation (pool pricing when ctx has a pool).
 RootResult root(const Problem& problem, Context& ctx, const Options& options,
                 const Deadline& deadline);
-/// Master MIP over the incumbent's columns plus `columns`; keeps the better solution.
-void improve(const Problem& problem, Context& ctx, const std::vector<Column>& columns,
-             double seconds, const std::string& method);
+/// Master MIP over the incumbent's columns plus `columns` (CBC node limit
+/// options.max_nodes, wall-clock `seconds`); keeps any verified better solution.
+void improve(const Problem& problem, Context& ctx, const Options& options,
+             const std::vector<Column>& columns, double seconds, const std::string& method);
 
 }  // namespace teamtask::exact::detail

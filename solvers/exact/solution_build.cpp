@@ -72,6 +72,4 @@ std::vector<Column> to_columns(const Problem& problem, const std::vector<AgentGr
   return out;
 }
 
-double tolerance(double z) { return std::max(1.0, std::abs(z)) * kObjectiveTolerance; }
-
 }  // namespace teamtask::exact::detail

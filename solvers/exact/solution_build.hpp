@@ -22,7 +22,4 @@ Solution to_solution(const Problem& problem, const std::vector<Column>& chosen,
 std::vector<Column> to_columns(const Problem& problem, const std::vector<AgentGraph>& graphs,
                                const Solution& solution);
 
-/// max(1, |z|) * kObjectiveTolerance.
-double tolerance(double z);
-
 }  // namespace teamtask::exact::detail
