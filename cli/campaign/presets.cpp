@@ -1,6 +1,8 @@
 // The built-in campaigns. Each is an ordinary campaign document, so
 // `teamtask campaign --print-preset NAME > my.json` is a starting point for
-// one's own.
+// one's own. Every exact and lp-bound run is bounded by the deterministic
+// work limits (docs/exact.md "Work limits"); its time limit is only a
+// safety net far above them, so results do not depend on the machine.
 
 #include <array>
 #include <utility>
@@ -28,8 +30,8 @@ constexpr const char* kSmoke = R"({
     {"method": "cbba", "options": {"bid-warping": true}},
     {"method": "cnp"},
     {"method": "cnp", "options": {"subcontract": true}},
-    {"method": "exact", "options": {"time-limit": 10}},
-    {"method": "lp-bound", "options": {"time-limit": 10}},
+    {"method": "exact", "options": {"time-limit": 60, "max-labels": 1000000, "max-nodes": 10000, "max-columns": 100000, "max-cg-rounds": 500}},
+    {"method": "lp-bound", "options": {"time-limit": 60, "max-labels": 1000000, "max-nodes": 10000, "max-columns": 100000, "max-cg-rounds": 500}},
     {"method": "assignment", "when": {"max_bundle": 1}}
   ]
 })";
@@ -61,9 +63,11 @@ constexpr const char* kDefault = R"({
     {"method": "cbba", "options": {"bid-warping": true}},
     {"method": "cnp"},
     {"method": "cnp", "options": {"subcontract": true}},
-    {"method": "exact", "options": {"time-limit": 30},
+    {"method": "exact", "options": {"time-limit": 300, "max-labels": 4000000, "max-nodes": 20000,
+                                    "max-columns": 200000, "max-cg-rounds": 1000},
      "when": {"max_tasks": 40, "scores": ["exponential", "revisit-triangular", "piecewise"]}},
-    {"method": "lp-bound", "options": {"time-limit": 30},
+    {"method": "lp-bound", "options": {"time-limit": 600, "max-labels": 12000000, "max-nodes": 5000,
+                                       "max-columns": 200000, "max-cg-rounds": 1000},
      "when": {"scores": ["exponential", "revisit-triangular", "piecewise"]}},
     {"method": "assignment", "when": {"max_bundle": 1}}
   ]
@@ -81,7 +85,9 @@ constexpr const char* kScaling = R"({
     {"method": "sga"},
     {"method": "cbba"},
     {"method": "cnp", "when": {"max_tasks": 200}},
-    {"method": "lp-bound", "options": {"time-limit": 30}, "when": {"max_tasks": 200}}
+    {"method": "lp-bound", "options": {"time-limit": 300, "max-labels": 2000000, "max-nodes": 2000,
+                                       "max-columns": 100000, "max-cg-rounds": 200},
+     "when": {"max_tasks": 200}}
   ]
 })";
 
@@ -105,7 +111,8 @@ constexpr const char* kTiming = R"({
     {"method": "cbba", "options": {"retime": true}},
     {"method": "cnp"},
     {"method": "cnp", "options": {"timing": "earliest"}},
-    {"method": "exact", "options": {"time-limit": 20},
+    {"method": "exact", "options": {"time-limit": 300, "max-labels": 4000000, "max-nodes": 20000,
+                                    "max-columns": 200000, "max-cg-rounds": 1000},
      "when": {"max_tasks": 12, "scores": ["linear", "revisit-triangular", "piecewise"]}}
   ]
 })";

@@ -109,6 +109,7 @@ RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& gra
             ? std::max(1LL, std::min(options.label_budget, (options.max_labels - result.labels) / na))
             : options.label_budget;
     std::vector<char> complete(static_cast<std::size_t>(na), 1);
+    std::vector<char> timed_out(static_cast<std::size_t>(na), 0);
     for_agents(na, options.threads, [&](int i) {
       const auto ui = static_cast<std::size_t>(i);
       if (pool != nullptr) {
@@ -118,6 +119,7 @@ RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& gra
       PricingResult r = price(graphs[ui], pi, mu[ui], options.columns_per_agent, deadline,
                               budget, heuristic ? options.beam : 0);
       complete[ui] = r.complete ? 1 : 0;
+      timed_out[ui] = r.timed_out ? 1 : 0;
       priced[ui].upper = r.upper_bound;
       priced[ui].labels = r.labels;
       for (std::size_t c = 0; c < r.columns.size(); ++c) {
@@ -136,6 +138,7 @@ RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& gra
       bound += term[ui];
       result.labels += priced[ui].labels;
       all_complete = all_complete && complete[ui] != 0;
+      if (timed_out[ui] != 0) result.timed_out = true;
     }
     if (bound < result.bound) {
       result.bound = bound;
@@ -160,6 +163,7 @@ RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& gra
     }
     heuristic = options.beam > 0 && pool == nullptr;
     if (deadline.expired()) {
+      result.timed_out = true;
       ++result.rounds;
       break;
     }

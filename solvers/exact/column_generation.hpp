@@ -50,6 +50,7 @@ struct RootResult {
   /// (bound from the rounds before; +infinity when there were none).
   int lp_status = 0;
   bool work_limited = false;     ///< max_rounds, max_labels or max_columns stopped it
+  bool timed_out = false;        ///< the deadline stopped it (or a pricing call)
 };
 
 /// Column generation from `initial` columns. `pool`, when given, holds every

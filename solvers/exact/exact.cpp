@@ -125,6 +125,7 @@ bool enumerate_pool(Context& ctx, const Options& options, const Deadline& deadli
                                     share, left);
     ctx.labels += r.labels;
     left -= r.labels;
+    if (r.timed_out) ctx.time_limited = true;
     if (!r.complete || left <= 0) {
       ctx.pool.clear();
       return false;
@@ -152,6 +153,7 @@ RootResult root(const Problem& problem, Context& ctx, const Options& options,
   if (r.work_limited || (options.max_labels > 0 && ctx.labels >= options.max_labels)) {
     ctx.work_limited = true;
   }
+  if (r.timed_out) ctx.time_limited = true;
   return r;
 }
 
@@ -182,10 +184,9 @@ void improve(const Problem& problem, Context& ctx, const Options& options,
   }
 }
 
-void record_limits(Solution& out, const Options& options, const Context& ctx,
-                   const Deadline& deadline) {
+void record_limits(Solution& out, const Options& options, const Context& ctx) {
   out.stats.extra["work_limited"] = ctx.work_limited ? 1.0 : 0.0;
-  out.stats.extra["time_limited"] = deadline.expired() || ctx.mip_time_limited ? 1.0 : 0.0;
+  out.stats.extra["time_limited"] = ctx.time_limited || ctx.mip_time_limited ? 1.0 : 0.0;
   out.options["time_limit_s"] = std::to_string(options.time_limit_s);
   out.options["threads"] = std::to_string(options.threads);
   if (options.max_labels > 0) out.options["max_labels"] = std::to_string(options.max_labels);
@@ -213,6 +214,8 @@ Solution solve(const Problem& problem, const Options& options) {
     std::vector<Column> first = root.columns;
     detail::keep_best(first, root.pi, detail::column_cap(options, first.size()));
     detail::improve(problem, ctx, options, first, deadline.share(0.2).remaining(), "exact");
+  } else {
+    ctx.time_limited = true;
   }
   const double t_mip = deadline.elapsed();
 
@@ -221,6 +224,7 @@ Solution solve(const Problem& problem, const Options& options) {
   double t_gap = t_mip;
   long long gap_columns = 0;
   const double z = ctx.incumbent.objective;
+  if (!proves_optimal(bound, z) && deadline.expired()) ctx.time_limited = true;
   if (!proves_optimal(bound, z) && !deadline.expired()) {
     // Columns that can still appear in a solution better than z.
     std::vector<Column> candidates;
@@ -245,6 +249,7 @@ Solution solve(const Problem& problem, const Options& options) {
         EnumerationResult r = enumerate(ctx.graphs[ui], root.pi, thr, share, budget);
         ctx.labels += r.labels;
         complete = r.complete;
+        if (r.timed_out) ctx.time_limited = true;
         if (!r.complete && r.labels >= budget && budget < options.gap_enumeration_budget) {
           ctx.work_limited = true;  // stopped by max_labels, not by its own budget
         }
@@ -276,6 +281,8 @@ Solution solve(const Problem& problem, const Options& options) {
                            "exact: CBC's bound over the complete gap columns");
         bound = std::min(bound, ctx.last_mip.bound);
       }
+    } else {
+      ctx.time_limited = true;
     }
   }
 
@@ -302,7 +309,7 @@ Solution solve(const Problem& problem, const Options& options) {
   out.stats.extra["labels"] = static_cast<double>(ctx.labels);
   out.stats.extra["mip_nodes"] = static_cast<double>(ctx.mip_nodes);
   out.stats.extra["full_enumeration"] = ctx.have_pool ? 1.0 : 0.0;
-  detail::record_limits(out, options, ctx, deadline);
+  detail::record_limits(out, options, ctx);
   return out;
 }
 

@@ -32,6 +32,7 @@ struct PricingResult {
   /// the form max(floor, best path) <= max(floor, U); exact when complete.
   double upper_bound = -std::numeric_limits<double>::infinity();
   bool complete = true;  ///< false when the deadline or the label budget stopped it
+  bool timed_out = false;  ///< the deadline stopped it
   long long labels = 0;  ///< labels created
 };
 
@@ -46,6 +47,7 @@ PricingResult price(const AgentGraph& g, std::span<const double> pi, double floo
 struct EnumerationResult {
   std::vector<Column> columns;  ///< one per task set: best order, exact score
   bool complete = true;         ///< false when stopped by the deadline or budget
+  bool timed_out = false;       ///< the deadline stopped it
   long long labels = 0;
 };
 

@@ -131,12 +131,18 @@ class Enumerator {
   }
 
   void check_clock() {
-    if (created_ >= budget_ || (created_ % kClockEvery == 0 && deadline_.expired())) stopped_ = true;
+    if (created_ >= budget_) {
+      stopped_ = true;
+    } else if (created_ % kClockEvery == 0 && deadline_.expired()) {
+      stopped_ = true;
+      timed_out_ = true;
+    }
   }
 
   EnumerationResult finish() {
     EnumerationResult r;
     r.labels = created_;
+    r.timed_out = timed_out_;
     r.complete = !stopped_;
     if (g_.retime) {
       r.columns = best_true_orders();
@@ -209,6 +215,7 @@ class Enumerator {
   std::vector<double> gains_;
   long long created_ = 0;
   bool stopped_ = false;
+  bool timed_out_ = false;  ///< the deadline (not the budget) stopped it
 };
 
 }  // namespace

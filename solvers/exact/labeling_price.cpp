@@ -156,12 +156,18 @@ class Pricer {
   }
 
   void check_clock() {
-    if (created_ >= budget_ || (created_ % kClockEvery == 0 && deadline_.expired())) stopped_ = true;
+    if (created_ >= budget_) {
+      stopped_ = true;
+    } else if (created_ % kClockEvery == 0 && deadline_.expired()) {
+      stopped_ = true;
+      timed_out_ = true;
+    }
   }
 
   PricingResult finish() {
     PricingResult r;
     r.labels = created_;
+    r.timed_out = timed_out_;
     r.complete = !stopped_ && !truncated_;
     std::vector<std::pair<double, int>> found;
     while (!best_.empty()) {
@@ -216,6 +222,7 @@ class Pricer {
   std::vector<double> gains_;
   long long created_ = 0;
   bool stopped_ = false;
+  bool timed_out_ = false;  ///< the deadline (not the budget) stopped it
 };
 
 }  // namespace

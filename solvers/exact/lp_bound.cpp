@@ -22,6 +22,8 @@ Solution lp_bound(const Problem& problem, const Options& options) {
     std::vector<Column> columns = root.columns;
     detail::keep_best(columns, root.pi, detail::column_cap(options, columns.size()));
     detail::improve(problem, ctx, options, columns, deadline.remaining(), "lp-bound");
+  } else {
+    ctx.time_limited = true;
   }
 
   Solution out = ctx.incumbent;
@@ -36,7 +38,7 @@ Solution lp_bound(const Problem& problem, const Options& options) {
   out.stats.extra["root_columns"] = static_cast<double>(root.columns.size());
   out.stats.extra["labels"] = static_cast<double>(ctx.labels);
   out.stats.extra["mip_nodes"] = static_cast<double>(ctx.mip_nodes);
-  detail::record_limits(out, options, ctx, deadline);
+  detail::record_limits(out, options, ctx);
   return out;
 }
 

@@ -35,7 +35,9 @@ void load(OsiClpSolverInterface& solver, int num_tasks, int num_agents,
   const std::vector<double> row_upper(static_cast<std::size_t>(rows), 1.0);
   solver.loadProblem(matrix, lower.data(), upper.data(), obj.data(), row_lower.data(),
                      row_upper.data());
-  for (int k = 0; k < static_cast<int>(columns.size()); ++k) solver.setInteger(k);
+  std::vector<int> all(columns.size());
+  for (std::size_t k = 0; k < all.size(); ++k) all[k] = static_cast<int>(k);
+  solver.setInteger(all.data(), static_cast<int>(all.size()));
 }
 
 void silence(OsiClpSolverInterface& solver) {
@@ -61,12 +63,12 @@ MipResult solve_master_mip(int num_tasks, int num_agents, const std::vector<Colu
   OsiClpSolverInterface solver;
   silence(solver);
   load(solver, num_tasks, num_agents, columns);
-  // The root LP, solved here under the time limit: CBC does not check its
-  // clock inside it (docs/exact.md, "Work limits"). CBC then starts from
-  // this optimal basis.
+  // The root LP, solved here by Clp's dual simplex under the time limit:
+  // CBC does not check its clock inside it (docs/exact.md, step 6). CBC
+  // then starts from this optimal basis.
   solver.getModelPtr()->setMaximumWallSeconds(std::max(0.01, options.seconds));
   const auto lp_started = std::chrono::steady_clock::now();
-  solver.initialSolve();
+  solver.getModelPtr()->dual(0);
   const double lp_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - lp_started).count();
   if (!solver.isProvenOptimal()) {

@@ -26,6 +26,7 @@ struct Context {
   long long mip_nodes = 0;                 ///< CBC nodes over all improve() calls
   bool work_limited = false;               ///< a work limit (Options) cut a phase short
   bool mip_time_limited = false;           ///< CBC or its root LP stopped at the clock
+  bool time_limited = false;               ///< the clock cut a labeling phase short
 };
 
 /// `budget`, or less when options.max_labels leaves fewer labels.
@@ -33,8 +34,7 @@ long long labels_left(const Context& ctx, const Options& options, long long budg
 /// `otherwise`, or options.max_columns when smaller and set.
 std::size_t column_cap(const Options& options, std::size_t otherwise);
 /// The work-limit and time-limit flags and the options into `out`.
-void record_limits(Solution& out, const Options& options, const Context& ctx,
-                   const Deadline& deadline);
+void record_limits(Solution& out, const Options& options, const Context& ctx);
 /// Keeps the `keep` columns of best adjusted score (score - pi), in their order.
 void keep_best(std::vector<Column>& columns, const std::vector<double>& pi, std::size_t keep);
 /// Throws std::invalid_argument when the options are not valid.

@@ -29,6 +29,9 @@ if(EXISTS ${TEAMTASK_TEST_DATA}/bad/EXPECTED.tsv)
   endforeach()
 endif()
 
+# The exit status of errors that reach main (2 bad input, 3 internal error).
+teamtask_test(test_exit_status SOURCES exit_status_test.cpp LIBS teamtask_cli_lib teamtask_model)
+
 # The presets' method filters against the exact methods' acceptance rules.
 if(TARGET teamtask_exact)
   teamtask_test(test_presets SOURCES presets_test.cpp LIBS teamtask_cli_lib teamtask_exact teamtask_model)

@@ -34,5 +34,30 @@ TEST(Presets, ExactMethodsOnlyMeetInstancesTheyAccept) {
   }
 }
 
+// docs/exact.md "Work limits": every exact and lp-bound run of a preset is
+// bounded by the four deterministic work limits, with a wall-clock limit
+// far above what they allow, so that results.csv does not depend on the
+// machine, its load or --jobs.
+TEST(Presets, ExactMethodsAreBoundedByWorkLimits) {
+  for (const std::string& name : preset_names()) {
+    SCOPED_TRACE(name);
+    const Config config = preset(name);
+    for (const MethodSpec& m : config.methods) {
+      if (m.method != "exact" && m.method != "lp-bound") continue;
+      SCOPED_TRACE(m.method);
+      for (const char* flag : {"max-labels", "max-nodes", "max-columns", "max-cg-rounds"}) {
+        ASSERT_EQ(m.options.count(flag), 1U) << flag;
+        EXPECT_GT(std::stoll(m.options.at(flag)), 0) << flag;
+      }
+      ASSERT_EQ(m.options.count("time-limit"), 1U);
+      // 50 000 labels/s or more on the loaded 2-core machine (measured:
+      // 4 M labels in 47 s on uniform 80 x 200): the labels alone must take
+      // at most half of the wall-clock limit.
+      EXPECT_LE(std::stod(m.options.at("max-labels")) / 50'000.0,
+                0.5 * std::stod(m.options.at("time-limit")));
+    }
+  }
+}
+
 }  // namespace
 }  // namespace teamtask::cli::campaign

@@ -3,8 +3,10 @@
 // floored distances, the consistency check of bounds against verified
 // objectives (no clamping), the status of the restricted master LP.
 
+#include <chrono>
 #include <cmath>
 #include <limits>
+#include <random>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -128,6 +130,30 @@ TEST(Soundness, NonOptimalMasterLpClaimsNoBound) {
   EXPECT_EQ(full.lp_status, 0);
   EXPECT_TRUE(full.converged);
   EXPECT_TRUE(std::isfinite(full.bound));
+}
+
+TEST(Soundness, MasterMipKeepsItsTimeLimitOnALargeMaster) {
+  // 400 000 random columns (4 of 200 tasks, 20 agents): CBC alone spends
+  // seconds in its root LP whatever its time limit (7 s measured with a
+  // 0.05 s limit); the root LP is now solved by Clp under the limit first.
+  std::mt19937_64 rng(11);
+  std::vector<exact::Column> columns(400'000);
+  for (exact::Column& c : columns) {
+    c.agent = static_cast<AgentIndex>(rng() % 20);
+    while (c.order.size() < 4) {
+      const auto j = static_cast<TaskIndex>(rng() % 200);
+      if (std::find(c.order.begin(), c.order.end(), j) == c.order.end()) c.order.push_back(j);
+    }
+    c.times.assign(4, 0.0);
+    c.score = c.optimistic = 1.0 + std::uniform_real_distribution<double>(0, 99)(rng);
+  }
+  const double limit = 0.05;
+  const auto started = std::chrono::steady_clock::now();
+  const exact::MipResult r = exact::solve_master_mip(200, 20, columns, {.seconds = limit});
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  EXPECT_LE(took, limit + 3.0);  // building the master alone takes about 1 s here
+  EXPECT_FALSE(r.optimal);
+  EXPECT_GE(r.bound, r.objective);
 }
 
 }  // namespace
