@@ -86,15 +86,18 @@ RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& gra
   lp.set_iteration_limit(options.lp_iteration_limit);
   // Heuristic (beam) pricing while it finds columns, exact pricing otherwise.
   bool heuristic = options.beam > 0 && pool == nullptr;
+  bool ended = false;  // left the loop by a break, not by max_rounds
   for (result.rounds = 0; result.rounds < options.max_rounds; ++result.rounds) {
     if (result.rounds > 0 && options.max_labels > 0 && pool == nullptr &&
         (options.max_labels - result.labels) / na < 1) {
       result.work_limited = true;  // not one label left per agent
+      ended = true;
       break;
     }
     if (!lp.solve()) {
       // Duals of a non-optimal LP are not used for a bound (docs/exact.md).
       result.lp_status = lp.status();
+      ended = true;
       break;
     }
     result.lp_value = lp.objective();
@@ -159,22 +162,25 @@ RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& gra
     if (fresh.empty()) {
       result.converged = all_complete;
       ++result.rounds;
+      ended = true;
       break;
     }
     heuristic = options.beam > 0 && pool == nullptr;
     if (deadline.expired()) {
       result.timed_out = true;
       ++result.rounds;
+      ended = true;
       break;
     }
     if ((options.max_labels > 0 && result.labels >= options.max_labels) ||
         (options.max_columns > 0 && lp.size() >= options.max_columns)) {
       result.work_limited = true;
       ++result.rounds;
+      ended = true;
       break;
     }
   }
-  if (result.rounds >= options.max_rounds) result.work_limited = true;
+  if (!ended) result.work_limited = true;  // max_rounds
   result.columns = lp.columns();
   return result;
 }

@@ -64,6 +64,7 @@ struct MipResult {
   long long nodes = 0;      ///< branch-and-bound nodes CBC processed
   bool node_limited = false;  ///< MipOptions::max_nodes stopped CBC
   bool time_limited = false;  ///< the wall clock stopped the root LP or CBC
+  double solve_seconds = 0.0;  ///< wall time of root LP + CBC (after building the master)
 };
 
 struct MipOptions {

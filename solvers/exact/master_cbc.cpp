@@ -73,6 +73,7 @@ MipResult solve_master_mip(int num_tasks, int num_agents, const std::vector<Colu
       std::chrono::duration<double>(std::chrono::steady_clock::now() - lp_started).count();
   if (!solver.isProvenOptimal()) {
     // Nothing proved: keep the start, no bound beyond it.
+    result.solve_seconds = lp_seconds;
     result.time_limited = true;
     result.bound = std::numeric_limits<double>::infinity();
     return result;
@@ -122,6 +123,8 @@ MipResult solve_master_mip(int num_tasks, int num_agents, const std::vector<Colu
       }
     }
   }
+  result.solve_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - lp_started).count();
   result.nodes = model.getNodeCount();
   result.node_limited = model.isNodeLimitReached();
   result.time_limited = model.isSecondsLimitReached();

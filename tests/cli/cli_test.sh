@@ -152,6 +152,21 @@ PY
     cut -d, -f18 --complement "$work/full/results.csv" >"$work/a.csv"
     cut -d, -f18 --complement "$work/cut/results.csv" >"$work/b.csv"
     cmp -s "$work/a.csv" "$work/b.csv" || { diff "$work/a.csv" "$work/b.csv" | head; fail "resumed results differ"; } ;;
+  campaign_jobs_equal_single)
+    # docs/exact.md "Work limits": the smoke preset's results, exact and
+    # lp-bound included, are the same with --jobs 1 and with --jobs 2 under
+    # extra load, apart from the runtime column.
+    expect 0 "$TEAMTASK" campaign --preset smoke --out "$work/one" --quiet
+    ( end=$((SECONDS + 60)); while [ $SECONDS -lt $end ]; do :; done ) &
+    hog=$!
+    expect 0 "$TEAMTASK" campaign --preset smoke --out "$work/two" --jobs 2 --quiet
+    kill $hog 2>/dev/null; wait $hog 2>/dev/null || true
+    col=$(head -1 "$work/one/results.csv" | tr ',' '\n' | grep -n '^runtime_s$' | cut -d: -f1)
+    [ -n "$col" ] || fail "no runtime_s column"
+    cut -d, -f"$col" --complement "$work/one/results.csv" >"$work/a.csv"
+    cut -d, -f"$col" --complement "$work/two/results.csv" >"$work/b.csv"
+    cmp -s "$work/a.csv" "$work/b.csv" || { diff "$work/a.csv" "$work/b.csv" | head; fail "--jobs 2 results differ"; }
+    grep -q ",exact," "$work/a.csv" || fail "no exact rows" ;;
   campaign_mpi_equals_single)
     # The smoke preset (every method) on 2 MPI ranks equals the 1-process run.
     [ -n "${MPIEXEC:-}" ] || { echo "no MPI in this build"; exit 0; }

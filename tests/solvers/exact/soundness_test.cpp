@@ -3,7 +3,7 @@
 // floored distances, the consistency check of bounds against verified
 // objectives (no clamping), the status of the restricted master LP.
 
-#include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -134,8 +134,9 @@ TEST(Soundness, NonOptimalMasterLpClaimsNoBound) {
 
 TEST(Soundness, MasterMipKeepsItsTimeLimitOnALargeMaster) {
   // 400 000 random columns (4 of 200 tasks, 20 agents): CBC alone spends
-  // seconds in its root LP whatever its time limit (7 s measured with a
-  // 0.05 s limit); the root LP is now solved by Clp under the limit first.
+  // seconds in its root LP whatever its time limit (6 s measured with a
+  // 0.05 s limit); the root LP is now solved by Clp under the limit first
+  // (0.6 s measured on the loaded machine).
   std::mt19937_64 rng(11);
   std::vector<exact::Column> columns(400'000);
   for (exact::Column& c : columns) {
@@ -148,10 +149,10 @@ TEST(Soundness, MasterMipKeepsItsTimeLimitOnALargeMaster) {
     c.score = c.optimistic = 1.0 + std::uniform_real_distribution<double>(0, 99)(rng);
   }
   const double limit = 0.05;
-  const auto started = std::chrono::steady_clock::now();
   const exact::MipResult r = exact::solve_master_mip(200, 20, columns, {.seconds = limit});
-  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  EXPECT_LE(took, limit + 3.0);  // building the master alone takes about 1 s here
+  // Root LP and branch and bound, without building the master (about 1 s).
+  EXPECT_LE(r.solve_seconds, limit + 2.0);
+  EXPECT_TRUE(r.time_limited);
   EXPECT_FALSE(r.optimal);
   EXPECT_GE(r.bound, r.objective);
 }
