@@ -147,8 +147,9 @@ RootResult root(const Problem& problem, Context& ctx, const Options& options,
                             ctx.have_pool ? &ctx.pool : nullptr, deadline, ro);
   ctx.labels += r.labels;
   if (r.lp_status != 0 && !std::isfinite(r.bound)) {
-    throw InternalError("exact: Clp stopped the first restricted master LP with status " +
-                        std::to_string(r.lp_status) + " (not optimal): no bound can be claimed");
+    throw InternalError("column generation: Clp stopped the first restricted master LP with "
+                        "status " + std::to_string(r.lp_status) +
+                        " (not optimal): no bound can be claimed");
   }
   if (r.work_limited || (options.max_labels > 0 && ctx.labels >= options.max_labels)) {
     ctx.work_limited = true;
