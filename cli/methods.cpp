@@ -105,7 +105,8 @@ const std::vector<MethodInfo>& methods() {
 #ifdef TEAMTASK_HAVE_exact
     m.push_back({.name = "exact",
                  .summary = "proved optimum (column generation + CBC set packing); "
-                            "'feasible' with a proved bound at --time-limit; score kinds: "
+                            "'feasible' with a proved bound at a work limit (--max-labels, --max-nodes, "
+                            "--max-columns, --max-cg-rounds) or --time-limit; score kinds: "
                             "non-increasing or piecewise linear per agent (docs/exact.md)",
                  .run = [](const Problem& p, const MethodOptions& o) {
                    return exact::solve(p, exact_options(o));
