@@ -83,15 +83,36 @@ RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& gra
     if (known.insert(key_of(c)).second) fresh.push_back(c);
   }
   lp.add(fresh);
+  lp.set_iteration_limit(options.lp_iteration_limit);
   // Heuristic (beam) pricing while it finds columns, exact pricing otherwise.
   bool heuristic = options.beam > 0 && pool == nullptr;
+  bool ended = false;  // left the loop by a break, not by max_rounds
   for (result.rounds = 0; result.rounds < options.max_rounds; ++result.rounds) {
-    lp.solve();
+    if (result.rounds > 0 && options.max_labels > 0 && pool == nullptr &&
+        (options.max_labels - result.labels) / na < 1) {
+      result.work_limited = true;  // not one label left per agent
+      ended = true;
+      break;
+    }
+    if (!lp.solve()) {
+      // Duals of a non-optimal LP are not used for a bound (docs/exact.md).
+      result.lp_status = lp.status();
+      ended = true;
+      break;
+    }
     result.lp_value = lp.objective();
     const std::vector<double> pi = lp.task_duals();
     const std::vector<double> mu = lp.agent_duals();
     std::vector<AgentPricing> priced(static_cast<std::size_t>(na));
+    // Each agent's pricing may use an equal share of what max_labels leaves
+    // at the round's start (the same for any number of threads); the first
+    // round prices with at least one label per agent, so there is a bound.
+    const long long budget =
+        options.max_labels > 0
+            ? std::max(1LL, std::min(options.label_budget, (options.max_labels - result.labels) / na))
+            : options.label_budget;
     std::vector<char> complete(static_cast<std::size_t>(na), 1);
+    std::vector<char> timed_out(static_cast<std::size_t>(na), 0);
     for_agents(na, options.threads, [&](int i) {
       const auto ui = static_cast<std::size_t>(i);
       if (pool != nullptr) {
@@ -99,8 +120,9 @@ RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& gra
         return;
       }
       PricingResult r = price(graphs[ui], pi, mu[ui], options.columns_per_agent, deadline,
-                              options.label_budget, heuristic ? options.beam : 0);
+                              budget, heuristic ? options.beam : 0);
       complete[ui] = r.complete ? 1 : 0;
+      timed_out[ui] = r.timed_out ? 1 : 0;
       priced[ui].upper = r.upper_bound;
       priced[ui].labels = r.labels;
       for (std::size_t c = 0; c < r.columns.size(); ++c) {
@@ -119,6 +141,7 @@ RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& gra
       bound += term[ui];
       result.labels += priced[ui].labels;
       all_complete = all_complete && complete[ui] != 0;
+      if (timed_out[ui] != 0) result.timed_out = true;
     }
     if (bound < result.bound) {
       result.bound = bound;
@@ -139,14 +162,25 @@ RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& gra
     if (fresh.empty()) {
       result.converged = all_complete;
       ++result.rounds;
+      ended = true;
       break;
     }
     heuristic = options.beam > 0 && pool == nullptr;
     if (deadline.expired()) {
+      result.timed_out = true;
       ++result.rounds;
+      ended = true;
+      break;
+    }
+    if ((options.max_labels > 0 && result.labels >= options.max_labels) ||
+        (options.max_columns > 0 && lp.size() >= options.max_columns)) {
+      result.work_limited = true;
+      ++result.rounds;
+      ended = true;
       break;
     }
   }
+  if (!ended) result.work_limited = true;  // max_rounds
   result.columns = lp.columns();
   return result;
 }

@@ -42,6 +42,7 @@ class Enumerator {
     std::vector<int> level;
     scratch_.assign(static_cast<std::size_t>(bits_.words()), 0);
     for (const TaskIndex k : g_.tasks) {
+      if (stopped_) break;
       Label l;
       if (detail::extend(g_, pi_, nullptr, kNone, k, l)) add(l, kNone, level);
     }
@@ -130,12 +131,18 @@ class Enumerator {
   }
 
   void check_clock() {
-    if (created_ >= budget_ || (created_ % kClockEvery == 0 && deadline_.expired())) stopped_ = true;
+    if (created_ >= budget_) {
+      stopped_ = true;
+    } else if (created_ % kClockEvery == 0 && deadline_.expired()) {
+      stopped_ = true;
+      timed_out_ = true;
+    }
   }
 
   EnumerationResult finish() {
     EnumerationResult r;
     r.labels = created_;
+    r.timed_out = timed_out_;
     r.complete = !stopped_;
     if (g_.retime) {
       r.columns = best_true_orders();
@@ -208,6 +215,7 @@ class Enumerator {
   std::vector<double> gains_;
   long long created_ = 0;
   bool stopped_ = false;
+  bool timed_out_ = false;  ///< the deadline (not the budget) stopped it
 };
 
 }  // namespace
