@@ -2,8 +2,54 @@
 add_library(teamtask_cli_lib methods.cpp cmd_generate.cpp cmd_import.cpp cmd_solve.cpp
   cmd_verify.cpp cmd_gap.cpp cmd_methods.cpp method_flags.cpp cmd_campaign.cpp
   campaign/config.cpp campaign/presets.cpp campaign/jobs.cpp campaign/runner.cpp
-  campaign/summary.cpp cmd_bench.cpp bench/scaling.cpp arguments.cpp)
+  campaign/results.cpp campaign/summary.cpp campaign/metadata.cpp cmd_bench.cpp bench/scaling.cpp arguments.cpp)
 teamtask_target(teamtask_cli_lib)
+
+# The version and git commit recorded in campaign.json (cli/build_info.hpp.in).
+# The commit is the source tree's HEAD when CMake configured; CMake configures
+# again when HEAD moves. Outside a git checkout (an exported tree) it is
+# "unknown".
+set(TEAMTASK_GIT_COMMIT unknown)
+find_package(Git QUIET)
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --show-toplevel HEAD
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} RESULT_VARIABLE git_status
+    OUTPUT_VARIABLE git_out ERROR_QUIET OUTPUT_STRIP_TRAILING_WHITESPACE)
+  string(REPLACE "\n" ";" git_lines "${git_out}")
+  list(LENGTH git_lines git_count)
+  if(git_status EQUAL 0 AND git_count EQUAL 2)
+    list(GET git_lines 0 git_top)
+    list(GET git_lines 1 git_head)
+    file(REAL_PATH "${git_top}" git_top)
+    file(REAL_PATH "${PROJECT_SOURCE_DIR}" source_top)
+    if(git_top STREQUAL source_top)  # not a tree exported into another repository
+      set(TEAMTASK_GIT_COMMIT ${git_head})
+      execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --git-path HEAD
+        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE git_head_file
+        ERROR_QUIET OUTPUT_STRIP_TRAILING_WHITESPACE)
+      execute_process(COMMAND ${GIT_EXECUTABLE} symbolic-ref -q HEAD
+        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE git_ref
+        ERROR_QUIET OUTPUT_STRIP_TRAILING_WHITESPACE)
+      set(git_watch ${git_head_file})
+      if(git_ref)
+        execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --git-path ${git_ref}
+          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE git_ref_file
+          ERROR_QUIET OUTPUT_STRIP_TRAILING_WHITESPACE)
+        list(APPEND git_watch ${git_ref_file})
+      endif()
+      foreach(f IN LISTS git_watch)
+        if(NOT IS_ABSOLUTE "${f}")
+          set(f "${PROJECT_SOURCE_DIR}/${f}")
+        endif()
+        if(EXISTS "${f}")
+          set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${f}")
+        endif()
+      endforeach()
+    endif()
+  endif()
+endif()
+configure_file(build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/cli/build_info.hpp @ONLY)
+target_include_directories(teamtask_cli_lib PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(teamtask_cli_lib PUBLIC teamtask_model CLI11::CLI11
   PRIVATE teamtask_io teamtask_instances teamtask_verify teamtask_scoring teamtask_timing teamtask_sga)
 target_link_libraries(teamtask_cli_lib PRIVATE nlohmann_json::nlohmann_json Threads::Threads)

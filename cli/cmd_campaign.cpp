@@ -6,6 +6,7 @@
 #include "cli/campaign/config.hpp"
 #include "cli/campaign/runner.hpp"
 #include "cli/commands.hpp"
+#include "io/json_io.hpp"
 #include "model/error.hpp"
 
 namespace teamtask::cli {
@@ -32,14 +33,21 @@ void run(const CampaignArgs& args) {
   if (args.jobs < 1) throw InputError("--jobs: expected a number >= 1");
   const campaign::Config config =
       args.preset.empty() ? campaign::read_config(args.config) : campaign::preset(args.preset);
-  const int failed = campaign::run_campaign(config, {.out_dir = args.out,
-                                                     .jobs = args.jobs,
-                                                     .skip_unknown_methods = !args.preset.empty(),
-                                                     .quiet = args.quiet});
-  if (failed > 0) {
-    std::cerr << "campaign: " << failed << " job(s) failed (see the messages above)\n";
-    throw VerificationFailed{.exit_code = 1};
+  const std::string config_json =
+      args.preset.empty() ? io::read_file(args.config) : campaign::preset_text(args.preset);
+  const campaign::Outcome outcome =
+      campaign::run_campaign(config, {.out_dir = args.out,
+                                      .jobs = args.jobs,
+                                      .skip_unknown_methods = !args.preset.empty(),
+                                      .quiet = args.quiet,
+                                      .preset = args.preset,
+                                      .config_json = config_json});
+  if (outcome.failed > 0) {
+    std::cerr << "campaign: " << outcome.failed << " job(s) failed (see the messages above)\n";
   }
+  // A failed job, an unverified solution or an objective above a proved
+  // optimum or bound is a verification failure: exit 1 (docs/campaign.md).
+  if (outcome.failed > 0 || !outcome.findings.empty()) throw VerificationFailed{.exit_code = 1};
 }
 
 }  // namespace

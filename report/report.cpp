@@ -4,6 +4,7 @@
 #include "report/report.hpp"
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "io/json_io.hpp"
 #include "model/error.hpp"
@@ -23,8 +24,10 @@ void add_plot(Section& section, std::optional<PlotSpec> plot, const std::string&
   section.plots.push_back({.spec = std::move(*plot), .svg = std::move(svg)});
 }
 
-Section results_section(const std::vector<ResultRow>& rows) {
-  const ResultsSummary summary = summarise(rows);
+Section results_section(const std::vector<ResultRow>& all_rows) {
+  const ResultsSummary summary = summarise(all_rows);
+  // Plots and the score table draw the rows the statistics use (audit.hpp).
+  const std::vector<ResultRow> rows = counted_rows(all_rows, summary.audit);
   Section s{.title = "Results",
             .intro =
                 "Every number below is computed from results.csv. A gap is measured "
@@ -36,6 +39,7 @@ Section results_section(const std::vector<ResultRow>& rows) {
   s.tables = {method_table(summary), reference_gap_table(summary), family_table(summary),
               reference_table(summary)};
   if (!summary.cbba_rounds.empty()) s.tables.push_back(rounds_table(summary));
+  if (auto findings = findings_table(summary)) s.tables.insert(s.tables.begin(), std::move(*findings));
   if (auto scores = score_table(rows)) s.tables.push_back(std::move(*scores));
   add_plot(s, plot_gap_distribution(rows, summary), "No gap distribution: no row has a gap.");
   add_plot(s, plot_gap_vs_size(rows, summary), "No gap-vs-size plot: no row has a gap.");
@@ -45,6 +49,24 @@ Section results_section(const std::vector<ResultRow>& rows) {
            "No CBBA rounds plot: no cbba row has rounds and a diameter.");
   add_plot(s, plot_messages(summary), "No messages plot: no row reports messages.");
   return s;
+}
+
+/// " Written by teamtask V (commit C) on HOST, started D." per run of
+/// campaign.json, or "" when it lists none.
+std::string describe_runs(const std::string& campaign_json) {
+  const nlohmann::json doc = nlohmann::json::parse(campaign_json, nullptr, false);
+  if (!doc.is_object() || !doc.contains("runs") || !doc.at("runs").is_array()) return "";
+  auto field = [](const nlohmann::json& run, const char* key) {
+    return run.contains(key) && run.at(key).is_string() ? run.at(key).get<std::string>()
+                                                        : std::string("unknown");
+  };
+  std::string out;
+  for (const nlohmann::json& run : doc.at("runs")) {
+    if (!run.is_object()) continue;
+    out += " Run by teamtask " + field(run, "version") + " (commit " + field(run, "commit") +
+           ") on " + field(run, "host") + ", started " + field(run, "started") + ".";
+  }
+  return out;
 }
 
 Section scaling_section(const std::vector<ScalingRow>& rows) {
@@ -82,16 +104,26 @@ ReportFiles write_report(const ReportOptions& options) {
     throw InputError(results_file.string() + ": not found; run `teamtask campaign ... --out " +
                      options.dir + "` first, or name the folder that holds results.csv");
   }
-  const std::vector<ResultRow> results = read_results(results_file.string());
+  // DIR/campaign.json (format 2 on) names the format and the runs.
+  const fs::path metadata_file = dir / "campaign.json";
+  ResultsFormat format = ResultsFormat::v1;
+  std::string provenance;
+  if (fs::is_regular_file(metadata_file)) {
+    const std::string text = io::read_file(metadata_file.string());
+    format = parse_results_format(text, metadata_file.string());
+    provenance = describe_runs(text);
+  }
+  const std::vector<ResultRow> results = read_results(results_file.string(), format);
   std::string source =
-      "Computed from " + results_file.string() + " (" + std::to_string(results.size()) + " rows)";
+      "Computed from " + results_file.string() + " (" + std::to_string(results.size()) +
+      " rows, format teamtask-results/" + std::to_string(static_cast<int>(format)) + ")";
   std::optional<std::vector<ScalingRow>> scaling;
   const fs::path scaling_file = dir / "scaling.csv";
   if (fs::is_regular_file(scaling_file)) {
     scaling = read_scaling(scaling_file.string());
     source += " and " + scaling_file.string() + " (" + std::to_string(scaling->size()) + " rows)";
   }
-  source += ".";
+  source += "." + provenance;
   const std::string title =
       options.title.empty() ? "teamtask report: " + dir.filename().string() : options.title;
   const ReportContent content = build_report(title, results, scaling, source);

@@ -2,7 +2,10 @@
 
 #include "report/results.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include "io/json_io.hpp"
+#include "model/error.hpp"
 #include "report/csv.hpp"
 
 namespace teamtask::report {
@@ -23,13 +26,34 @@ std::string MethodKey::label() const {
   return options.empty() ? method : method + "[" + options + "]";
 }
 
-std::vector<ResultRow> parse_results(const std::string& text, const std::string& origin) {
-  const CsvTable table =
-      parse_csv(text, origin,
-                {"instance",   "family",   "agents",    "tasks",          "max_bundle", "seed",
-                 "fuel_model", "network",  "diameter",  "method",         "options",    "status",
-                 "objective",  "bound",    "reference", "reference_kind", "gap",        "runtime_s",
-                 "rounds",     "messages", "bytes",     "verified"});
+ResultsFormat parse_results_format(const std::string& campaign_json, const std::string& origin) {
+  const nlohmann::json doc = nlohmann::json::parse(campaign_json, nullptr, false);
+  if (doc.is_discarded() || !doc.is_object()) {
+    throw InputError(origin + ": $: expected a JSON object (campaign.json)");
+  }
+  if (!doc.contains("format") || !doc.at("format").is_string()) {
+    throw InputError(origin + ": format: expected \"teamtask-results/1\" or \"teamtask-results/2\"");
+  }
+  const std::string format = doc.at("format").get<std::string>();
+  if (format == "teamtask-results/1") return ResultsFormat::v1;
+  if (format == "teamtask-results/2") return ResultsFormat::v2;
+  throw InputError(origin + ": format: expected \"teamtask-results/1\" or \"teamtask-results/2\", got \"" +
+                   format + "\" (written by a newer teamtask?)");
+}
+
+std::vector<ResultRow> parse_results(const std::string& text, const std::string& origin,
+                                     ResultsFormat format) {
+  std::vector<std::string_view> required = {
+      "instance",   "family",   "agents",    "tasks",          "max_bundle", "seed",
+      "fuel_model", "network",  "diameter",  "method",         "options",    "status",
+      "objective",  "bound",    "reference", "reference_kind", "gap",        "runtime_s",
+      "rounds",     "messages", "bytes",     "verified"};
+  if (format == ResultsFormat::v2) {
+    for (const std::string_view c : {"score", "lp_bound", "cg_rounds", "labels", "repairs", "stats"}) {
+      required.push_back(c);
+    }
+  }
+  const CsvTable table = parse_csv(text, origin, required);
   std::vector<ResultRow> rows;
   rows.reserve(table.cells.size());
   for (std::size_t i = 0; i < table.cells.size(); ++i) {
@@ -68,13 +92,18 @@ std::vector<ResultRow> parse_results(const std::string& text, const std::string&
       csv.fail("reference", "expected a number since reference_kind is '" + kind + "'");
     }
     if (csv.has("score") && !csv.text("score").empty()) row.score = csv.text("score");
+    if (csv.has("lp_bound")) row.lp_bound = csv.number("lp_bound");
+    if (csv.has("cg_rounds")) row.cg_rounds = csv.number("cg_rounds");
+    if (csv.has("labels")) row.labels = csv.number("labels");
+    if (csv.has("repairs")) row.repairs = csv.number("repairs");
+    if (csv.has("stats")) row.stats = csv.text("stats");
     rows.push_back(std::move(row));
   }
   return rows;
 }
 
-std::vector<ResultRow> read_results(const std::string& file) {
-  return parse_results(io::read_file(file), file);
+std::vector<ResultRow> read_results(const std::string& file, ResultsFormat format) {
+  return parse_results(io::read_file(file), file, format);
 }
 
 std::vector<ScalingRow> parse_scaling(const std::string& text, const std::string& origin) {

@@ -51,6 +51,12 @@ struct ResultRow {
   std::optional<double> messages;   ///< messages sent
   std::optional<double> bytes;      ///< bytes sent
   bool verified = false;            ///< `teamtask verify` accepted the solution
+  // Solver statistics (format teamtask-results/2; absent in older files).
+  std::optional<double> lp_bound;   ///< root LP bound (exact, lp-bound)
+  std::optional<double> cg_rounds;  ///< column-generation rounds
+  std::optional<double> labels;     ///< labels of the pricing labeling
+  std::optional<double> repairs;    ///< plans the repair step changed (CBBA)
+  std::string stats;                ///< other statistics, "key=value;..." as written
   std::size_t line = 0;             ///< line in results.csv, for messages
 };
 
@@ -74,13 +80,25 @@ struct ScalingRow {
 inline const std::vector<std::string_view> kStatuses = {"converged", "not_converged", "optimal",
                                                         "feasible",  "infeasible",    "bound_only"};
 
+/// The results.csv formats this build reads (docs/report.md, "Inputs"):
+/// teamtask-results/1 (no campaign.json; `score` and the statistics columns
+/// optional) and teamtask-results/2 (named by DIR/campaign.json; every column
+/// required).
+enum class ResultsFormat { v1 = 1, v2 = 2 };
+
+/// The format a campaign.json text names. Throws InputError naming `origin`
+/// and the JSON path for anything but a known format.
+ResultsFormat parse_results_format(const std::string& campaign_json, const std::string& origin);
+
 /// Parses results.csv text; `origin` names it in messages. Throws InputError
 /// "<origin>:<line>: column '<c>': <what>" for a missing column, a wrong
 /// field count, a malformed number or an unknown status/reference_kind/verified
 /// value, and when a gap is given without a reference.
-std::vector<ResultRow> parse_results(const std::string& text, const std::string& origin);
+std::vector<ResultRow> parse_results(const std::string& text, const std::string& origin,
+                                     ResultsFormat format = ResultsFormat::v1);
 /// Reads and parses a results.csv file. Throws InputError.
-std::vector<ResultRow> read_results(const std::string& file);
+std::vector<ResultRow> read_results(const std::string& file,
+                                    ResultsFormat format = ResultsFormat::v1);
 
 /// Parses scaling.csv text. Throws InputError like parse_results.
 std::vector<ScalingRow> parse_scaling(const std::string& text, const std::string& origin);

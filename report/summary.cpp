@@ -18,11 +18,18 @@ int method_rank(const std::string& method) {
   return static_cast<int>(it - kOrder.begin());
 }
 
-MethodSummary summarise_method(const MethodKey& key, const std::vector<const ResultRow*>& rows) {
+MethodSummary summarise_method(const MethodKey& key, const std::vector<const ResultRow*>& rows,
+                               const Audit& audit) {
   MethodSummary s{.key = key, .rows = rows.size()};
   std::vector<double> gaps, vs_optimum, vs_bound, runtimes, fit_x, fit_y, per_task;
   std::map<std::string, std::size_t> statuses;
   for (const ResultRow* row : rows) {
+    if (row->verified) ++s.verified;
+    ++statuses[row->status];
+    if (!audit.counts(*row)) {
+      ++s.left_out;
+      continue;
+    }
     if (row->gap) {
       gaps.push_back(*row->gap);
       (row->reference_kind == ReferenceKind::optimum ? vs_optimum : vs_bound).push_back(*row->gap);
@@ -37,8 +44,6 @@ MethodSummary summarise_method(const MethodKey& key, const std::vector<const Res
     if (row->messages && row->tasks > 0) {
       per_task.push_back(*row->messages / static_cast<double>(row->tasks));
     }
-    if (row->verified) ++s.verified;
-    ++statuses[row->status];
   }
   s.gaps = gaps.size();
   s.gaps_vs_optimum = vs_optimum.size();
@@ -76,7 +81,8 @@ std::optional<double> cbba_round_bound(const ResultRow& row) {
 }
 
 ResultsSummary summarise(const std::vector<ResultRow>& rows) {
-  ResultsSummary out{.rows = rows.size()};
+  ResultsSummary out{.rows = rows.size(), .audit = audit_results(rows)};
+  const Audit& audit = out.audit;
   const std::vector<MethodKey> keys = ordered_methods(rows);
   std::map<MethodKey, std::vector<const ResultRow*>> by_method;
   std::map<std::string, std::map<MethodKey, std::vector<double>>> by_family;
@@ -84,14 +90,17 @@ ResultsSummary summarise(const std::vector<ResultRow>& rows) {
   for (const ResultRow& row : rows) {
     by_method[row.key].push_back(&row);
     auto& cell = by_family[row.family][row.key];
+    const auto it = instance_refs[row.family].try_emplace(row.instance, ReferenceKind::none).first;
+    if (!audit.counts(row)) continue;
     if (row.gap) cell.push_back(*row.gap);
-    auto [it, fresh] = instance_refs[row.family].try_emplace(row.instance, row.reference_kind);
-    // The strongest reference any row gives: optimum, then bound, then none.
-    if (!fresh && static_cast<int>(row.reference_kind) < static_cast<int>(it->second)) {
+    // The strongest reference any counted row gives: optimum, then bound, then none.
+    if (static_cast<int>(row.reference_kind) < static_cast<int>(it->second)) {
       it->second = row.reference_kind;
     }
   }
-  for (const MethodKey& key : keys) out.methods.push_back(summarise_method(key, by_method[key]));
+  for (const MethodKey& key : keys) {
+    out.methods.push_back(summarise_method(key, by_method[key], audit));
+  }
 
   std::set<std::string> instances;
   for (const auto& [family, refs] : instance_refs) {
@@ -99,6 +108,10 @@ ResultsSummary summarise(const std::vector<ResultRow>& rows) {
     FamilyReferences fr{.family = family, .instances = refs.size()};
     for (const auto& [instance, kind] : refs) {
       instances.insert(instance);
+      if (audit.contradicted.contains(instance)) {
+        ++fr.contradicted;
+        continue;
+      }
       if (kind == ReferenceKind::optimum) ++fr.with_optimum;
       if (kind == ReferenceKind::bound) ++fr.with_bound;
       if (kind == ReferenceKind::none) ++fr.without;
@@ -118,7 +131,7 @@ ResultsSummary summarise(const std::vector<ResultRow>& rows) {
     RoundsCheck check{.key = key};
     for (const ResultRow* row : by_method[key]) {
       const std::optional<double> bound = cbba_round_bound(*row);
-      if (!row->rounds || !bound) continue;
+      if (!audit.counts(*row) || !row->rounds || !bound) continue;
       ++check.rows;
       if (*row->rounds > *bound) ++check.above_bound;
       if (*bound > 0.0) {

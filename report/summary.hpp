@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "report/audit.hpp"
 #include "report/results.hpp"
 #include "report/stats.hpp"
 
@@ -16,6 +17,7 @@ namespace teamtask::report {
 struct MethodSummary {
   MethodKey key;
   std::size_t rows = 0;                                       ///< rows (instances solved)
+  std::size_t left_out = 0;                                   ///< rows the statistics do not use (audit.hpp)
   std::size_t gaps = 0;                                       ///< rows with a gap
   std::size_t gaps_vs_optimum = 0;                            ///< of which against a proved optimum
   std::size_t gaps_vs_bound = 0;                              ///< of which against a bound
@@ -43,6 +45,7 @@ struct FamilyReferences {
   std::size_t with_optimum = 0;  ///< some row gives a proved optimum
   std::size_t with_bound = 0;    ///< only a bound is known
   std::size_t without = 0;       ///< no reference
+  std::size_t contradicted = 0;  ///< a verified objective above a proved optimum or bound
 };
 
 /// CBBA rounds against min(N_t, L_t N_a) D, per CBBA variant.
@@ -61,6 +64,7 @@ struct ResultsSummary {
   std::vector<std::vector<FamilyCell>> family_gaps;  ///< [family][method]
   std::vector<FamilyReferences> references;          ///< per family
   std::vector<RoundsCheck> cbba_rounds;              ///< per CBBA variant
+  Audit audit;                                       ///< rows left out, and why
 };
 
 /// Methods in display order: exact, lp-bound, assignment, sga, cbba, cnp,
@@ -72,7 +76,10 @@ std::vector<MethodKey> ordered_methods(const std::vector<ResultRow>& rows);
 /// 2009, Thm. 1) of a row; nullopt without a diameter.
 std::optional<double> cbba_round_bound(const ResultRow& row);
 
-/// Everything the tables show. Never throws.
+/// Everything the tables show. Every statistic (gaps, runtimes, fits,
+/// messages, family means, references, CBBA rounds) is over the rows that
+/// Audit::counts admits; `rows`, `verified` and the status counts are over
+/// all rows. Never throws.
 ResultsSummary summarise(const std::vector<ResultRow>& rows);
 
 }  // namespace teamtask::report

@@ -29,15 +29,17 @@ Table method_table(const ResultsSummary& summary) {
           .note =
               "Gaps are (reference - objective) / reference as written in results.csv; "
               "the mean and worst are over the rows that have a gap, whichever the "
-              "reference (see the next table for the split).",
+              "reference (see the next table for the split). Every statistic leaves out "
+              "the rows counted under 'Left out' (unverified, or an instance whose "
+              "references are contradicted; see 'Rows left out').",
           .header = {"Method", "Rows", "Mean gap", "Worst gap", "Gaps vs optimum / bound",
-                     "Median runtime", "Runtime exponent b", "Verified", "Statuses"},
-          .numeric = {false, true, true, true, true, true, true, true, false}};
+                     "Median runtime", "Runtime exponent b", "Verified", "Left out", "Statuses"},
+          .numeric = {false, true, true, true, true, true, true, true, true, false}};
   for (const MethodSummary& m : summary.methods) {
     t.rows.push_back({m.key.label(), count(m.rows), format_gap(m.mean_gap), format_gap(m.worst_gap),
                       count(m.gaps_vs_optimum) + " / " + count(m.gaps_vs_bound),
                       format_seconds(m.median_runtime), exponent(m.runtime_fit),
-                      count(m.verified) + " / " + count(m.rows), statuses(m)});
+                      count(m.verified) + " / " + count(m.rows), count(m.left_out), statuses(m)});
   }
   return t;
 }
@@ -79,11 +81,28 @@ Table reference_table(const ResultsSummary& summary) {
           .note =
               "Which instances have a proved optimum (reference_kind = optimum) and which "
               "only a bound; the gaps of an instance are measured against its reference.",
-          .header = {"Family", "Instances", "Proved optimum", "Bound only", "No reference"},
-          .numeric = {false, true, true, true, true}};
+          .header = {"Family", "Instances", "Proved optimum", "Bound only", "No reference",
+                     "Contradicted"},
+          .numeric = {false, true, true, true, true, true}};
   for (const FamilyReferences& r : summary.references) {
     t.rows.push_back({r.family, count(r.instances), count(r.with_optimum), count(r.with_bound),
-                      count(r.without)});
+                      count(r.without), count(r.contradicted)});
+  }
+  return t;
+}
+
+std::optional<Table> findings_table(const ResultsSummary& summary) {
+  if (summary.audit.findings.empty()) return std::nullopt;
+  Table t{.title = "Rows left out",
+          .note =
+              "Unverified rows, and verified objectives above a proved optimum or bound of "
+              "their instance (tolerance 1e-6 max(1, |z|)): an error of a method, a bound "
+              "or the model. Every row of a contradicted instance is left out of the "
+              "statistics.",
+          .header = {"Line", "Instance", "Method", "Finding", "Details"},
+          .numeric = {true, false, false, false, false}};
+  for (const Finding& f : summary.audit.findings) {
+    t.rows.push_back({count(f.line), f.instance, f.method, to_string(f.kind), f.message});
   }
   return t;
 }

@@ -2,6 +2,7 @@
 // The report's tables as plain text cells, rendered identically by the
 // Markdown and HTML writers.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,8 @@ Table reference_gap_table(const ResultsSummary& summary);
 Table family_table(const ResultsSummary& summary);
 /// Per family: instances with a proved optimum, with a bound only, with none.
 Table reference_table(const ResultsSummary& summary);
+/// The audit's findings (rows left out of the statistics); nullopt when none.
+std::optional<Table> findings_table(const ResultsSummary& summary);
 /// Per CBBA variant: rows above min(N_t, L_t N_a) D and the largest ratio.
 Table rounds_table(const ResultsSummary& summary);
 /// Per method and thread count: exponents, memory, speed-up.

@@ -30,16 +30,6 @@ bool admits(const MethodFilter& f, const InstanceEntry& e) {
          std::find(f.families.begin(), f.families.end(), e.family) != f.families.end();
 }
 
-template <typename T>
-std::string optional_text(const std::optional<T>& v) {
-  if (!v) return "";
-  if constexpr (std::is_floating_point_v<T>) {
-    return shortest_number(*v);
-  } else {
-    return std::to_string(*v);
-  }
-}
-
 }  // namespace
 
 std::vector<InstanceEntry> expand_instances(const Config& config, const std::string& out_dir) {
@@ -167,43 +157,8 @@ Row make_row(const Job& /*job*/, std::size_t index, const InstanceEntry& instanc
              .rounds = record.stats.rounds,
              .messages = record.stats.messages,
              .bytes = record.stats.bytes,
+             .extra = record.stats.extra,
              .verified = verify::check(p, record).ok()};
-}
-
-std::string results_csv(std::vector<Row> rows) {
-  std::sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.job < b.job; });
-  // Per instance: the best proved optimum, else the tightest proved bound.
-  struct Reference {
-    std::optional<double> optimum;
-    std::optional<double> bound;
-  };
-  std::map<std::string, Reference> refs;
-  for (const Row& r : rows) {
-    if (!r.verified) continue;
-    Reference& ref = refs[r.instance];
-    if (r.status == "optimal") ref.optimum = std::max(ref.optimum.value_or(r.objective), r.objective);
-    if (r.bound) ref.bound = std::min(ref.bound.value_or(*r.bound), *r.bound);
-  }
-  std::string csv =
-      "instance,family,agents,tasks,max_bundle,seed,fuel_model,network,diameter,method,options,"
-      "status,objective,bound,reference,reference_kind,gap,runtime_s,rounds,messages,bytes,"
-      "verified,score\n";
-  for (const Row& r : rows) {
-    const Reference& ref = refs[r.instance];
-    const std::optional<double> reference = ref.optimum ? ref.optimum : ref.bound;
-    const char* kind = ref.optimum ? "optimum" : (ref.bound ? "bound" : "none");
-    std::optional<double> gap;
-    if (reference && *reference > 0.0) gap = (*reference - r.objective) / *reference;
-    csv += r.instance + "," + r.family + "," + std::to_string(r.agents) + "," +
-           std::to_string(r.tasks) + "," + std::to_string(r.max_bundle) + "," +
-           std::to_string(r.seed) + "," + r.fuel_model + "," + r.network + "," +
-           std::to_string(r.diameter) + "," + r.method + "," + r.options + "," + r.status + "," +
-           shortest_number(r.objective) + "," + optional_text(r.bound) + "," + optional_text(reference) +
-           "," + kind + "," + optional_text(gap) + "," + shortest_number(r.runtime_s) + "," +
-           optional_text(r.rounds) + "," + optional_text(r.messages) + "," +
-           optional_text(r.bytes) + "," + (r.verified ? "yes" : "no") + "," + r.score + "\n";
-  }
-  return csv;
 }
 
 }  // namespace teamtask::cli::campaign

@@ -1,12 +1,13 @@
 #pragma once
 // A campaign expanded into instances and (instance, method) jobs, and the
-// result rows of results.csv (docs/campaign.md lists the columns).
+// results.csv row of a finished job (cli/campaign/results.hpp).
 
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "cli/campaign/config.hpp"
+#include "cli/campaign/results.hpp"
 #include "cli/methods.hpp"
 #include "model/problem.hpp"
 #include "model/solution.hpp"
@@ -37,19 +38,6 @@ struct Job {
   std::string solution_file;  ///< DIR/solutions/<instance>.<label>.json
 };
 
-/// One line of results.csv before the per-instance reference is known.
-struct Row {
-  std::size_t job = 0;  ///< position in the job list (the row order)
-  std::string instance, family, score, fuel_model, network, method, options, status;
-  int agents = 0, tasks = 0, max_bundle = 0, diameter = 0;
-  std::uint64_t seed = 0;
-  double objective = 0.0;
-  std::optional<double> bound;
-  double runtime_s = 0.0;
-  std::optional<long long> rounds, messages, bytes;
-  bool verified = false;
-};
-
 /// Every instance of `config` (generated, deterministic).
 std::vector<InstanceEntry> expand_instances(const Config& config, const std::string& out_dir);
 
@@ -66,9 +54,5 @@ std::vector<Job> expand_jobs(const std::vector<InstanceEntry>& instances,
 /// the independent checker).
 Row make_row(const Job& job, std::size_t index, const InstanceEntry& instance,
              const MethodEntry& method, const SolutionRecord& record);
-
-/// results.csv text: the rows in job order, with reference, reference_kind
-/// and gap computed per instance (proved optimum, else the best bound).
-std::string results_csv(std::vector<Row> rows);
 
 }  // namespace teamtask::cli::campaign

@@ -5,6 +5,8 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
+#include <cstdlib>
+#include <optional>
 #include <deque>
 #include <filesystem>
 #include <iostream>
@@ -13,6 +15,7 @@
 #include <thread>
 
 #include "cli/campaign/jobs.hpp"
+#include "cli/campaign/metadata.hpp"
 #include "cli/campaign/summary.hpp"
 #include "cli/campaign/transport.hpp"
 #include "io/json_io.hpp"
@@ -94,16 +97,50 @@ struct ResultQueue {
   std::size_t finished_workers = 0;
 };
 
-std::string run_job(const Job& job, const InstanceEntry& instance, const MethodEntry& method) {
+std::string run_job(const InstanceEntry& instance, const MethodEntry& method) {
   Solution solution = method.info->run(instance.problem, method.options);
   for (const auto& [key, value] : method.spec.options) solution.options[key] = value;
   return io::solution_to_json(to_record(instance.problem, solution));
-  (void)job;
+}
+
+/// The test hook of docs/campaign.md: TEAMTASK_TEST_RANK_EXIT=R:K makes rank
+/// R end abruptly (std::_Exit, no MPI_Finalize) once it has committed its
+/// K-th job, as a crash or `kill -9` would.
+class ExitHook {
+ public:
+  explicit ExitHook(int rank) {
+    const char* value = std::getenv("TEAMTASK_TEST_RANK_EXIT");
+    if (value == nullptr) return;
+    const std::string text = value;
+    int r = -1;
+    unsigned long k = 0;
+    char tail = 0;
+    if (std::sscanf(text.c_str(), "%d:%lu%c", &r, &k, &tail) != 2 || r < 0 || k == 0) {
+      throw InputError("TEAMTASK_TEST_RANK_EXIT: expected RANK:K with K >= 1, got '" + text + "'");
+    }
+    if (r == rank) after_ = k;
+  }
+  void committed() {
+    if (after_ != 0 && ++done_ == after_) std::_Exit(70);
+  }
+
+ private:
+  std::size_t after_ = 0;
+  std::size_t done_ = 0;
+};
+
+void print_findings(const std::vector<report::Finding>& findings) {
+  if (findings.empty()) return;
+  std::cerr << "campaign: " << findings.size()
+            << " row(s) of results.csv are errors, left out of every statistic:\n";
+  for (const report::Finding& f : findings) {
+    std::cerr << "  " << report::to_string(f.kind) << ": " << f.message << "\n";
+  }
 }
 
 }  // namespace
 
-int run_campaign(const Config& config, const RunOptions& options) {
+Outcome run_campaign(const Config& config, const RunOptions& options) {
   Transport transport;
   const bool writer = transport.rank() == 0;
   const fs::path out(options.out_dir);
@@ -126,18 +163,18 @@ int run_campaign(const Config& config, const RunOptions& options) {
     for (const InstanceEntry& e : instances) write_if_changed(e.file, io::problem_to_json(e.problem));
   }
 
-  // A job is finished when its solution file exists and parses.
+  // A job is finished when its solution file exists and parses. Rank 0
+  // decides (its folder is the campaign's) and tells the other ranks.
+  ExitHook exit_hook(transport.rank());
   std::map<std::size_t, Row> rows;
   std::vector<std::size_t> pending;
-  for (std::size_t k = 0; k < jobs.size(); ++k) {
+  for (std::size_t k = 0; writer && k < jobs.size(); ++k) {
     const Job& job = jobs[k];
     bool done = false;
     if (fs::exists(job.solution_file)) {
       try {
         const SolutionRecord record = io::read_solution(job.solution_file);
-        if (writer) {
-          rows[k] = make_row(job, k, instances[job.instance], methods[job.method], record);
-        }
+        rows[k] = make_row(job, k, instances[job.instance], methods[job.method], record);
         done = true;
       } catch (const InputError&) {
         // corrupt or foreign: run the job again
@@ -145,7 +182,16 @@ int run_campaign(const Config& config, const RunOptions& options) {
     }
     if (!done) pending.push_back(k);
   }
-  transport.barrier();  // every rank has the same view of what is pending
+  transport.broadcast(pending);  // every rank has rank 0's view of what is pending
+  if (!writer) fs::create_directories(out / "solutions");  // a folder of this machine's own
+  std::optional<Metadata> metadata;
+  if (writer) {
+    metadata.emplace((out / "campaign.json").string(), config.name, options.preset,
+                     options.config_json,
+                     RunInfo{.ranks = transport.size(), .threads = options.jobs,
+                             .jobs = jobs.size(), .pending = pending.size()});
+    metadata->write();
+  }
   if (writer && !options.quiet) {
     std::cerr << "campaign " << config.name << ": " << instances.size() << " instances, "
               << jobs.size() << " jobs, " << (jobs.size() - pending.size())
@@ -168,6 +214,8 @@ int run_campaign(const Config& config, const RunOptions& options) {
     for (const auto& [k, row] : rows) all.push_back(row);
     io::write_file_atomic(results_file, results_csv(std::move(all)));
   };
+  // Rank 0 records every result: its own (already on disk) and the other
+  // ranks' (written again here unless the folder is shared and has it).
   const ResultSink sink = [&](std::size_t k, const std::string& json) {
     const Job& job = jobs[k];
     const std::string label = instances[job.instance].name + " " + methods[job.method].spec.label();
@@ -176,7 +224,7 @@ int run_campaign(const Config& config, const RunOptions& options) {
       progress.job_done(label + "  FAILED");
       return;
     }
-    io::write_file_atomic(job.solution_file, json);
+    write_if_changed(job.solution_file, json);
     const SolutionRecord record = io::parse_solution(json, job.solution_file);
     rows[k] = make_row(job, k, instances[job.instance], methods[job.method], record);
     write_results();
@@ -198,7 +246,7 @@ int run_campaign(const Config& config, const RunOptions& options) {
         const Job& job = jobs[k];
         std::string json;
         try {
-          json = run_job(job, instances[job.instance], methods[job.method]);
+          json = run_job(instances[job.instance], methods[job.method]);
         } catch (const std::exception& e) {
           std::cerr << "\ncampaign: " << instances[job.instance].name << " "
                     << methods[job.method].spec.label() << " failed: " << e.what() << "\n";
@@ -224,6 +272,10 @@ int run_campaign(const Config& config, const RunOptions& options) {
       all_finished = queue.finished_workers == started_workers;
     }
     for (const auto& [k, json] : batch) {
+      // Each rank commits each finished job at once, so that a rank that
+      // dies, or an mpirun that ends the job, never loses a finished one.
+      if (!json.empty()) io::write_file_atomic(jobs[k].solution_file, json);
+      exit_hook.committed();
       if (writer) {
         sink(k, json);
       } else {
@@ -235,15 +287,19 @@ int run_campaign(const Config& config, const RunOptions& options) {
   }
   for (std::thread& t : threads) t.join();
   transport.finish(sink);
-  if (!writer) return 0;
+  if (!writer) return {};
 
-  write_results();
   std::vector<Row> all;
   for (const auto& [k, row] : rows) all.push_back(row);
+  const std::string csv = results_csv(std::move(all));
+  io::write_file_atomic(results_file, csv);
+  Outcome outcome{.failed = failed, .findings = audit_findings(csv, results_file)};
+  metadata->finish(static_cast<std::size_t>(failed), outcome.findings.size());
   if (!options.quiet) {
-    std::cout << summary_table(results_csv(all)) << "\nresults: " << results_file << "\n";
+    std::cout << summary_table(csv, results_file) << "\nresults: " << results_file << "\n";
   }
-  return failed;
+  print_findings(outcome.findings);
+  return outcome;
 }
 
 }  // namespace teamtask::cli::campaign

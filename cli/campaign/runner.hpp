@@ -1,13 +1,17 @@
 #pragma once
-// Runs a campaign: writes DIR/instances, DIR/solutions (one verified solution
-// file per job) and DIR/results.csv. Resumable: a finished job is a solution
-// file (written atomically), so a rerun skips it, and an interrupted run loses
-// only the jobs in flight. Under MPI the pending jobs are sharded across ranks
-// and only rank 0 writes.
+// Runs a campaign: writes DIR/instances, DIR/solutions (one solution file
+// per job), DIR/results.csv and DIR/campaign.json. Resumable: a finished job
+// is a solution file (written atomically the moment the job ends, by the
+// process that ran it), so a rerun skips it, and an interrupted run loses
+// only the jobs in flight. Under MPI rank 0 decides which jobs are pending,
+// deals them to the ranks, and writes results.csv from the solutions every
+// rank sends it (docs/campaign.md, "Several machines").
 
 #include <string>
+#include <vector>
 
 #include "cli/campaign/config.hpp"
+#include "report/audit.hpp"
 
 namespace teamtask::cli::campaign {
 
@@ -16,10 +20,17 @@ struct RunOptions {
   int jobs = 1;                  ///< worker threads per process
   bool skip_unknown_methods = false;  ///< presets: leave out methods not in this build
   bool quiet = false;            ///< no progress output
+  std::string preset;            ///< the preset's name, empty for a config file
+  std::string config_json;       ///< the config's JSON text (recorded in campaign.json)
 };
 
-/// Runs the campaign; returns the number of jobs that failed (threw).
-/// Throws InputError for bad configurations.
-int run_campaign(const Config& config, const RunOptions& options);
+/// What a run leaves to report (on rank 0; other ranks report nothing).
+struct Outcome {
+  int failed = 0;                         ///< jobs that threw
+  std::vector<report::Finding> findings;  ///< rows of results.csv that are errors
+};
+
+/// Runs the campaign. Throws InputError for bad configurations.
+Outcome run_campaign(const Config& config, const RunOptions& options);
 
 }  // namespace teamtask::cli::campaign

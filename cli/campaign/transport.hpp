@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace teamtask::cli::campaign {
 
@@ -28,8 +29,9 @@ class Transport {
   void send(std::size_t job, const std::string& solution_json);
   /// Rank 0: deliver the results that have arrived so far to `sink`.
   void poll(const ResultSink& sink);
-  /// Every rank waits here until all have arrived (no-op without MPI).
-  void barrier();
+  /// Every rank waits here until all have arrived, then holds rank 0's
+  /// `values` (no-op without MPI).
+  void broadcast(std::vector<std::size_t>& values);
   /// Rank 0: deliver results until every other rank has said it is done.
   /// Other ranks: say done.
   void finish(const ResultSink& sink);

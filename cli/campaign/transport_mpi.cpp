@@ -1,5 +1,6 @@
-// Transport over MPI: ranks > 0 send each finished job to rank 0 (tag
-// kResult: 8-byte job index then the solution JSON), then a kDone message.
+// Transport over MPI: rank 0 broadcasts the pending job indices; ranks > 0
+// send each finished job to rank 0 (tag kResult: 8-byte job index then the
+// solution JSON), then a kDone message.
 // MPI is initialised only when the process was launched by an MPI starter,
 // so a plain `teamtask campaign` never touches MPI.
 
@@ -52,8 +53,16 @@ void Transport::send(std::size_t job, const std::string& solution_json) {
   MPI_Send(buffer.data(), static_cast<int>(buffer.size()), MPI_CHAR, 0, kResult, MPI_COMM_WORLD);
 }
 
-void Transport::barrier() {
-  if (mpi_) MPI_Barrier(MPI_COMM_WORLD);
+void Transport::broadcast(std::vector<std::size_t>& values) {
+  if (!mpi_) return;
+  std::uint64_t count = values.size();
+  MPI_Bcast(&count, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD);
+  std::vector<std::uint64_t> buffer(values.begin(), values.end());
+  buffer.resize(static_cast<std::size_t>(count));
+  if (count > 0) {
+    MPI_Bcast(buffer.data(), static_cast<int>(count), MPI_UINT64_T, 0, MPI_COMM_WORLD);
+  }
+  values.assign(buffer.begin(), buffer.end());
 }
 
 void Transport::poll(const ResultSink& sink) {

@@ -147,7 +147,7 @@ PY
     done_before=$(ls "$work/cut/solutions" | grep -vc '\.tmp\.' || true)
     echo "killed with $done_before of 24 solutions on disk"
     # Whatever is on disk is whole: results.csv parses row by row.
-    awk -F, 'NR > 1 && NF != 23 { exit 1 }' "$work/cut/results.csv" || fail "corrupt row after kill"
+    awk -F, 'NR == 1 { n = NF } NR > 1 && NF != n { exit 1 }' "$work/cut/results.csv" || fail "corrupt row after kill"
     "$TEAMTASK" campaign "$config" --out "$work/cut" --quiet || fail "resumed run"
     cut -d, -f18 --complement "$work/full/results.csv" >"$work/a.csv"
     cut -d, -f18 --complement "$work/cut/results.csv" >"$work/b.csv"

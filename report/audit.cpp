@@ -1,0 +1,107 @@
+// The audit of results.csv rows: unverified rows, and verified objectives
+// above a proved optimum or bound of their instance.
+
+#include "report/audit.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <optional>
+
+namespace teamtask::report {
+namespace {
+
+std::string number(double v) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.17g", v);
+  return buffer;
+}
+
+bool exceeds(double value, double reference) {
+  return value > reference + kObjectiveTolerance * std::max(1.0, std::abs(reference));
+}
+
+/// The smallest proved optimum and the smallest proved bound of an instance,
+/// with the rows that prove them.
+struct Claims {
+  const ResultRow* optimum = nullptr;
+  const ResultRow* bound = nullptr;
+};
+
+}  // namespace
+
+const char* to_string(FindingKind kind) {
+  switch (kind) {
+    case FindingKind::unverified:
+      return "unverified";
+    case FindingKind::above_optimum:
+      return "above_optimum";
+    case FindingKind::above_bound:
+      return "above_bound";
+  }
+  return "unverified";
+}
+
+bool Audit::counts(const ResultRow& row) const {
+  return row.verified && !contradicted.contains(row.instance);
+}
+
+Audit audit_results(const std::vector<ResultRow>& rows) {
+  // Only verified rows prove anything: their optimum claims and bounds.
+  std::map<std::string, Claims> claims;
+  for (const ResultRow& row : rows) {
+    if (!row.verified) continue;
+    Claims& c = claims[row.instance];
+    if (row.status == "optimal" && row.objective &&
+        (c.optimum == nullptr || *row.objective < *c.optimum->objective)) {
+      c.optimum = &row;
+    }
+    if (row.bound && (c.bound == nullptr || *row.bound < *c.bound->bound)) c.bound = &row;
+  }
+  Audit audit;
+  for (const ResultRow& row : rows) {
+    const Finding base{.line = row.line, .instance = row.instance, .method = row.key.label()};
+    const std::string where = row.instance + ": " + row.key.label() + " (line " +
+                              std::to_string(row.line) + ")";
+    if (!row.verified) {
+      Finding f = base;
+      f.kind = FindingKind::unverified;
+      f.message = where + ": solution not verified (objective " +
+                  (row.objective ? number(*row.objective) : std::string("none")) +
+                  "); left out of every statistic";
+      audit.findings.push_back(std::move(f));
+      continue;
+    }
+    if (!row.objective) continue;
+    const Claims& c = claims[row.instance];
+    if (c.optimum != nullptr && exceeds(*row.objective, *c.optimum->objective)) {
+      Finding f = base;
+      f.kind = FindingKind::above_optimum;
+      f.message = where + ": verified objective " + number(*row.objective) +
+                  " exceeds the optimum " + number(*c.optimum->objective) + " proved by " +
+                  c.optimum->key.label() + " (line " + std::to_string(c.optimum->line) + ")";
+      audit.findings.push_back(std::move(f));
+      audit.contradicted.insert(row.instance);
+    }
+    if (c.bound != nullptr && exceeds(*row.objective, *c.bound->bound)) {
+      Finding f = base;
+      f.kind = FindingKind::above_bound;
+      f.message = where + ": verified objective " + number(*row.objective) +
+                  " exceeds the bound " + number(*c.bound->bound) + " proved by " +
+                  c.bound->key.label() + " (line " + std::to_string(c.bound->line) + ")";
+      audit.findings.push_back(std::move(f));
+      audit.contradicted.insert(row.instance);
+    }
+  }
+  return audit;
+}
+
+std::vector<ResultRow> counted_rows(const std::vector<ResultRow>& rows, const Audit& audit) {
+  std::vector<ResultRow> out;
+  std::copy_if(rows.begin(), rows.end(), std::back_inserter(out),
+               [&](const ResultRow& row) { return audit.counts(row); });
+  return out;
+}
+
+}  // namespace teamtask::report
