@@ -4,18 +4,19 @@
 #include "report/audit.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <optional>
 
 namespace teamtask::report {
 namespace {
 
+/// Shortest round-trip form, as results.csv writes numbers.
 std::string number(double v) {
   char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  return buffer;
+  const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, v);
+  return error == std::errc() ? std::string(buffer, end) : std::string("?");
 }
 
 bool exceeds(double value, double reference) {

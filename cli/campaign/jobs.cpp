@@ -133,6 +133,7 @@ std::vector<Job> expand_jobs(const std::vector<InstanceEntry>& instances,
 Row make_row(const Job& /*job*/, std::size_t index, const InstanceEntry& instance,
              const MethodEntry& method, const SolutionRecord& record) {
   const Problem& p = instance.problem;
+  const verify::CheckReport check = verify::check(p, record);
   std::string options;
   for (const auto& [key, value] : method.spec.options) {
     options += (options.empty() ? "" : ";") + key + "=" + value;
@@ -158,7 +159,10 @@ Row make_row(const Job& /*job*/, std::size_t index, const InstanceEntry& instanc
              .messages = record.stats.messages,
              .bytes = record.stats.bytes,
              .extra = record.stats.extra,
-             .verified = verify::check(p, record).ok()};
+             .verified = check.ok(),
+             .violation = check.ok() ? std::string()
+                                     : std::string(verify::to_string(check.violation->kind)) +
+                                           ": " + check.violation->message};
 }
 
 }  // namespace teamtask::cli::campaign

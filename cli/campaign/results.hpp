@@ -26,6 +26,7 @@ struct Row {
   std::optional<long long> rounds, messages, bytes;
   std::map<std::string, double> extra;  ///< the solution's stats entries
   bool verified = false;
+  std::string violation;  ///< the checker's reason when not verified (not in results.csv)
 };
 
 /// The header line of results.csv (without the newline).

@@ -290,7 +290,12 @@ Outcome run_campaign(const Config& config, const RunOptions& options) {
   if (!writer) return {};
 
   std::vector<Row> all;
-  for (const auto& [k, row] : rows) all.push_back(row);
+  for (const auto& [k, row] : rows) {
+    if (!row.verified) {
+      std::cerr << "campaign: " << jobs[k].solution_file << ": not verified: " << row.violation << "\n";
+    }
+    all.push_back(row);
+  }
   const std::string csv = results_csv(std::move(all));
   io::write_file_atomic(results_file, csv);
   Outcome outcome{.failed = failed, .findings = audit_findings(csv, results_file)};

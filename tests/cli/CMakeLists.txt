@@ -7,6 +7,7 @@ foreach(scenario help_exits_0 usage_error_exits_2 unknown_method_exits_2 generat
     every_family_solves_and_verifies tampered_objective_fails_verify missing_agent_fails_verify
     import_c101 import_top networks_generate count_writes_folder campaign_writes_results
     campaign_survives_kill campaign_mpi_equals_single campaign_bad_config_exits_2
+    campaign_unverified_exits_1 campaign_above_optimum_exits_1 campaign_mpi_rank_dies
     report_from_campaign bench_scaling_quick timing_audit)
   add_test(NAME cli.${scenario} COMMAND bash ${CLI_TEST} ${scenario})
   set_tests_properties(cli.${scenario} PROPERTIES ENVIRONMENT "${CLI_ENV}" TIMEOUT 120)
@@ -28,6 +29,10 @@ if(EXISTS ${TEAMTASK_TEST_DATA}/bad/EXPECTED.tsv)
     set_tests_properties(cli.bad_input.${fixture} PROPERTIES ENVIRONMENT "${CLI_ENV}" TIMEOUT 60)
   endforeach()
 endif()
+
+# results.csv and the campaign's summary table.
+teamtask_test(test_campaign_results SOURCES campaign_results_test.cpp
+  LIBS teamtask_cli_lib teamtask_report teamtask_model)
 
 # The presets' method filters against the exact methods' acceptance rules.
 if(TARGET teamtask_exact)

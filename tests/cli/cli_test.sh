@@ -165,6 +165,68 @@ PY
     [ "$rows" -ge 30 ] || fail "smoke campaign has only $rows rows"
     [ "$(ls "$work/two/solutions" | wc -l)" -eq "$rows" ] || fail "2-rank run wrote $(ls "$work/two/solutions" | wc -l) solutions for $rows rows"
     ! grep -q ",no$" "$work/two/results.csv" || fail "unverified row" ;;
+  campaign_unverified_exits_1)
+    # A tampered solution is an unverified row: no gap, in no statistic, exit 1 naming it.
+    config="$TEST_DATA/campaign/tiny.json"
+    expect 0 "$TEAMTASK" campaign "$config" --out "$work/c" --quiet
+    victim=$(ls "$work/c/solutions" | head -1)
+    sed -i -E 's/"objective": ([-0-9.e+]+)/"objective": 1e9/' "$work/c/solutions/$victim"
+    expect 1 "$TEAMTASK" campaign "$config" --out "$work/c"
+    grep -q "unverified: ${victim%%.*}: sga" "$work/out" || fail "unverified row not listed"
+    grep -q "not verified: objective" "$work/out" || fail "the checker's reason not given"
+    grep -Eq "^sga +9 .* 8/9 +1$" "$work/out" || fail "summary does not leave the row out"
+    awk -F, -v inst="${victim%%.*}" '$1 == inst && ($17 != "" || $22 != "no") { exit 1 }' \
+      "$work/c/results.csv" || fail "the unverified row has a gap or says verified" ;;
+  campaign_above_optimum_exits_1)
+    # A verified objective above a proved optimum is an error naming both numbers.
+    config="$TEST_DATA/campaign/contradiction.json"
+    expect 0 "$TEAMTASK" campaign "$config" --out "$work/c" --quiet
+    sga="$work/c/solutions/uniform-a3-t8-s1-L3-constant-full.sga.json"
+    sed -i 's/"status": "converged"/"status": "optimal"/' "$sga"  # a false optimum
+    expect 1 "$TEAMTASK" campaign "$config" --out "$work/c" --quiet
+    grep -q "above_optimum: uniform-a3-t8-s1-L3-constant-full: cnp" "$work/out" || fail "not listed"
+    grep -q "exceeds the optimum 226.8921609509207 proved by sga" "$work/out" || fail "numbers not named"
+    expect 0 "$TEAMTASK" report "$work/c"
+    grep -q "above_optimum" "$work/c/report.md" || fail "report does not list the finding" ;;
+  campaign_mpi_rank_dies)
+    # A rank that dies abruptly (test hook: rank R exits after its K-th job)
+    # ends the MPI job; every job any rank finished is on disk and whole, and
+    # a rerun finishes the campaign with the results of an uninterrupted run.
+    [ -n "${MPIEXEC:-}" ] || { echo "no MPI in this build"; exit 0; }
+    config="$TEST_DATA/campaign/ranks.json"
+    export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+    expect 0 "$TEAMTASK" campaign "$config" --out "$work/full" --quiet
+    # Jobs alternate sga, cbba; 2 ranks deal them round-robin, so rank 1 runs
+    # every cbba job: it dies after the first three (uniform seeds 1-3).
+    for dying in 1 0; do
+      out="$work/cut$dying"
+      TEAMTASK_TEST_RANK_EXIT=$dying:3 "$MPIEXEC" --oversubscribe -np 2 -x TEAMTASK_TEST_RANK_EXIT \
+        "$TEAMTASK" campaign "$config" --out "$out" --quiet >"$work/out" 2>&1 &&
+        fail "rank $dying died but the job exited 0"
+      if [ "$dying" = 1 ]; then
+        for s in 1 2 3; do
+          [ -e "$out/solutions/uniform-a3-t8-s$s-L3-constant-full.cbba.json" ] ||
+            fail "rank 1 finished cbba on seed $s before dying, but its solution is lost"
+        done
+        [ ! -e "$out/solutions/uniform-a3-t8-s4-L3-constant-full.cbba.json" ] ||
+          fail "rank 1 died after 3 jobs, yet its 4th is on disk"
+      else
+        [ "$(ls "$out/solutions" | grep -c '\.sga\.json$')" -ge 3 ] || fail "rank 0's 3 jobs lost"
+      fi
+      kept=$(ls "$out/solutions" | grep -vc '\.tmp\.' || true)
+      echo "rank $dying died: $kept of 16 solutions on disk"
+      for s in "$out"/solutions/*.json; do
+        inst="$out/instances/$(basename "$s" | sed -E 's/\.(sga|cbba)\.json$//').json"
+        expect 0 "$TEAMTASK" verify "$inst" "$s"
+      done
+      # Rerun on 2 ranks after rank 1 died, on 1 process after rank 0 died.
+      launcher=("$MPIEXEC" --oversubscribe -np 2); [ "$dying" = 0 ] && launcher=()
+      expect 0 "${launcher[@]}" "$TEAMTASK" campaign "$config" --out "$out"
+      grep -q "$kept already done, $((16 - kept)) to run" "$work/out" || { cat "$work/out"; fail "rerun did not skip the $kept finished jobs"; }
+      cut -d, -f18 --complement "$work/full/results.csv" >"$work/a.csv"
+      cut -d, -f18 --complement "$out/results.csv" >"$work/b.csv"
+      cmp -s "$work/a.csv" "$work/b.csv" || { diff "$work/a.csv" "$work/b.csv" | head; fail "resumed results differ"; }
+    done ;;
   report_from_campaign)
     expect 0 "$TEAMTASK" campaign --preset smoke --out "$work/c" --quiet
     expect 0 "$TEAMTASK" report "$work/c"
