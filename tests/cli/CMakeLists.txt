@@ -8,6 +8,7 @@ foreach(scenario help_exits_0 usage_error_exits_2 unknown_method_exits_2 generat
     import_c101 import_top networks_generate count_writes_folder campaign_writes_results
     campaign_survives_kill campaign_mpi_equals_single campaign_bad_config_exits_2
     campaign_unverified_exits_1 campaign_above_optimum_exits_1 campaign_mpi_rank_dies
+    gap_flags_objective_above_reference
     report_from_campaign bench_scaling_quick timing_audit)
   add_test(NAME cli.${scenario} COMMAND bash ${CLI_TEST} ${scenario})
   set_tests_properties(cli.${scenario} PROPERTIES ENVIRONMENT "${CLI_ENV}" TIMEOUT 120)

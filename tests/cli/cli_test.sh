@@ -227,6 +227,28 @@ PY
       cut -d, -f18 --complement "$out/results.csv" >"$work/b.csv"
       cmp -s "$work/a.csv" "$work/b.csv" || { diff "$work/a.csv" "$work/b.csv" | head; fail "resumed results differ"; }
     done ;;
+  gap_flags_objective_above_reference)
+    # An objective above a proved optimum is flagged in the row, never a
+    # negative gap; an unverified solution is never the reference.
+    "$TEAMTASK" generate --family uniform --agents 3 --tasks 8 --max-bundle 3 --seed 1 --out "$work/i.json" >/dev/null || fail generate
+    "$TEAMTASK" solve "$work/i.json" --method sga --out "$work/sga.json" >/dev/null || fail "solve sga"
+    "$TEAMTASK" solve "$work/i.json" --method cnp --out "$work/cnp.json" >/dev/null || fail "solve cnp"
+    python3 - "$work/sga.json" "$work/cnp.json" <<'PY' || fail "this test needs cnp above sga on this instance"
+import json, sys
+a, b = (json.load(open(f))["objective"] for f in sys.argv[1:3])
+sys.exit(0 if b > a * (1 + 1e-3) else 1)
+PY
+    sed 's/"status": "converged"/"status": "optimal"/' "$work/sga.json" >"$work/false-opt.json"
+    "$TEAMTASK" gap "$work/i.json" "$work/false-opt.json" "$work/cnp.json" --csv >"$work/gap.csv" 2>"$work/err"
+    [ $? -eq 1 ] || fail "an objective above the optimum did not exit 1"
+    grep -q ",above_optimum,$work/cnp.json$" "$work/gap.csv" || { cat "$work/gap.csv"; fail "row not flagged"; }
+    ! cut -d, -f6 "$work/gap.csv" | grep -q -- "^-" || { cat "$work/gap.csv"; fail "a negative gap was printed"; }
+    grep -q "exceeds the optimum" "$work/err" || fail "no message naming both numbers"
+    sed -E 's/"objective": ([-0-9.e+]+)/"objective": 1e9/' "$work/false-opt.json" >"$work/tampered.json"
+    expect 2 "$TEAMTASK" gap "$work/i.json" "$work/tampered.json" "$work/cnp.json"
+    grep -q "not verified, so no reference" "$work/out" || fail "an invalid solution was taken as the reference"
+    expect 1 "$TEAMTASK" gap "$work/i.json" "$work/cnp.json" --reference "$work/tampered.json"
+    grep -q "the reference is not verified" "$work/out" || fail "an invalid --reference was accepted" ;;
   report_from_campaign)
     expect 0 "$TEAMTASK" campaign --preset smoke --out "$work/c" --quiet
     expect 0 "$TEAMTASK" report "$work/c"
