@@ -58,9 +58,11 @@ void add_campaign(CLI::App& app) {
   for (const auto& p : campaign::preset_names()) presets += (presets.empty() ? "" : ", ") + p;
   CLI::App* cmd = app.add_subcommand(
       "campaign",
-      "Run families x sizes x seeds x methods; writes DIR/instances, DIR/solutions and "
-      "DIR/results.csv. Resumable: a rerun skips finished jobs. Under mpirun, jobs are "
-      "sharded across ranks and rank 0 writes. See docs/campaign.md.");
+      "Run families x sizes x seeds x methods; writes DIR/instances, DIR/solutions, "
+      "DIR/results.csv and DIR/campaign.json. Resumable: a rerun skips finished jobs. Under "
+      "mpirun, jobs are sharded across ranks, each rank writes each finished solution at once "
+      "and rank 0 writes results.csv. Exit 1 when a job fails, a solution is not verified or "
+      "a verified objective exceeds a proved optimum or bound. See docs/campaign.md.");
   cmd->add_option("config", args->config, "Campaign file (teamtask-campaign/1 JSON)");
   cmd->add_option("--preset", args->preset, "Built-in campaign: " + presets);
   cmd->add_option("--print-preset", args->print_preset,

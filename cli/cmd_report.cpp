@@ -52,6 +52,12 @@ void print_summary(const report::ReportFiles& files, bool quiet) {
               << pad_left(report::format_gap(m.worst_gap), 11)
               << pad_left(report::format_seconds(m.median_runtime), 14) << "\n";
   }
+  const std::size_t findings = files.summary.audit.findings.size();
+  if (findings > 0) {
+    std::cout << findings << " finding(s): unverified rows or objectives above a proved optimum "
+              << "or bound, left out of every statistic with their instances' rows; see 'Rows "
+              << "left out' in the report\n";
+  }
 }
 
 void run_report(const ReportArgs& args) {

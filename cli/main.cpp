@@ -3,6 +3,7 @@
 
 #include <iostream>
 
+#include "cli/build_info.hpp"
 #include "cli/commands.hpp"
 #include "model/error.hpp"
 
@@ -11,7 +12,7 @@ int main(int argc, char** argv) {
       "teamtask: benchmark and verify decentralized task allocation (CBBA, CNP) for UAV teams\n"
       "Exit status: 0 success, 1 a verification that fails, 2 bad input or usage."};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "teamtask 0.1.0");
+  app.set_version_flag("--version", std::string("teamtask ") + teamtask::cli::kToolVersion);
   teamtask::cli::add_generate(app);
   teamtask::cli::add_import(app);
   teamtask::cli::add_solve(app);

@@ -132,7 +132,8 @@ class ExitHook {
 void print_findings(const std::vector<report::Finding>& findings) {
   if (findings.empty()) return;
   std::cerr << "campaign: " << findings.size()
-            << " row(s) of results.csv are errors, left out of every statistic:\n";
+            << " error(s) in results.csv (unverified rows, objectives above a proved optimum or "
+               "bound; left out of every statistic, with their instances' rows if contradicted):\n";
   for (const report::Finding& f : findings) {
     std::cerr << "  " << report::to_string(f.kind) << ": " << f.message << "\n";
   }
