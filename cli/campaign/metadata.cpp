@@ -68,6 +68,8 @@ Metadata::Metadata(std::string file, const std::string& campaign, const std::str
   doc_["runs"] = std::move(runs);
 }
 
+void Metadata::set_pending(std::size_t pending) { doc_["runs"].back()["pending"] = pending; }
+
 void Metadata::write() const { io::write_file_atomic(file_, doc_.dump(2) + "\n"); }
 
 void Metadata::finish(std::size_t failed, std::size_t findings) {

@@ -28,6 +28,8 @@ class Metadata {
   /// campaign.json), then appends this run, started now.
   Metadata(std::string file, const std::string& campaign, const std::string& preset,
            const std::string& config_json, const RunInfo& run);
+  /// The number of jobs this run has to do.
+  void set_pending(std::size_t pending);
   /// Writes the file (atomically).
   void write() const;
   /// Records the end of this run and writes the file.

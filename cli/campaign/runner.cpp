@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <optional>
 #include <deque>
+#include <exception>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -145,54 +146,60 @@ Outcome run_campaign(const Config& config, const RunOptions& options) {
   Transport transport;
   const bool writer = transport.rank() == 0;
   const fs::path out(options.out_dir);
-  if (writer) {
-    fs::create_directories(out / "instances");
-    fs::create_directories(out / "solutions");
-    remove_stale_temporaries(out);
-    remove_stale_temporaries(out / "solutions");
-  }
-
   const std::vector<InstanceEntry> instances = expand_instances(config, options.out_dir);
   std::vector<std::string> skipped;
   const std::vector<MethodEntry> methods =
       resolve_methods(config, options.skip_unknown_methods, skipped);
   const std::vector<Job> jobs = expand_jobs(instances, methods, options.out_dir);
-  if (writer) {
-    for (const std::string& label : skipped) {
-      std::cerr << "campaign: method " << label << " is not in this build; skipped\n";
-    }
-    for (const InstanceEntry& e : instances) write_if_changed(e.file, io::problem_to_json(e.problem));
-  }
-
-  // A job is finished when its solution file exists and parses. Rank 0
-  // decides (its folder is the campaign's) and tells the other ranks.
   ExitHook exit_hook(transport.rank());
+
+  // Rank 0 prepares the folder and decides which jobs are pending (a job is
+  // finished when its solution file exists and parses; its folder is the
+  // campaign's), then tells the other ranks: the list, or that it failed.
   std::map<std::size_t, Row> rows;
   std::vector<std::size_t> pending;
-  for (std::size_t k = 0; writer && k < jobs.size(); ++k) {
-    const Job& job = jobs[k];
-    bool done = false;
-    if (fs::exists(job.solution_file)) {
-      try {
-        const SolutionRecord record = io::read_solution(job.solution_file);
-        rows[k] = make_row(job, k, instances[job.instance], methods[job.method], record);
-        done = true;
-      } catch (const InputError&) {
-        // corrupt or foreign: run the job again
-      }
-    }
-    if (!done) pending.push_back(k);
-  }
-  transport.broadcast(pending);  // every rank has rank 0's view of what is pending
-  if (!writer) fs::create_directories(out / "solutions");  // a folder of this machine's own
   std::optional<Metadata> metadata;
+  std::exception_ptr failure;
   if (writer) {
-    metadata.emplace((out / "campaign.json").string(), config.name, options.preset,
-                     options.config_json,
-                     RunInfo{.ranks = transport.size(), .threads = options.jobs,
-                             .jobs = jobs.size(), .pending = pending.size()});
-    metadata->write();
+    try {
+      // A foreign campaign.json stops the run before anything is written.
+      metadata.emplace((out / "campaign.json").string(), config.name, options.preset,
+                       options.config_json,
+                       RunInfo{.ranks = transport.size(), .threads = options.jobs,
+                               .jobs = jobs.size()});
+      fs::create_directories(out / "instances");
+      fs::create_directories(out / "solutions");
+      remove_stale_temporaries(out);
+      remove_stale_temporaries(out / "solutions");
+      for (const std::string& label : skipped) {
+        std::cerr << "campaign: method " << label << " is not in this build; skipped\n";
+      }
+      for (const InstanceEntry& e : instances) write_if_changed(e.file, io::problem_to_json(e.problem));
+      for (std::size_t k = 0; k < jobs.size(); ++k) {
+        const Job& job = jobs[k];
+        bool done = false;
+        if (fs::exists(job.solution_file)) {
+          try {
+            const SolutionRecord record = io::read_solution(job.solution_file);
+            rows[k] = make_row(job, k, instances[job.instance], methods[job.method], record);
+            done = true;
+          } catch (const InputError&) {
+            // corrupt or foreign: run the job again
+          }
+        }
+        if (!done) pending.push_back(k);
+      }
+      metadata->set_pending(pending.size());
+      metadata->write();
+    } catch (...) {
+      failure = std::current_exception();
+    }
   }
+  if (!transport.broadcast(pending, failure != nullptr)) {
+    if (failure) std::rethrow_exception(failure);
+    return {};  // rank 0 failed and says why
+  }
+  if (!writer) fs::create_directories(out / "solutions");  // a folder of this machine's own
   if (writer && !options.quiet) {
     std::cerr << "campaign " << config.name << ": " << instances.size() << " instances, "
               << jobs.size() << " jobs, " << (jobs.size() - pending.size())

@@ -30,8 +30,9 @@ class Transport {
   /// Rank 0: deliver the results that have arrived so far to `sink`.
   void poll(const ResultSink& sink);
   /// Every rank waits here until all have arrived, then holds rank 0's
-  /// `values` (no-op without MPI).
-  void broadcast(std::vector<std::size_t>& values);
+  /// `values`; false on every rank when rank 0 says `abort` (it failed
+  /// before the jobs started). Without MPI: !abort.
+  bool broadcast(std::vector<std::size_t>& values, bool abort);
   /// Rank 0: deliver results until every other rank has said it is done.
   /// Other ranks: say done.
   void finish(const ResultSink& sink);

@@ -8,7 +8,7 @@ Transport::Transport() = default;
 Transport::~Transport() = default;
 void Transport::send(std::size_t /*job*/, const std::string& /*solution_json*/) {}
 void Transport::poll(const ResultSink& /*sink*/) {}
-void Transport::broadcast(std::vector<std::size_t>& /*values*/) {}
+bool Transport::broadcast(std::vector<std::size_t>& /*values*/, bool abort) { return !abort; }
 void Transport::finish(const ResultSink& /*sink*/) {}
 
 }  // namespace teamtask::cli::campaign

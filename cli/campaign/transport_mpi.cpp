@@ -53,16 +53,19 @@ void Transport::send(std::size_t job, const std::string& solution_json) {
   MPI_Send(buffer.data(), static_cast<int>(buffer.size()), MPI_CHAR, 0, kResult, MPI_COMM_WORLD);
 }
 
-void Transport::broadcast(std::vector<std::size_t>& values) {
-  if (!mpi_) return;
-  std::uint64_t count = values.size();
+bool Transport::broadcast(std::vector<std::size_t>& values, bool abort) {
+  if (!mpi_) return !abort;
+  constexpr std::uint64_t kAbort = ~std::uint64_t{0};
+  std::uint64_t count = abort ? kAbort : values.size();
   MPI_Bcast(&count, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD);
+  if (count == kAbort) return false;
   std::vector<std::uint64_t> buffer(values.begin(), values.end());
   buffer.resize(static_cast<std::size_t>(count));
   if (count > 0) {
     MPI_Bcast(buffer.data(), static_cast<int>(count), MPI_UINT64_T, 0, MPI_COMM_WORLD);
   }
   values.assign(buffer.begin(), buffer.end());
+  return true;
 }
 
 void Transport::poll(const ResultSink& sink) {

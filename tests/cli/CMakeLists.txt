@@ -1,14 +1,14 @@
 # End-to-end tests of the `teamtask` executable: exit statuses, messages,
 # no half-written output, determinism, generate -> solve -> verify.
 set(CLI_TEST ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh)
-set(CLI_ENV "TEAMTASK=$<TARGET_FILE:teamtask>;TEST_DATA=${TEAMTASK_TEST_DATA};BENCHMARKS=${TEAMTASK_BENCHMARKS_DIR};MPIEXEC=${TEAMTASK_MPIEXEC}")
+set(CLI_ENV "TEAMTASK=$<TARGET_FILE:teamtask>;TEST_DATA=${TEAMTASK_TEST_DATA};BENCHMARKS=${TEAMTASK_BENCHMARKS_DIR};MPIEXEC=${TEAMTASK_MPIEXEC};TEAMTASK_SOURCE=${PROJECT_SOURCE_DIR}")
 
 foreach(scenario help_exits_0 usage_error_exits_2 unknown_method_exits_2 generate_is_deterministic
     every_family_solves_and_verifies tampered_objective_fails_verify missing_agent_fails_verify
     import_c101 import_top networks_generate count_writes_folder campaign_writes_results
     campaign_survives_kill campaign_mpi_equals_single campaign_bad_config_exits_2
     campaign_unverified_exits_1 campaign_above_optimum_exits_1 campaign_mpi_rank_dies
-    gap_flags_objective_above_reference
+    gap_flags_objective_above_reference campaign_records_format_and_runs
     report_from_campaign bench_scaling_quick timing_audit)
   add_test(NAME cli.${scenario} COMMAND bash ${CLI_TEST} ${scenario})
   set_tests_properties(cli.${scenario} PROPERTIES ENVIRONMENT "${CLI_ENV}" TIMEOUT 120)

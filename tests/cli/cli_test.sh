@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # cli_test.sh SCENARIO [ARGS...]: one end-to-end scenario of the teamtask CLI.
-# Environment: TEAMTASK (the executable), TEST_DATA, BENCHMARKS.
+# Environment: TEAMTASK (the executable), TEST_DATA, BENCHMARKS, MPIEXEC,
+# TEAMTASK_SOURCE (the source tree).
 set -uo pipefail
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -249,6 +250,49 @@ PY
     grep -q "not verified, so no reference" "$work/out" || fail "an invalid solution was taken as the reference"
     expect 1 "$TEAMTASK" gap "$work/i.json" "$work/cnp.json" --reference "$work/tampered.json"
     grep -q "the reference is not verified" "$work/out" || fail "an invalid --reference was accepted" ;;
+  campaign_records_format_and_runs)
+    # campaign.json names the format, the build and every run; results.csv has
+    # the statistics columns; report reads format 2 and the format-1 baselines.
+    config="$TEST_DATA/campaign/tiny.json"
+    expect 0 "$TEAMTASK" campaign "$config" --out "$work/c" --quiet
+    expect 0 "$TEAMTASK" campaign "$config" --out "$work/c" --quiet
+    version=$("$TEAMTASK" --version | sed 's/^teamtask //')
+    python3 - "$work/c/campaign.json" "$version" <<'PY' || fail "campaign.json content"
+import json, re, sys
+d = json.load(open(sys.argv[1]))
+assert d["format"] == "teamtask-results/2", d["format"]
+assert d["campaign"] == "tiny" and d["preset"] is None, d
+assert d["config"]["format"] == "teamtask-campaign/1", d["config"]
+assert len(d["runs"]) == 2, d["runs"]
+for run in d["runs"]:
+    assert run["version"] == sys.argv[2], run
+    assert run["commit"] == "unknown" or re.fullmatch(r"[0-9a-f]{40}", run["commit"]), run
+    assert run["host"] and re.fullmatch(r"\d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ", run["started"]), run
+    assert run["ended"] and run["failed"] == 0 and run["findings"] == 0 and run["jobs"] == 9, run
+assert d["runs"][0]["pending"] == 9 and d["runs"][1]["pending"] == 0, d["runs"]
+PY
+    head -1 "$work/c/results.csv" | grep -q ",verified,score,lp_bound,cg_rounds,labels,repairs,stats$" || fail "header"
+    grep -q "assignments=" "$work/c/results.csv" || fail "sga's stats not carried"
+    expect 0 "$TEAMTASK" report "$work/c" --quiet
+    grep -q "format teamtask-results/2).* Run by teamtask $version" "$work/c/report.md" || fail "report names no format or run"
+    # Every committed baseline (format 1, some without the score column) still reads.
+    for base in "$TEAMTASK_SOURCE"/reports/*/; do
+      [ -e "$base/results.csv" ] || continue
+      rm -rf "$work/old"; mkdir "$work/old"; cp "$base/results.csv" "$work/old/"
+      expect 0 "$TEAMTASK" report "$work/old" --quiet
+      grep -q "format teamtask-results/1" "$work/old/report.md" || fail "$base: not read as format 1"
+    done
+    # Format 2 requires its columns; an unknown format is refused.
+    cp "$work/c/campaign.json" "$work/old/"
+    expect 2 "$TEAMTASK" report "$work/old"
+    grep -q "expected a column" "$work/out" || fail "a format-1 file passed as format 2"
+    sed -i 's#teamtask-results/2#teamtask-results/9#' "$work/old/campaign.json"
+    expect 2 "$TEAMTASK" report "$work/old"
+    grep -q "campaign.json: format: expected" "$work/out" || fail "unknown format not named"
+    mkdir "$work/foreign"; echo '{"runs": 3}' >"$work/foreign/campaign.json"
+    expect 2 "$TEAMTASK" campaign "$config" --out "$work/foreign" --quiet
+    grep -q "campaign.json: runs: expected a list" "$work/out" || fail "a foreign campaign.json was overwritten"
+    [ "$(ls "$work/foreign")" = campaign.json ] || fail "files written next to a foreign campaign.json" ;;
   report_from_campaign)
     expect 0 "$TEAMTASK" campaign --preset smoke --out "$work/c" --quiet
     expect 0 "$TEAMTASK" report "$work/c"
