@@ -106,7 +106,8 @@ std::string run_job(const InstanceEntry& instance, const MethodEntry& method) {
 
 /// The test hook of docs/campaign.md: TEAMTASK_TEST_RANK_EXIT=R:K makes rank
 /// R end abruptly (std::_Exit, no MPI_Finalize) once it has committed its
-/// K-th job, as a crash or `kill -9` would.
+/// K-th job, as a crash or `kill -9` would. committed() is called under the
+/// result queue's lock.
 class ExitHook {
  public:
   explicit ExitHook(int rank) {
@@ -240,7 +241,8 @@ Outcome run_campaign(const Config& config, const RunOptions& options) {
   };
   if (writer) write_results();
 
-  // Worker threads solve; this thread delivers (rank 0 writes, others send).
+  // Worker threads solve and write each solution file; this thread delivers
+  // (rank 0 records, others send).
   ResultQueue queue;
   std::atomic<std::size_t> next{0};
   const int workers = std::max(1, std::min<int>(options.jobs, static_cast<int>(mine.size())));
@@ -255,11 +257,16 @@ Outcome run_campaign(const Config& config, const RunOptions& options) {
         std::string json;
         try {
           json = run_job(instances[job.instance], methods[job.method]);
+          // Each rank commits each finished job at once, so that a rank that
+          // dies, or an mpirun that ends the job, never loses a finished one.
+          io::write_file_atomic(job.solution_file, json);
         } catch (const std::exception& e) {
           std::cerr << "\ncampaign: " << instances[job.instance].name << " "
                     << methods[job.method].spec.label() << " failed: " << e.what() << "\n";
+          json.clear();
         }
         const std::lock_guard lock(queue.mutex);
+        exit_hook.committed();
         queue.items.emplace_back(k, std::move(json));
         queue.ready.notify_one();
       }
@@ -280,10 +287,6 @@ Outcome run_campaign(const Config& config, const RunOptions& options) {
       all_finished = queue.finished_workers == started_workers;
     }
     for (const auto& [k, json] : batch) {
-      // Each rank commits each finished job at once, so that a rank that
-      // dies, or an mpirun that ends the job, never loses a finished one.
-      if (!json.empty()) io::write_file_atomic(jobs[k].solution_file, json);
-      exit_hook.committed();
       if (writer) {
         sink(k, json);
       } else {

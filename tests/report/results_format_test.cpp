@@ -1,0 +1,58 @@
+// The two results.csv formats (docs/report.md, "Inputs"): format 1 reads
+// without the statistics columns, format 2 requires them, campaign.json must
+// name a known format.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "model/error.hpp"
+#include "report/results.hpp"
+
+namespace teamtask::report {
+namespace {
+
+using ::testing::HasSubstr;
+
+const std::string kV1Header =
+    "instance,family,agents,tasks,max_bundle,seed,fuel_model,network,diameter,method,options,"
+    "status,objective,bound,reference,reference_kind,gap,runtime_s,rounds,messages,bytes,verified";
+const std::string kV1Row = "a,uniform,2,4,2,1,constant,full,1,exact,,optimal,10,10,10,optimum,0,0.5,,,,yes";
+
+TEST(ResultsFormat, Version1ReadsWithoutTheStatisticsColumns) {
+  const auto rows = parse_results(kV1Header + "\n" + kV1Row + "\n", "r.csv");
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].score, "exponential");
+  EXPECT_FALSE(rows[0].lp_bound.has_value());
+  EXPECT_FALSE(rows[0].repairs.has_value());
+}
+
+TEST(ResultsFormat, Version2RequiresAndReadsTheStatisticsColumns) {
+  EXPECT_THROW(parse_results(kV1Header + "\n" + kV1Row + "\n", "r.csv", ResultsFormat::v2),
+               InputError);
+  const std::string text = kV1Header + ",score,lp_bound,cg_rounds,labels,repairs,stats\n" + kV1Row +
+                           ",exponential,10.5,3,538,,root_columns=49\n";
+  const auto rows = parse_results(text, "r.csv", ResultsFormat::v2);
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_DOUBLE_EQ(*rows[0].lp_bound, 10.5);
+  EXPECT_DOUBLE_EQ(*rows[0].cg_rounds, 3.0);
+  EXPECT_DOUBLE_EQ(*rows[0].labels, 538.0);
+  EXPECT_FALSE(rows[0].repairs.has_value());
+  EXPECT_EQ(rows[0].stats, "root_columns=49");
+}
+
+TEST(ResultsFormat, CampaignJsonMustNameAKnownFormat) {
+  EXPECT_EQ(parse_results_format(R"({"format": "teamtask-results/1"})", "c.json"), ResultsFormat::v1);
+  EXPECT_EQ(parse_results_format(R"({"format": "teamtask-results/2", "runs": []})", "c.json"),
+            ResultsFormat::v2);
+  for (const char* bad : {R"({"format": "teamtask-results/3"})", "{}", "[1]", "not json"}) {
+    try {
+      parse_results_format(bad, "c.json");
+      ADD_FAILURE() << "accepted " << bad;
+    } catch (const InputError& e) {
+      EXPECT_THAT(e.what(), HasSubstr("c.json: "));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace teamtask::report
