@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <charconv>
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
@@ -114,10 +115,16 @@ class ExitHook {
     const char* value = std::getenv("TEAMTASK_TEST_RANK_EXIT");
     if (value == nullptr) return;
     const std::string text = value;
+    const auto colon = text.find(':');
     int r = -1;
-    unsigned long k = 0;
-    char tail = 0;
-    if (std::sscanf(text.c_str(), "%d:%lu%c", &r, &k, &tail) != 2 || r < 0 || k == 0) {
+    std::size_t k = 0;
+    auto whole = [](const std::string& part, auto& number) {
+      const char* end = part.data() + part.size();
+      const auto [ptr, error] = std::from_chars(part.data(), end, number);
+      return !part.empty() && error == std::errc() && ptr == end;
+    };
+    if (colon == std::string::npos || !whole(text.substr(0, colon), r) ||
+        !whole(text.substr(colon + 1), k) || r < 0 || k == 0) {
       throw InputError("TEAMTASK_TEST_RANK_EXIT: expected RANK:K with K >= 1, got '" + text + "'");
     }
     if (r == rank) after_ = k;
