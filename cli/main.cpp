@@ -3,6 +3,7 @@
 
 #include <iostream>
 
+#include "cli/build_info.hpp"
 #include "cli/commands.hpp"
 #include "cli/exit_status.hpp"
 
@@ -12,7 +13,7 @@ int main(int argc, char** argv) {
       "Exit status: 0 success, 1 a verification that fails, 2 bad input or usage, 3 internal "
       "error (e.g. a proved bound below a verified objective)."};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "teamtask 0.1.0");
+  app.set_version_flag("--version", std::string("teamtask ") + teamtask::cli::kToolVersion);
   teamtask::cli::add_generate(app);
   teamtask::cli::add_import(app);
   teamtask::cli::add_solve(app);

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # cli_test.sh SCENARIO [ARGS...]: one end-to-end scenario of the teamtask CLI.
-# Environment: TEAMTASK (the executable), TEST_DATA, BENCHMARKS.
+# Environment: TEAMTASK (the executable), TEST_DATA, BENCHMARKS, MPIEXEC,
+# TEAMTASK_SOURCE (the source tree).
 set -uo pipefail
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -147,7 +148,7 @@ PY
     done_before=$(ls "$work/cut/solutions" | grep -vc '\.tmp\.' || true)
     echo "killed with $done_before of 24 solutions on disk"
     # Whatever is on disk is whole: results.csv parses row by row.
-    awk -F, 'NR > 1 && NF != 23 { exit 1 }' "$work/cut/results.csv" || fail "corrupt row after kill"
+    awk -F, 'NR == 1 { n = NF } NR > 1 && NF != n { exit 1 }' "$work/cut/results.csv" || fail "corrupt row after kill"
     "$TEAMTASK" campaign "$config" --out "$work/cut" --quiet || fail "resumed run"
     cut -d, -f18 --complement "$work/full/results.csv" >"$work/a.csv"
     cut -d, -f18 --complement "$work/cut/results.csv" >"$work/b.csv"
@@ -180,6 +181,133 @@ PY
     [ "$rows" -ge 30 ] || fail "smoke campaign has only $rows rows"
     [ "$(ls "$work/two/solutions" | wc -l)" -eq "$rows" ] || fail "2-rank run wrote $(ls "$work/two/solutions" | wc -l) solutions for $rows rows"
     ! grep -q ",no$" "$work/two/results.csv" || fail "unverified row" ;;
+  campaign_unverified_exits_1)
+    # A tampered solution is an unverified row: no gap, in no statistic, exit 1 naming it.
+    config="$TEST_DATA/campaign/tiny.json"
+    expect 0 "$TEAMTASK" campaign "$config" --out "$work/c" --quiet
+    victim=$(ls "$work/c/solutions" | head -1)
+    sed -i -E 's/"objective": ([-0-9.e+]+)/"objective": 1e9/' "$work/c/solutions/$victim"
+    expect 1 "$TEAMTASK" campaign "$config" --out "$work/c"
+    grep -q "unverified: ${victim%%.*}: sga" "$work/out" || fail "unverified row not listed"
+    grep -q "not verified: objective" "$work/out" || fail "the checker's reason not given"
+    grep -Eq "^sga +9 .* 8/9 +1$" "$work/out" || fail "summary does not leave the row out"
+    awk -F, -v inst="${victim%%.*}" '$1 == inst && ($17 != "" || $22 != "no") { exit 1 }' \
+      "$work/c/results.csv" || fail "the unverified row has a gap or says verified" ;;
+  campaign_above_optimum_exits_1)
+    # A verified objective above a proved optimum is an error naming both numbers.
+    config="$TEST_DATA/campaign/contradiction.json"
+    expect 0 "$TEAMTASK" campaign "$config" --out "$work/c" --quiet
+    sga="$work/c/solutions/uniform-a3-t8-s1-L3-constant-full.sga.json"
+    sed -i 's/"status": "converged"/"status": "optimal"/' "$sga"  # a false optimum
+    expect 1 "$TEAMTASK" campaign "$config" --out "$work/c" --quiet
+    grep -q "above_optimum: uniform-a3-t8-s1-L3-constant-full: cnp" "$work/out" || fail "not listed"
+    grep -q "exceeds the optimum 226.8921609509207 proved by sga" "$work/out" || fail "numbers not named"
+    expect 0 "$TEAMTASK" report "$work/c"
+    grep -q "above_optimum" "$work/c/report.md" || fail "report does not list the finding" ;;
+  campaign_mpi_rank_dies)
+    # A rank that dies abruptly (test hook: rank R exits after its K-th job)
+    # ends the MPI job; every job any rank finished is on disk and whole, and
+    # a rerun finishes the campaign with the results of an uninterrupted run.
+    [ -n "${MPIEXEC:-}" ] || { echo "no MPI in this build"; exit 0; }
+    config="$TEST_DATA/campaign/ranks.json"
+    export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+    expect 0 "$TEAMTASK" campaign "$config" --out "$work/full" --quiet
+    # Jobs alternate sga, cbba; 2 ranks deal them round-robin, so rank 1 runs
+    # every cbba job: it dies after the first three (uniform seeds 1-3).
+    for dying in 1 0; do
+      out="$work/cut$dying"
+      TEAMTASK_TEST_RANK_EXIT=$dying:3 "$MPIEXEC" --oversubscribe -np 2 -x TEAMTASK_TEST_RANK_EXIT \
+        "$TEAMTASK" campaign "$config" --out "$out" --quiet >"$work/out" 2>&1 &&
+        fail "rank $dying died but the job exited 0"
+      if [ "$dying" = 1 ]; then
+        for s in 1 2 3; do
+          [ -e "$out/solutions/uniform-a3-t8-s$s-L3-constant-full.cbba.json" ] ||
+            fail "rank 1 finished cbba on seed $s before dying, but its solution is lost"
+        done
+        [ ! -e "$out/solutions/uniform-a3-t8-s4-L3-constant-full.cbba.json" ] ||
+          fail "rank 1 died after 3 jobs, yet its 4th is on disk"
+      else
+        [ "$(ls "$out/solutions" | grep -c '\.sga\.json$')" -ge 3 ] || fail "rank 0's 3 jobs lost"
+      fi
+      kept=$(ls "$out/solutions" | grep -vc '\.tmp\.' || true)
+      echo "rank $dying died: $kept of 16 solutions on disk"
+      for s in "$out"/solutions/*.json; do
+        inst="$out/instances/$(basename "$s" | sed -E 's/\.(sga|cbba)\.json$//').json"
+        expect 0 "$TEAMTASK" verify "$inst" "$s"
+      done
+      # Rerun on 2 ranks after rank 1 died, on 1 process after rank 0 died.
+      launcher=("$MPIEXEC" --oversubscribe -np 2); [ "$dying" = 0 ] && launcher=()
+      expect 0 "${launcher[@]}" "$TEAMTASK" campaign "$config" --out "$out"
+      grep -q "$kept already done, $((16 - kept)) to run" "$work/out" || { cat "$work/out"; fail "rerun did not skip the $kept finished jobs"; }
+      cut -d, -f18 --complement "$work/full/results.csv" >"$work/a.csv"
+      cut -d, -f18 --complement "$out/results.csv" >"$work/b.csv"
+      cmp -s "$work/a.csv" "$work/b.csv" || { diff "$work/a.csv" "$work/b.csv" | head; fail "resumed results differ"; }
+    done ;;
+  gap_flags_objective_above_reference)
+    # An objective above a proved optimum is flagged in the row, never a
+    # negative gap; an unverified solution is never the reference.
+    "$TEAMTASK" generate --family uniform --agents 3 --tasks 8 --max-bundle 3 --seed 1 --out "$work/i.json" >/dev/null || fail generate
+    "$TEAMTASK" solve "$work/i.json" --method sga --out "$work/sga.json" >/dev/null || fail "solve sga"
+    "$TEAMTASK" solve "$work/i.json" --method cnp --out "$work/cnp.json" >/dev/null || fail "solve cnp"
+    python3 - "$work/sga.json" "$work/cnp.json" <<'PY' || fail "this test needs cnp above sga on this instance"
+import json, sys
+a, b = (json.load(open(f))["objective"] for f in sys.argv[1:3])
+sys.exit(0 if b > a * (1 + 1e-3) else 1)
+PY
+    sed 's/"status": "converged"/"status": "optimal"/' "$work/sga.json" >"$work/false-opt.json"
+    "$TEAMTASK" gap "$work/i.json" "$work/false-opt.json" "$work/cnp.json" --csv >"$work/gap.csv" 2>"$work/err"
+    [ $? -eq 1 ] || fail "an objective above the optimum did not exit 1"
+    grep -q ",above_optimum,$work/cnp.json$" "$work/gap.csv" || { cat "$work/gap.csv"; fail "row not flagged"; }
+    ! cut -d, -f6 "$work/gap.csv" | grep -q -- "^-" || { cat "$work/gap.csv"; fail "a negative gap was printed"; }
+    grep -q "exceeds the optimum" "$work/err" || fail "no message naming both numbers"
+    sed -E 's/"objective": ([-0-9.e+]+)/"objective": 1e9/' "$work/false-opt.json" >"$work/tampered.json"
+    expect 2 "$TEAMTASK" gap "$work/i.json" "$work/tampered.json" "$work/cnp.json"
+    grep -q "not verified, so no reference" "$work/out" || fail "an invalid solution was taken as the reference"
+    expect 1 "$TEAMTASK" gap "$work/i.json" "$work/cnp.json" --reference "$work/tampered.json"
+    grep -q "the reference is not verified" "$work/out" || fail "an invalid --reference was accepted" ;;
+  campaign_records_format_and_runs)
+    # campaign.json names the format, the build and every run; results.csv has
+    # the statistics columns; report reads format 2 and the format-1 baselines.
+    config="$TEST_DATA/campaign/tiny.json"
+    expect 0 "$TEAMTASK" campaign "$config" --out "$work/c" --quiet
+    expect 0 "$TEAMTASK" campaign "$config" --out "$work/c" --quiet
+    version=$("$TEAMTASK" --version | sed 's/^teamtask //')
+    python3 - "$work/c/campaign.json" "$version" <<'PY' || fail "campaign.json content"
+import json, re, sys
+d = json.load(open(sys.argv[1]))
+assert d["format"] == "teamtask-results/2", d["format"]
+assert d["campaign"] == "tiny" and d["preset"] is None, d
+assert d["config"]["format"] == "teamtask-campaign/1", d["config"]
+assert len(d["runs"]) == 2, d["runs"]
+for run in d["runs"]:
+    assert run["version"] == sys.argv[2], run
+    assert run["commit"] == "unknown" or re.fullmatch(r"[0-9a-f]{40}", run["commit"]), run
+    assert run["host"] and re.fullmatch(r"\d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ", run["started"]), run
+    assert run["ended"] and run["failed"] == 0 and run["findings"] == 0 and run["jobs"] == 9, run
+assert d["runs"][0]["pending"] == 9 and d["runs"][1]["pending"] == 0, d["runs"]
+PY
+    head -1 "$work/c/results.csv" | grep -q ",verified,score,lp_bound,cg_rounds,labels,repairs,stats$" || fail "header"
+    grep -q "assignments=" "$work/c/results.csv" || fail "sga's stats not carried"
+    expect 0 "$TEAMTASK" report "$work/c" --quiet
+    grep -q "format teamtask-results/2).* Run by teamtask $version" "$work/c/report.md" || fail "report names no format or run"
+    # Every committed baseline (format 1, some without the score column) still reads.
+    for base in "$TEAMTASK_SOURCE"/reports/*/; do
+      [ -e "$base/results.csv" ] || continue
+      rm -rf "$work/old"; mkdir "$work/old"; cp "$base/results.csv" "$work/old/"
+      expect 0 "$TEAMTASK" report "$work/old" --quiet
+      grep -q "format teamtask-results/1" "$work/old/report.md" || fail "$base: not read as format 1"
+    done
+    # Format 2 requires its columns; an unknown format is refused.
+    cp "$work/c/campaign.json" "$work/old/"
+    expect 2 "$TEAMTASK" report "$work/old"
+    grep -q "expected a column" "$work/out" || fail "a format-1 file passed as format 2"
+    sed -i 's#teamtask-results/2#teamtask-results/9#' "$work/old/campaign.json"
+    expect 2 "$TEAMTASK" report "$work/old"
+    grep -q "campaign.json: format: expected" "$work/out" || fail "unknown format not named"
+    mkdir "$work/foreign"; echo '{"runs": 3}' >"$work/foreign/campaign.json"
+    expect 2 "$TEAMTASK" campaign "$config" --out "$work/foreign" --quiet
+    grep -q "campaign.json: runs: expected a list" "$work/out" || fail "a foreign campaign.json was overwritten"
+    [ "$(ls "$work/foreign")" = campaign.json ] || fail "files written next to a foreign campaign.json" ;;
   report_from_campaign)
     expect 0 "$TEAMTASK" campaign --preset smoke --out "$work/c" --quiet
     expect 0 "$TEAMTASK" report "$work/c"
