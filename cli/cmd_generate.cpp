@@ -20,6 +20,8 @@ struct GenerateArgs {
   std::string profile = "teamtask";
   std::string fuel_model = "constant";
   std::string score = "exponential";
+  std::string distance_round = "none";
+  int distance_decimals = 0;
   int max_bundle = 0;
   int count = 1;
   std::string out;
@@ -42,6 +44,23 @@ void run_generate(GenerateArgs& args) {
   const auto score = instances::parse_score_mode(args.score);
   if (!score) throw InputError("--score: expected one of the score modes, got '" + args.score + "'");
   o.score = *score;
+  if (args.distance_round == "none") {
+    o.distance.round = Rounding::none;
+  } else if (args.distance_round == "floor") {
+    o.distance.round = Rounding::floor;
+  } else if (args.distance_round == "nearest") {
+    o.distance.round = Rounding::nearest;
+  } else {
+    throw InputError("--distance-round: expected none, floor or nearest, got '" + args.distance_round + "'");
+  }
+  if (args.distance_decimals < 0 || args.distance_decimals > 9) {
+    throw InputError("--distance-decimals: expected 0..9 digits after the decimal point, got " +
+                     std::to_string(args.distance_decimals));
+  }
+  if (args.distance_decimals != 0 && o.distance.round == Rounding::none) {
+    throw InputError("--distance-decimals: only meaningful with --distance-round floor or nearest");
+  }
+  o.distance.decimals = args.distance_decimals;
   if (args.max_bundle != 0) o.max_bundle = args.max_bundle;
   if (args.count < 1) throw InputError("--count: expected a count >= 1");
   if (const auto problems = o.validate(); !problems.empty()) throw InputError(problems.front());
@@ -92,6 +111,13 @@ void add_generate(CLI::App& app) {
                   "Task score functions (docs/instances.md): " + modes + "; the agents and tasks "
                   "are those of the default, only the scores differ")
       ->default_val("exponential");
+  cmd->add_option("--distance-round", args->distance_round,
+                  "Leg rounding of the instance's distance convention: none, floor or nearest "
+                  "(docs/instances.md)")
+      ->default_val("none");
+  cmd->add_option("--distance-decimals", args->distance_decimals,
+                  "Digits kept after the decimal point by --distance-round (0..9)")
+      ->default_val(0);
   cmd->add_option("--out,-o", args->out, "Output file (or folder when --count > 1)")->required();
   cmd->callback([args] { run_generate(*args); });
 }

@@ -19,6 +19,9 @@ void add_method_flags(CLI::App& cmd, MethodOptions& options) {
       ->default_val(0);
   cmd.add_flag("--bid-warping", options.bid_warping,
                "CBBA: bid min(c_ij, previous bid) so that the 'path' fuel model converges");
+  cmd.add_flag("--no-stale-release", options.no_stale_release,
+               "CBBA: the seed's release rule alone, without the release of stale choices "
+               "(docs/cbba.md); CBBA may then settle below SGA under constant fuel");
   cmd.add_option("--seed", options.seed, "Random seed of stochastic methods")->default_val(1);
   cmd.add_flag("--subcontract", options.subcontract,
                "CNP: holders re-announce tasks another agent would do better, until no "

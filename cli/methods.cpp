@@ -83,6 +83,7 @@ const std::vector<MethodInfo>& methods() {
                    cbba::Options c{.threads = o.threads,
                                    .max_rounds = o.max_rounds,
                                    .bid_warping = o.bid_warping,
+                                   .release_stale = !o.no_stale_release,
                                    .record_insertions = o.record_insertions};
                    if (o.progress) c.on_round = round_progress(p.num_agents());
                    return cbba::solve(p, c);

@@ -17,6 +17,7 @@ struct MethodOptions {
   int threads = 1;             ///< worker threads (results never depend on it)
   int max_rounds = 0;          ///< CBBA/CNP round limit; 0 = the method's default
   bool bid_warping = false;    ///< CBBA bid warping (SPEC 3)
+  bool no_stale_release = false;  ///< CBBA: the seed's release rule alone (--no-stale-release)
   std::uint64_t seed = 1;      ///< random seed of stochastic methods (message loss...)
   bool subcontract = false;    ///< CNP: sub-contracting passes (--subcontract)
   double message_loss = 0.0;   ///< CNP: per-hop loss probability (--message-loss P)

@@ -40,11 +40,23 @@ enum Stream : std::uint64_t { kAgentStream = 1, kTaskStream = 2, kNetworkStream 
 constexpr int kMaxAgents = 100000;
 constexpr int kMaxTasks = 1000000;
 
+const char* rounding_name(Rounding r) {
+  switch (r) {
+    case Rounding::none: return "none";
+    case Rounding::floor: return "floor";
+    case Rounding::nearest: return "nearest";
+  }
+  return "?";
+}
+
 std::string instance_name(const GeneratorOptions& o) {
   std::string name = std::string(to_string(o.family)) + "-a" + std::to_string(o.agents) + "-t" +
                      std::to_string(o.tasks) + "-s" + std::to_string(o.seed);
   if (o.profile == Profile::mit) name += "-mit";
   if (o.score != ScoreMode::exponential) name += std::string("-") + to_string(o.score);
+  if (o.distance.round != Rounding::none) {
+    name += std::string("-") + rounding_name(o.distance.round) + std::to_string(o.distance.decimals);
+  }
   return name;
 }
 
@@ -58,6 +70,10 @@ std::string provenance(const GeneratorOptions& o, int max_bundle) {
   json += ",\"max_bundle\":" + std::to_string(max_bundle);
   json += ",\"network\":\"" + std::string(to_string(o.network)) + "\"";
   if (o.score != ScoreMode::exponential) json += ",\"score\":\"" + std::string(to_string(o.score)) + "\"";
+  if (o.distance.round != Rounding::none) {
+    json += ",\"distance\":{\"round\":\"" + std::string(rounding_name(o.distance.round)) +
+            "\",\"decimals\":" + std::to_string(o.distance.decimals) + "}";
+  }
   json += ",\"generator\":\"teamtask-instances/1\"}";
   return json;
 }
@@ -130,6 +146,10 @@ std::vector<std::string> GeneratorOptions::validate() const {
                          "got " + std::to_string(*max_bundle));
     }
   }
+  if (distance.decimals < 0 || distance.decimals > 9) {
+    problems.push_back("distance.decimals: expected 0..9 digits after the decimal point, got " +
+                       std::to_string(distance.decimals));
+  }
   if (fuel_model != FuelModel::constant && fuel_model != FuelModel::path) {
     problems.push_back("fuel_model: expected constant or path");
   }
@@ -158,6 +178,7 @@ Problem generate(const GeneratorOptions& options) {
   Rng score_rng(options.seed, kScoreStream);
   detail::draw_scores(data.tasks, options.score, score_rng);
   data.compatibility = detail::used_compatibility(params, data.tasks);
+  data.distance = options.distance;
   data.network = detail::make_network(options.network, options.agents, options.range, network_rng);
   data.extensions["x-generator"] = provenance(options, data.max_bundle);
   return Problem(std::move(data));

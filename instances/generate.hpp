@@ -39,11 +39,15 @@ struct GeneratorOptions {
   Profile profile = Profile::teamtask;
   FuelModel fuel_model = FuelModel::constant;
   ScoreMode score = ScoreMode::exponential;  ///< task score functions (scores.hpp)
+  /// The instance's `distance` convention (SPEC 1); rounding changes no drawn
+  /// value, only how legs are measured. decimals 0..9.
+  DistanceRule distance;
   /// Every problem in the options; returns one message per problem (empty: valid).
   std::vector<std::string> validate() const;
 };
 
-/// The instance named "<family>-a<N>-t<M>-s<seed>". Throws std::invalid_argument
+/// The instance named "<family>-a<N>-t<M>-s<seed>" (then "-mit", "-<score>"
+/// and "-floor<K>" / "-nearest<K>" when those differ from the defaults). Throws std::invalid_argument
 /// when options.validate() is not empty.
 Problem generate(const GeneratorOptions& options);
 

@@ -42,7 +42,7 @@ AgentPlan repair_plan(const Problem& problem, AgentIndex i, AgentPlan plan) {
 }
 
 int resolve_conflicts(const Problem& problem, std::vector<AgentPlan>& plans,
-                      const std::function<double(AgentIndex, TaskIndex)>& bid) {
+                      const std::function<double(AgentIndex, TaskIndex)>& bid, int* repairs) {
   std::vector<AgentIndex> keeper(problem.num_tasks(), kNone);
   for (AgentIndex i = 0; i < static_cast<AgentIndex>(plans.size()); ++i) {
     for (const TaskIndex j : plans[i].path) {
@@ -61,7 +61,9 @@ int resolve_conflicts(const Problem& problem, std::vector<AgentPlan>& plans,
         ++dropped;
       }
     }
-    if (kept.path.size() != plans[i].path.size()) plans[i] = repair_plan(problem, i, std::move(kept));
+    if (kept.path.size() == plans[i].path.size()) continue;
+    plans[i] = repair_plan(problem, i, kept);
+    if (repairs != nullptr && plans[i] != kept) ++*repairs;
   }
   return dropped;
 }

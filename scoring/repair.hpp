@@ -23,8 +23,9 @@ AgentPlan repair_plan(const Problem& problem, AgentIndex i, AgentPlan plan);
 /// Leaves each task in at most one plan: the agent whose `bid(i, j)` beats
 /// the others' (higher bid, ties to the lower agent index) keeps it; the
 /// others drop it, then every changed plan is repaired. Returns the number of
-/// tasks dropped.
+/// tasks dropped; `repairs` (when given) is increased by the number of plans
+/// whose repair then changed them.
 int resolve_conflicts(const Problem& problem, std::vector<AgentPlan>& plans,
-                      const std::function<double(AgentIndex, TaskIndex)>& bid);
+                      const std::function<double(AgentIndex, TaskIndex)>& bid, int* repairs = nullptr);
 
 }  // namespace teamtask::scoring

@@ -2,6 +2,8 @@
 
 #include <cassert>
 
+#include "solvers/cbba/bundle.hpp"
+
 namespace teamtask::cbba {
 
 AgentState::AgentState(const Problem& problem, AgentIndex self)
@@ -14,12 +16,14 @@ AgentState::AgentState(const Problem& problem, AgentIndex self)
       won_head_(static_cast<std::size_t>(problem.num_agents()), kNone),
       won_next_(static_cast<std::size_t>(problem.num_tasks()), kNone),
       won_prev_(static_cast<std::size_t>(problem.num_tasks()), kNone) {
-  if (problem.fuel_model() == FuelModel::constant) {
+  // The lazy cache needs c_ij never to grow along the bundle: constant fuel
+  // and legs obeying the triangle inequality (bundle.hpp).
+  if (problem.fuel_model() == FuelModel::constant && legs_obey_triangle_inequality(problem)) {
     lazy_bids.emplace(problem, self);
   } else {
-    levels.resize(static_cast<std::size_t>(problem.max_bundle()));
+    levels.resize(static_cast<std::size_t>(bundle_capacity(problem)));
   }
-  prefixes_.reserve(static_cast<std::size_t>(problem.max_bundle()) + 1);
+  prefixes_.reserve(static_cast<std::size_t>(bundle_capacity(problem)) + 1);
 }
 
 void AgentState::unlink(TaskIndex j) {
@@ -58,7 +62,7 @@ void AgentState::set_belief(TaskIndex j, AgentIndex winner, double bid) {
 }
 
 void AgentState::push_bundle(TaskIndex j, double score, double bid, int position, double time) {
-  assert(static_cast<int>(bundle_.size()) < problem_->max_bundle());
+  assert(static_cast<int>(bundle_.size()) < bundle_capacity(*problem_));
   bundle_.push_back(j);
   bundle_bids_.push_back(bid);
   bundle_scores_.push_back(score);

@@ -86,10 +86,12 @@ class AgentState {
   const scoring::PathState& prefix_path(int n);
 
   // --- bid caches (bundle.cpp) -------------------------------------------
-  /// `constant` fuel (marginal gains diminish): the lazy cache, levels unused.
+  /// `constant` fuel with unrounded legs (marginal gains diminish): the lazy
+  /// cache, levels unused.
   std::optional<LazyBids> lazy_bids;
-  /// Other fuel models: levels[d] holds c_ij of every still possible task
-  /// for the prefix b_i1..b_id, ascending task; valid for d < valid_levels.
+  /// Otherwise: levels[d] holds c_ij of every still possible task (every
+  /// compatible one when legs are rounded) for the prefix b_i1..b_id,
+  /// ascending task; valid for d < valid_levels; d < min(L_t, N_t).
   /// Times never move, so a truncation back to length d finds its level d intact.
   std::vector<std::vector<Candidate>> levels;
   int valid_levels = 0;

@@ -105,23 +105,48 @@ bool refresh(const scoring::PathState& path, const bool (&fits)[2], Candidate& c
   return true;
 }
 
+/// A task no gap of the prefix can take (kept only when legs may break the
+/// triangle inequality): no best, nothing unknown below it.
+Candidate infeasible(TaskIndex j) {
+  return Candidate{.task = j,
+                   .position = kNone,
+                   .score = -std::numeric_limits<double>::infinity(),
+                   .second_position = kNone,
+                   .second_score = 0.0,
+                   .complete = true};
+}
+
 }  // namespace
+
+bool legs_obey_triangle_inequality(const Problem& problem) {
+  return problem.data().distance.round == Rounding::none;
+}
+
+int bundle_capacity(const Problem& problem) { return std::min(problem.max_bundle(), problem.num_tasks()); }
 
 void compute_level(const Problem& problem, AgentState& agent, int d) {
   assert(static_cast<int>(agent.bundle().size()) == d);
+  // With the triangle inequality an infeasible task never becomes feasible
+  // again (windows only shrink) and, under the constant model, a score <= 0
+  // never becomes > 0 again, so both are dropped for good. Without it (rounded
+  // legs) neither holds: every compatible task is kept at every level, the
+  // infeasible ones as `infeasible(j)` (refresh then looks at the new gaps).
+  const bool keep_all = !legs_obey_triangle_inequality(problem);
   const bool diminishing = problem.fuel_model() == FuelModel::constant;
   const scoring::PathState& path = agent.path();
   std::vector<Candidate>& out = agent.levels[static_cast<std::size_t>(d)];
   out.clear();
-  // Infeasible: windows only shrink, never feasible again. Constant model:
-  // a score <= 0 never becomes > 0 again.
-  auto worth_keeping = [&](const Candidate& c) { return !diminishing || c.score > 0.0; };
+  auto worth_keeping = [&](const Candidate& c) { return keep_all || !diminishing || c.score > 0.0; };
   if (d == 0) {
     const AgentIndex i = agent.self();
     for (TaskIndex j = 0; j < problem.num_tasks(); ++j) {
       if (!problem.compatible(i, j)) continue;
       Candidate c{.task = j, .position = kNone, .score = 0.0};
-      if (scan(path, c) && worth_keeping(c)) out.push_back(c);
+      if (scan(path, c)) {
+        if (worth_keeping(c)) out.push_back(c);
+      } else if (keep_all) {
+        out.push_back(infeasible(j));
+      }
     }
   } else {
     // The prefix of length d is the prefix of length d-1 plus b_id inserted
@@ -146,7 +171,10 @@ void compute_level(const Problem& problem, AgentState& agent, int d) {
         out.push_back(c);
         continue;
       }
-      if (!refresh(path, fits, c, inserted_at)) continue;
+      if (!refresh(path, fits, c, inserted_at)) {
+        if (keep_all) out.push_back(infeasible(old.task));
+        continue;
+      }
       assert(path.best_insertion(c.task).position == c.position &&
              path.best_insertion(c.task).marginal == c.score);
       if (worth_keeping(c)) out.push_back(c);
@@ -162,7 +190,7 @@ int build_lazily(const Problem& problem, AgentState& agent, bool bid_warping) {
   LazyBids& bids = *agent.lazy_bids;
   if (!bids.started()) bids.start(agent.path());
   const AgentIndex i = agent.self();
-  const int max_bundle = problem.max_bundle();
+  const int max_bundle = bundle_capacity(problem);
   int added = 0;
   while (static_cast<int>(agent.bundle().size()) < max_bundle) {
     const bool capped = bid_warping && !agent.bundle().empty();
@@ -185,7 +213,7 @@ int build_lazily(const Problem& problem, AgentState& agent, bool bid_warping) {
 int build_bundle(const Problem& problem, AgentState& agent, bool bid_warping) {
   if (agent.lazy_bids) return build_lazily(problem, agent, bid_warping);
   const AgentIndex i = agent.self();
-  const int max_bundle = problem.max_bundle();
+  const int max_bundle = bundle_capacity(problem);
   const std::vector<AgentIndex>& z = agent.z();
   const std::vector<double>& y = agent.y();
   int added = 0;

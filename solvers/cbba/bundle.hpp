@@ -16,15 +16,28 @@ namespace teamtask::cbba {
 /// With warping the ranking uses c_ij while the shared bid is warped
 /// (Johnson, Choi, Ponda & How 2012). Returns the number of tasks added.
 ///
-/// Under the `constant` model marginal gains diminish: bids come from the
-/// lazy cache (AgentState::lazy_bids, lazy_bids.hpp), which recomputes only
-/// the candidates whose bound from a shorter prefix could still win. Under
-/// other models bids are cached per bundle depth (AgentState::levels): c_ij
-/// only changes when the path changes, and since the feasible windows only
-/// shrink as tasks are inserted, a level is computed from the tasks still
-/// possible one level up. Either way the picks are those of a fresh
-/// evaluation of every task.
+/// Under the `constant` model with unrounded legs marginal gains diminish:
+/// bids come from the lazy cache (AgentState::lazy_bids, lazy_bids.hpp),
+/// which recomputes only the candidates whose bound from a shorter prefix
+/// could still win. Otherwise bids are cached per bundle depth
+/// (AgentState::levels): c_ij only changes when the path changes, and when
+/// the feasible windows only shrink as tasks are inserted (unrounded legs) a
+/// level is computed from the tasks still possible one level up; with
+/// rounded legs every compatible task is kept. Either way the picks are
+/// those of a fresh evaluation of every task.
 int build_bundle(const Problem& problem, AgentState& agent, bool bid_warping);
+
+/// Do the leg lengths obey the triangle inequality, so that a task's
+/// insertion windows only shrink as tasks are inserted (an infeasible task
+/// stays infeasible) and, under `constant` fuel, c_ij never grows? Euclidean
+/// legs do; rounded ones (SPEC 1 `distance`, floor or nearest) may not: a
+/// detour through an inserted task can then be shorter than the direct leg
+/// (docs/cbba.md, "Rounded distances"). False whenever rounding is on.
+bool legs_obey_triangle_inequality(const Problem& problem);
+
+/// The most tasks a bundle can hold: min(L_t, N_t). Every per-depth
+/// structure is sized by it, never by L_t alone (which may be 2^31 - 1).
+int bundle_capacity(const Problem& problem);
 
 /// The level-d candidates (exposed for tests): recomputes levels[d] for the
 /// agent's current prefix of length d from levels[d-1] (or every compatible

@@ -2,7 +2,9 @@
 // Lazy bid cache for the `constant` fuel model: the "accelerated greedy" of
 // Minoux (1978) applied to CBBA's bundle building (seed eq. 2.2-2.5).
 //
-// Under `constant` fuel the marginal fuel of a task is fixed and every gap of
+// Under `constant` fuel the marginal fuel of a task is fixed and, when the
+// legs obey the triangle inequality (unrounded distances; rounded ones use
+// the levels instead, docs/cbba.md "Rounded distances"), every gap of
 // a longer prefix is a gap of the shorter one or a piece of one (same or
 // later earliest start, same or earlier latest one), and rewards never grow
 // with time, so c_ij never increases as the bundle grows (the property

@@ -47,6 +47,7 @@ struct Agent {
   ReceiverMemory memory;
   ConsensusCounters counters;
   long long additions = 0;      ///< tasks added by bundle building, all rounds
+  long long stale_released = 0;  ///< tasks released as stale choices (release_stale), all rounds
   long long round_start = 0;    ///< event clock at the start of the current round
 };
 
@@ -67,7 +68,7 @@ void consensus_phase(const Problem& problem, Agent& agent, const std::vector<Mes
             options.scan, agent.counters);
   }
   release_outbid(state);
-  if (options.release_stale) release_stale(state, since, options.bid_warping);
+  if (options.release_stale) agent.stale_released += release_stale(state, since, options.bid_warping);
   if (state.complete_since == kNever &&
       std::all_of(state.s().begin(), state.s().end(), [](Stamp x) { return x > 0; })) {
     state.complete_since = round;
@@ -142,35 +143,49 @@ Solution solve(const Problem& problem, const Options& options) {
   solution.plans.resize(static_cast<std::size_t>(na));
   long long decisions = 0;
   long long additions = 0;
+  long long stale_released = 0;
   for (AgentIndex i = 0; i < na; ++i) {
     const scoring::PathState& path = agents[static_cast<std::size_t>(i)].state.path();
     solution.plans[i].path.assign(path.tasks().begin(), path.tasks().end());
     solution.plans[i].times.assign(path.times().begin(), path.times().end());
     decisions += agents[static_cast<std::size_t>(i)].counters.decisions;
     additions += agents[static_cast<std::size_t>(i)].additions;
+    stale_released += agents[static_cast<std::size_t>(i)].stale_released;
   }
   // Stopped at the round limit: agents may still disagree. Each contested
   // task stays with the agent whose own bid beats the others' (SPEC 3), and
   // every plan is made feasible, so even a not_converged result is a valid
   // solution (its status says it is not CBBA's fixed point).
+  // Plans are built by fixed-time insertions and cut only at their tail
+  // (release), so a converged CBBA plan is the state it was built in and
+  // needs no repair; `repairs` counts the agents whose plan a repair changed
+  // (tests check it stays 0 on converged runs).
   int conflicts_dropped = 0;
+  int repairs = 0;
   if (!converged) {
-    conflicts_dropped = scoring::resolve_conflicts(problem, solution.plans, [&](AgentIndex i, TaskIndex j) {
+    const auto bid = [&](AgentIndex i, TaskIndex j) {
       return agents[static_cast<std::size_t>(i)].state.y()[static_cast<std::size_t>(j)];
-    });
+    };
+    conflicts_dropped = scoring::resolve_conflicts(problem, solution.plans, bid, &repairs);
   }
   for (AgentIndex i = 0; i < na; ++i) {
-    solution.plans[i] = scoring::repair_plan(problem, i, std::move(solution.plans[i]));
+    AgentPlan repaired = scoring::repair_plan(problem, i, solution.plans[i]);
+    if (repaired != solution.plans[i]) {
+      ++repairs;
+      solution.plans[i] = std::move(repaired);
+    }
   }
   solution.objective = scoring::objective(problem, solution.plans);
   for (auto& log : logs) solution.insertions.insert(solution.insertions.end(), log.begin(), log.end());
   solution.stats.extra["conflicts_dropped"] = static_cast<double>(conflicts_dropped);
+  solution.stats.extra["repairs"] = static_cast<double>(repairs);
   solution.stats.rounds = last_changed;
   solution.stats.messages = pairs * executed;
   solution.stats.bytes = pairs * executed * message_bytes(problem);
   solution.stats.extra["rounds_executed"] = static_cast<double>(executed);
   solution.stats.extra["decisions"] = static_cast<double>(decisions);
   solution.stats.extra["bundle_additions"] = static_cast<double>(additions);
+  solution.stats.extra["stale_releases"] = static_cast<double>(stale_released);
   solution.stats.extra["diameter"] = static_cast<double>(problem.network_diameter());
   solution.options["bid_warping"] = options.bid_warping ? "true" : "false";
   solution.options["max_rounds"] = std::to_string(max_rounds);

@@ -44,6 +44,7 @@ TEST(CbbaPathModel, BidWarpingConvergesConflictFreeAndChecks) {
         const Solution s = solve(p, {.bid_warping = true});
         ASSERT_EQ(s.status, Status::converged) << p.name();
         EXPECT_TRUE(conflict_free(p, s)) << p.name();
+        EXPECT_EQ(s.stats.extra.at("repairs"), 0.0) << p.name();
         const auto report = verify::check(p, to_record(p, s));
         EXPECT_TRUE(report.ok()) << p.name() << ": " << report.violation->message;
       }
