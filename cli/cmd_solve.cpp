@@ -1,6 +1,8 @@
 // `teamtask solve INSTANCE --method M [--out FILE] ...`
 
+#include <cmath>
 #include <iostream>
+#include <sstream>
 #include <memory>
 
 #include "cli/commands.hpp"
@@ -30,6 +32,14 @@ void run_solve(const SolveArgs& args) {
   }
   const Problem problem = io::read_problem(args.instance);
   Solution solution = method->run(problem, args.options);
+  if (!std::isfinite(solution.objective)) {
+    // JSON has no infinities: never write a null objective.
+    std::ostringstream value;
+    value << solution.objective;
+    throw InputError(args.instance + ": the objective of method " + solution.method + " is " +
+                     value.str() + ", not a finite number (a sum of the instance's values " +
+                     "overflows a double); nothing written");
+  }
   solution.options["threads"] = std::to_string(args.options.threads);
   const std::string json = io::solution_to_json(to_record(problem, solution));
   if (args.out.empty()) {

@@ -1,7 +1,8 @@
 // `teamtask verify INSTANCE SOLUTION [--timing]`: exit 0 when the solution is
 // feasible and its objective is right, 1 naming the first violation otherwise.
-// --timing adds the eq. 2.2 audit of recorded insertions (verify/timing.hpp)
-// and compares every path's times with its re-timed optimum (timing/retime.hpp).
+// --timing adds the eq. 2.2 audit of recorded insertions and compares every
+// path's times with the best times of its order (verify/timing.hpp; the
+// checker's own code, nothing from scoring/ or timing/).
 
 #include <cmath>
 #include <iostream>
@@ -9,8 +10,6 @@
 
 #include "cli/commands.hpp"
 #include "io/json_io.hpp"
-#include "scoring/path_score.hpp"
-#include "timing/retime.hpp"
 #include "verify/check.hpp"
 #include "verify/timing.hpp"
 
@@ -24,40 +23,23 @@ struct VerifyArgs {
   verify::TimingAuditOptions audit;
 };
 
-/// Path audit: each agent's reward at its times vs the re-timed optimum of the
-/// same order. Returns false when some times beat a proved optimum (a bug
-/// either in the solver's scoring or in the re-timing).
-bool report_paths(const Problem& problem, const SolutionRecord& record) {
-  double given = 0.0;
-  double best = 0.0;
-  int paths = 0;
-  int proved = 0;
-  bool ok = true;
-  for (const AgentRecord& a : record.agents) {
-    if (a.path.empty()) continue;
-    const AgentIndex i = problem.agent_index(a.id);
-    std::vector<TaskIndex> order;
-    for (const int id : a.path) order.push_back(problem.task_index(id));
-    const double here = scoring::evaluate_path(problem, i, order, a.times).reward;
-    const auto r = timing::retime_path(problem, i, order, timing::RetimeMethod::automatic, a.times);
-    if (!r) continue;  // cannot happen after check(): the order is feasible
-    ++paths;
-    given += here;
-    best += std::max(here, r->reward);
-    if (r->proved) {
-      ++proved;
-      if (here > r->reward + 1e-6 * std::max(1.0, std::fabs(r->reward))) {
-        std::cout << "FAIL agent " << a.id << ": reward " << here << " at the given times exceeds the proved "
-                  << "optimum " << r->reward << " of its order (" << timing::to_string(r->method) << ")\n";
-        ok = false;
-      }
-    }
+/// Path audit (verify/timing.hpp): each path's reward at its times vs the
+/// best times of the same order, by the checker's own code. Returns false
+/// when some times beat a proved optimum.
+bool report_paths(const Problem& problem, const SolutionRecord& record,
+                  const verify::TimingAuditOptions& options) {
+  const verify::PathAudit audit = verify::audit_paths(problem, record, options);
+  const double gain = audit.best - audit.given;
+  std::cout << "timing: " << audit.paths << " paths re-timed (" << audit.proved
+            << " proved optimal): reward " << audit.given << " at the given times, " << audit.best
+            << " at the best times (+" << gain << ", "
+            << (audit.given > 0.0 ? 100.0 * gain / audit.given : 0.0) << "%)";
+  if (audit.worst_agent) std::cout << "; largest gain " << audit.worst_gain << " on agent " << *audit.worst_agent;
+  std::cout << "\n";
+  if (audit.violation) {
+    std::cout << "FAIL " << verify::to_string(audit.violation->kind) << ": " << audit.violation->message << "\n";
   }
-  const double gain = best - given;
-  std::cout << "timing: " << paths << " paths re-timed (" << proved << " proved optimal): reward " << given
-            << " at the given times, " << best << " at the best times (+" << gain << ", "
-            << (given > 0.0 ? 100.0 * gain / given : 0.0) << "%)\n";
-  return ok;
+  return audit.ok();
 }
 
 bool report_insertions(const Problem& problem, const SolutionRecord& record,
@@ -89,7 +71,7 @@ void run_verify(const VerifyArgs& args) {
   std::cout << "OK " << args.solution << ": feasible, objective " << report.objective << "\n";
   if (!args.timing) return;
   const bool insertions_ok = report_insertions(problem, record, args.audit);
-  const bool paths_ok = report_paths(problem, record);
+  const bool paths_ok = report_paths(problem, record, args.audit);
   if (!insertions_ok || !paths_ok) throw VerificationFailed{};
 }
 

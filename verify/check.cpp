@@ -14,7 +14,7 @@
 namespace teamtask::verify {
 namespace {
 
-constexpr std::array<std::pair<ViolationKind, const char*>, 17> kNames{{
+constexpr std::array<std::pair<ViolationKind, const char*>, 18> kNames{{
     {ViolationKind::instance_mismatch, "instance_mismatch"},
     {ViolationKind::unknown_agent, "unknown_agent"},
     {ViolationKind::duplicate_agent, "duplicate_agent"},
@@ -31,6 +31,7 @@ constexpr std::array<std::pair<ViolationKind, const char*>, 17> kNames{{
     {ViolationKind::insertion_window, "insertion_window"},
     {ViolationKind::insertion_reward, "insertion_reward"},
     {ViolationKind::insertion_shortfall, "insertion_shortfall"},
+    {ViolationKind::path_above_optimum, "path_above_optimum"},
     {ViolationKind::bound_below_objective, "bound_below_objective"},
 }};
 
@@ -40,6 +41,15 @@ double objective_tolerance(double reference) {
 }
 
 std::optional<Violation> objective_mismatch(double reported, double recomputed) {
+  // A non-finite objective is never right: an infinite recomputed one would
+  // make the tolerance infinite too and accept any report.
+  if (!std::isfinite(reported) || !std::isfinite(recomputed)) {
+    return Violation{.kind = ViolationKind::objective_mismatch,
+                     .message = "reported objective " + detail::num(reported) +
+                                ", recomputed objective " + detail::num(recomputed) +
+                                ": an objective must be finite (a sum of the instance's values "
+                                "overflows, or a number is not a number)"};
+  }
   const double tol = objective_tolerance(recomputed);
   const double diff = std::abs(reported - recomputed);
   if (diff <= tol) return std::nullopt;  // also false for NaN: reported as a mismatch

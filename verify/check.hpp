@@ -30,6 +30,8 @@ enum class ViolationKind {
   insertion_window,     ///< a recorded insertion time outside its window [lo, hi]
   insertion_reward,     ///< a recorded reward that is not c_j(time)
   insertion_shortfall,  ///< a recorded time scoring below the window's best by more than the tolerance
+  // Only from audit_paths (verify --timing):
+  path_above_optimum,   ///< a path's reward above the proved optimum of its order
 };
 const char* to_string(ViolationKind kind);
 

@@ -118,7 +118,19 @@ InsertionAudit audit_insertions(const Problem& problem, const SolutionRecord& so
     }
     const Task& task = problem.task(j);
     ++audit.checked;
-    const double hi = std::max(e.lo, e.hi);
+    // A window is feasible when lo <= hi + kTimeTolerance (SPEC 2's
+    // tolerance; the insertion then starts at lo). Anything more inverted,
+    // or not a number, is a recorded window no insertion can have had.
+    if (!(e.lo <= e.hi + kTimeTolerance)) {
+      if (!audit.violation) {
+        audit.violation = Violation{ViolationKind::insertion_window,
+                                    who + ": recorded window [" + detail::num(e.lo) + ", " +
+                                        detail::num(e.hi) + "] is inverted (lo exceeds hi by " +
+                                        detail::num(e.lo - e.hi) + ")" + detail::time_tolerance()};
+      }
+      continue;
+    }
+    const double hi = std::max(e.lo, e.hi);  // within the tolerance: the single point lo
     if (!(e.time >= e.lo - kTimeTolerance && e.time <= hi + kTimeTolerance)) {
       if (!audit.violation) {
         audit.violation = Violation{ViolationKind::insertion_window,

@@ -30,6 +30,25 @@ struct InsertionAudit {
   bool ok() const { return !violation.has_value(); }
 };
 
+/// The path audit: every non-empty path's reward at its times as given
+/// against the best times of the same order (path_audit.cpp, from SPEC 2
+/// alone). Requires check() to have passed (ids known, lengths equal).
+struct PathAudit {
+  int paths = 0;        ///< non-empty paths examined
+  int proved = 0;       ///< of which the best times are proved optimal (every reward non-increasing)
+  double given = 0.0;   ///< total reward at the times as given
+  double best = 0.0;    ///< total reward at the best times found, >= given
+  double worst_gain = 0.0;          ///< the largest best - given of one path
+  std::optional<int> worst_agent;   ///< the agent id of that path (none: no path gains)
+  std::optional<Violation> violation;  ///< a path above a proved optimum (path_above_optimum)
+  bool ok() const { return !violation.has_value(); }
+};
+
+/// The audit above; `options.samples` times per position for the orders
+/// whose optimum is not proved, `options.tolerance` relative to max(1, optimum).
+PathAudit audit_paths(const Problem& problem, const SolutionRecord& solution,
+                      const TimingAuditOptions& options = {});
+
 /// The independent best of c_j over [lo, max(lo, hi)]: (time, reward).
 std::pair<double, double> resolve_best_time(const Task& task, double lo, double hi,
                                             const TimingAuditOptions& options = {});

@@ -183,6 +183,61 @@ PY
     grep -q "frobnicate" "$work/out" || { cat "$work/out"; fail "option not named"; }
     expect 2 "$TEAMTASK" campaign "$TEST_DATA/bad/malformed_json.json" --out "$work/x"
     expect 2 "$TEAMTASK" campaign --preset nonsense --out "$work/x" ;;
+  generate_rounded_distances)
+    expect 0 "$TEAMTASK" generate --agents 4 --tasks 12 --seed 2 --distance-round floor --distance-decimals 1 --out "$work/r.json"
+    python3 - "$work/r.json" <<'PY' || fail "rounded instance content"
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["distance"] == {"round": "floor", "decimals": 1}, d.get("distance")
+assert d["name"] == "uniform-a4-t12-s2-floor1", d["name"]
+assert d["x-generator"]["distance"] == {"round": "floor", "decimals": 1}, d["x-generator"]
+PY
+    expect 0 "$TEAMTASK" generate --agents 4 --tasks 12 --seed 2 --out "$work/u.json"
+    python3 - "$work/r.json" "$work/u.json" <<'PY' || fail "rounding changed drawn values"
+import json, sys
+a, b = (json.load(open(f)) for f in sys.argv[1:3])
+assert a["tasks"] == b["tasks"] and a["agents"] == b["agents"]
+PY
+    for m in sga cbba; do
+      expect 0 "$TEAMTASK" solve "$work/r.json" --method $m --out "$work/$m.json"
+      expect 0 "$TEAMTASK" verify "$work/r.json" "$work/$m.json"
+    done
+    expect 2 "$TEAMTASK" generate --agents 4 --tasks 12 --distance-round ceil --out "$work/x.json"
+    grep -q -- "--distance-round" "$work/out" || fail "bad --distance-round not named"
+    expect 2 "$TEAMTASK" generate --agents 4 --tasks 12 --distance-decimals 2 --out "$work/x.json"
+    expect 2 "$TEAMTASK" generate --agents 4 --tasks 12 --distance-round nearest --distance-decimals 10 --out "$work/x.json"
+    [ ! -e "$work/x.json" ] || fail "output written despite the error" ;;
+  cbba_no_stale_release)
+    "$TEAMTASK" generate --family tight-windows --agents 12 --tasks 40 --seed 5 --out "$work/i.json" >/dev/null || fail generate
+    expect 0 "$TEAMTASK" solve "$work/i.json" --method cbba --no-stale-release --out "$work/lit.json"
+    expect 0 "$TEAMTASK" verify "$work/i.json" "$work/lit.json"
+    expect 0 "$TEAMTASK" solve "$work/i.json" --method cbba --out "$work/def.json"
+    expect 0 "$TEAMTASK" solve "$work/i.json" --method sga --out "$work/sga.json"
+    python3 - "$work/lit.json" "$work/def.json" "$work/sga.json" <<'PY' || fail "--no-stale-release"
+import json, sys
+lit, dflt, sga = (json.load(open(f)) for f in sys.argv[1:4])
+assert lit["options"]["release_stale"] == "false" and dflt["options"]["release_stale"] == "true"
+assert lit["stats"]["stale_releases"] == 0 and dflt["stats"]["stale_releases"] > 0
+assert dflt["agents"] == sga["agents"], "default CBBA differs from SGA"
+assert lit["agents"] != sga["agents"], "the seed's rules alone should settle elsewhere here"
+assert lit["stats"]["repairs"] == 0 and dflt["stats"]["repairs"] == 0
+PY
+    ;;
+  non_finite_objective_is_an_error)
+    # Rewards whose sum overflows a double: no "objective": null, exit 2, nothing written.
+    python3 - "$work/i.json" <<'PY'
+import json, sys
+d = {"format": "teamtask-instance/1", "name": "overflow", "max_bundle": 2, "fuel_model": "constant",
+     "agents": [{"id": 0, "type": "u", "avail": 0, "x": 0, "y": 0, "z": 0, "velocity": 1, "fuel": 0}],
+     "tasks": [{"id": k, "type": "t", "value": 1.5e308, "start": 0, "end": 100, "duration": 0,
+                "x": k + 1, "y": 0, "z": 0, "discount": 0} for k in range(2)]}
+json.dump(d, open(sys.argv[1], "w"))
+PY
+    expect 2 "$TEAMTASK" solve "$work/i.json" --method sga --out "$work/s.json"
+    [ "$(wc -l <"$work/out")" -eq 1 ] || { cat "$work/out"; fail "expected one message line"; }
+    [ ! -e "$work/s.json" ] || fail "a solution was written for a non-finite objective"
+    expect 2 "$TEAMTASK" solve "$work/i.json" --method sga
+    ! grep -q '"objective": null' "$work/out" || fail "null objective printed" ;;
   bad_fixture)
     fixture=$1; json_path=$2
     expect 2 "$TEAMTASK" solve "$TEST_DATA/bad/$fixture" --method sga --out "$work/s.json"

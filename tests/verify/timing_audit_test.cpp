@@ -56,6 +56,75 @@ TEST(TimingAudit, TimeOutsideTheWindow) {
   EXPECT_EQ(a.violation->kind, ViolationKind::insertion_window);
 }
 
+TEST(TimingAudit, InvertedWindowIsRejectedNotSwapped) {
+  // [60, 50] used to be read as [60, 60]: time 60 passed as the window's best.
+  const Problem p = tiny_problem(revisit_11);
+  const double r60 = 50.0 * std::exp(-0.5 * (60.0 / 20.0) * (60.0 / 20.0));
+  const InsertionAudit a = audit_insertions(p, with_insertion(60.0, 50.0, 60.0, r60));
+  ASSERT_FALSE(a.ok());
+  EXPECT_EQ(a.violation->kind, ViolationKind::insertion_window);
+  EXPECT_NE(a.violation->message.find("recorded window [60, 50] is inverted (lo exceeds hi by 10)"),
+            std::string::npos)
+      << a.violation->message;
+  // Inverted by less than the time tolerance: the feasible single point lo.
+  const double lo = 120.0 + 5e-7;
+  const double r = 50.0 * std::exp(-0.5 * (5e-7 / 20.0) * (5e-7 / 20.0));
+  EXPECT_TRUE(audit_insertions(p, with_insertion(lo, 120.0, lo, r)).ok());
+}
+
+// ---- the path audit ------------------------------------------------------
+
+TEST(PathAudit, LateStartsOfFallingRewardsAreCaughtWithAProvedOptimum) {
+  // Agent 0 starts task 11 at 45 although 40 is possible; its reward falls
+  // (discount 0.01), so the earliest times are optimal: gain 50 (1 - e^-0.05).
+  const Problem p = tiny_problem();
+  const PathAudit a = audit_paths(p, valid_solution());
+  EXPECT_TRUE(a.ok());
+  EXPECT_EQ(a.paths, 2);
+  EXPECT_EQ(a.proved, 2);
+  const double gain = 50.0 * (1.0 - std::exp(-0.05));
+  EXPECT_NEAR(a.best - a.given, gain, 1e-9);
+  EXPECT_NEAR(a.worst_gain, gain, 1e-9);
+  ASSERT_TRUE(a.worst_agent.has_value());
+  EXPECT_EQ(*a.worst_agent, 0);
+}
+
+TEST(PathAudit, OptimalTimesGainNothing) {
+  const Problem p = tiny_problem();
+  SolutionRecord s = valid_solution();
+  testing::agent(s, 0).times = {10.0, 40.0};
+  const PathAudit a = audit_paths(p, s);
+  EXPECT_TRUE(a.ok());
+  EXPECT_EQ(a.best, a.given);
+  EXPECT_FALSE(a.worst_agent.has_value());
+}
+
+TEST(PathAudit, ARisingRewardIsRetimedToItsPeak) {
+  // Task 11 peaks at 120 (gaussian, width 20): started at 45 it scores
+  // 50 e^(-0.5 (75/20)^2); the grid programme finds the peak (not proved).
+  const Problem p = tiny_problem(revisit_11);
+  const PathAudit a = audit_paths(p, valid_solution());
+  EXPECT_TRUE(a.ok());
+  EXPECT_EQ(a.paths, 2);
+  EXPECT_EQ(a.proved, 1);  // agent 1 only
+  const double r45 = 50.0 * std::exp(-0.5 * (75.0 / 20.0) * (75.0 / 20.0));
+  // Agent 0 also gains 100 (e^-0.1 - e^-0.1) = 0 on task 10: its best is at 10 too.
+  EXPECT_NEAR(a.best - a.given, 50.0 - r45, 1e-3);
+  EXPECT_EQ(*a.worst_agent, 0);
+}
+
+TEST(PathAudit, RewardAboveTheProvedOptimumIsAViolation) {
+  // Task 11 at 30, before its window opens at 40 (check() would reject it):
+  // a falling reward scores more than at any feasible time.
+  const Problem p = tiny_problem();
+  SolutionRecord s = valid_solution();
+  testing::agent(s, 0).times = {10.0, 30.0};
+  const PathAudit a = audit_paths(p, s);
+  ASSERT_FALSE(a.ok());
+  EXPECT_EQ(a.violation->kind, ViolationKind::path_above_optimum);
+  EXPECT_NE(a.violation->message.find("agent 0: reward"), std::string::npos) << a.violation->message;
+}
+
 TEST(TimingAudit, WrongRecordedReward) {
   const Problem p = tiny_problem(revisit_11);
   const InsertionAudit a = audit_insertions(p, with_insertion(45.0, 200.0, 120.0, 49.0));

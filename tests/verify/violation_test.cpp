@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -205,6 +206,38 @@ TEST(Violation, ObjectiveMismatch) {
 
   s.objective = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(kind_of(check(tiny_problem(), s)), "objective_mismatch");
+}
+
+TEST(Violation, ObjectiveNotFinite) {
+  // An infinite recomputed objective made the tolerance infinite: any report passed.
+  SolutionRecord s = valid_solution();
+  for (const double bad : {std::numeric_limits<double>::infinity(),
+                           -std::numeric_limits<double>::infinity(),
+                           std::numeric_limits<double>::quiet_NaN()}) {
+    s.objective = bad;
+    const CheckReport r = check(tiny_problem(), s);
+    EXPECT_EQ(kind_of(r), "objective_mismatch");
+    EXPECT_THAT(r.violation->message, HasSubstr("recomputed objective 165.04521302863165"));
+    EXPECT_THAT(r.violation->message, HasSubstr("must be finite"));
+  }
+  // Rewards whose sum overflows: 1.5e308 + 1.5e308 (+ 30) is +inf.
+  std::optional<Problem> huge;
+  try {
+    huge.emplace(tiny_problem([](Problem::Data& d) {
+      d.tasks[0].value = 1.5e308;
+      d.tasks[1].value = 1.5e308;
+      d.tasks[0].discount = d.tasks[1].discount = 0.0;
+    }));
+  } catch (const ModelError&) {
+    // Instance validation bounds the magnitudes: the overflow cannot happen.
+    return;
+  }
+  s.objective = std::numeric_limits<double>::infinity();
+  const CheckReport r = check(*huge, s);
+  EXPECT_EQ(kind_of(r), "objective_mismatch");
+  EXPECT_THAT(r.violation->message, HasSubstr("reported objective inf, recomputed objective inf"));
+  s.objective = 1.0;
+  EXPECT_EQ(kind_of(check(*huge, s)), "objective_mismatch");
 }
 
 TEST(Violation, BoundBelowObjective) {

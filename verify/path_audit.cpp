@@ -1,0 +1,134 @@
+// The path audit of `verify --timing` (docs/timing.md, "The audit"): for
+// every path, the reward at its times as given against the best times of the
+// same order, computed here from SPEC 2 alone (no code shared with timing/
+// or scoring/). The best times are
+//  - the earliest times, proved optimal, when every reward of the order is
+//    non-increasing on its window (SPEC 2);
+//  - otherwise the best grid point of a dynamic programme over `samples`
+//    evenly spaced times per position (a feasible schedule, so a lower bound
+//    of the optimum; never below the given times, which are kept when better).
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "verify/detail.hpp"
+#include "verify/timing.hpp"
+
+namespace teamtask::verify {
+namespace {
+
+double travel(const Problem& problem, const Agent& agent, const Point& from, const Point& to) {
+  return problem.distance(from, to) / agent.velocity;
+}
+
+/// The feasible range [lo_k, hi_k] of every position of an order, in exact
+/// arithmetic (no tolerance), and the separations gap_k = duration_k +
+/// travel(k, k+1): t_{k+1} >= t_k + gap_k.
+struct Chain {
+  std::vector<const Task*> tasks;
+  std::vector<double> lo, hi, gap;
+  bool feasible = true;  ///< false: the order fits only within the time tolerance
+};
+
+Chain make_chain(const Problem& problem, const Agent& agent, const AgentRecord& a) {
+  Chain c;
+  const std::size_t m = a.path.size();
+  for (const int id : a.path) c.tasks.push_back(&problem.task(problem.task_index(id)));
+  c.lo.resize(m);
+  c.hi.resize(m);
+  c.gap.resize(m, 0.0);
+  for (std::size_t k = 0; k + 1 < m; ++k) {
+    c.gap[k] = c.tasks[k]->duration + travel(problem, agent, c.tasks[k]->pos, c.tasks[k + 1]->pos);
+  }
+  for (std::size_t k = 0; k < m; ++k) {
+    const double ready = k == 0 ? agent.avail + travel(problem, agent, agent.start, c.tasks[0]->pos)
+                                : c.lo[k - 1] + c.gap[k - 1];
+    c.lo[k] = std::max(c.tasks[k]->start, ready);
+  }
+  for (std::size_t k = m; k-- > 0;) {
+    double latest = c.tasks[k]->end;
+    if (k + 1 < m) {
+      latest = std::min(latest, c.hi[k + 1] - c.gap[k]);
+    } else if (agent.return_by) {
+      latest = std::min(latest, *agent.return_by - c.tasks[k]->duration -
+                                    travel(problem, agent, c.tasks[k]->pos, agent.home()));
+    }
+    c.hi[k] = latest;
+  }
+  for (std::size_t k = 0; k < m; ++k) c.feasible = c.feasible && c.lo[k] <= c.hi[k];
+  return c;
+}
+
+/// The best total reward over schedules whose position k starts at one of
+/// `samples` + 1 evenly spaced times of [lo_k, hi_k].
+double grid_optimum(const Chain& c, int samples) {
+  const std::size_t m = c.tasks.size();
+  const auto points = static_cast<std::size_t>(samples) + 1;
+  auto at = [&](std::size_t k, std::size_t s) {
+    if (s + 1 == points) return c.hi[k];
+    return c.lo[k] + (c.hi[k] - c.lo[k]) * static_cast<double>(s) / static_cast<double>(samples);
+  };
+  std::vector<double> best(points);  // best reward of positions 0..k with k at point s
+  for (std::size_t s = 0; s < points; ++s) best[s] = detail::reward(*c.tasks[0], at(0, s));
+  std::vector<double> next(points);
+  for (std::size_t k = 1; k < m; ++k) {
+    // Running maximum over the points of k-1 that precede point s of k by
+    // the separation; point 0 of k-1 always does (lo_k >= lo_{k-1} + gap).
+    std::size_t r = 0;
+    double prefix = best[0];
+    for (std::size_t s = 0; s < points; ++s) {
+      const double t = at(k, s);
+      while (r + 1 < points && at(k - 1, r + 1) + c.gap[k - 1] <= t) prefix = std::max(prefix, best[++r]);
+      next[s] = detail::reward(*c.tasks[k], t) + prefix;
+    }
+    best.swap(next);
+  }
+  return *std::max_element(best.begin(), best.end());
+}
+
+}  // namespace
+
+PathAudit audit_paths(const Problem& problem, const SolutionRecord& solution,
+                      const TimingAuditOptions& options) {
+  PathAudit audit;
+  for (const AgentRecord& a : solution.agents) {
+    if (a.path.empty()) continue;
+    const Agent& agent = problem.agent(problem.agent_index(a.id));
+    const Chain chain = make_chain(problem, agent, a);
+    double given = 0.0;
+    for (std::size_t k = 0; k < a.path.size(); ++k) given += detail::reward(*chain.tasks[k], a.times[k]);
+    double best = given;
+    bool proved = false;
+    if (chain.feasible) {
+      proved = std::all_of(chain.tasks.begin(), chain.tasks.end(),
+                           [](const Task* t) { return reward_non_increasing(*t); });
+      double optimum = 0.0;
+      if (proved) {
+        for (std::size_t k = 0; k < a.path.size(); ++k) optimum += detail::reward(*chain.tasks[k], chain.lo[k]);
+      } else {
+        optimum = grid_optimum(chain, std::max(2, options.samples));
+      }
+      if (proved && given > optimum + options.tolerance * std::max(1.0, std::fabs(optimum)) &&
+          !audit.violation) {
+        audit.violation = Violation{
+            ViolationKind::path_above_optimum,
+            detail::subject(a.id) + ": reward " + detail::num(given) + " at the given times exceeds " +
+                "the proved optimum " + detail::num(optimum) + " of its order (earliest times; every " +
+                "reward non-increasing)"};
+      }
+      best = std::max(given, optimum);
+    }
+    ++audit.paths;
+    if (proved) ++audit.proved;
+    audit.given += given;
+    audit.best += best;
+    if (best - given > audit.worst_gain) {
+      audit.worst_gain = best - given;
+      audit.worst_agent = a.id;
+    }
+  }
+  return audit;
+}
+
+}  // namespace teamtask::verify
