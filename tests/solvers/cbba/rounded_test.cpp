@@ -3,11 +3,15 @@
 // must then keep every task at every bundle depth, as SGA does
 // (docs/cbba.md, "Rounded distances").
 
+#include <iostream>
 #include <limits>
+#include <random>
+#include <string>
 
 #include <gtest/gtest.h>
 
 #include "instances/generate.hpp"
+#include "scoring/insertion.hpp"
 #include "solvers/cbba/cbba.hpp"
 #include "solvers/sga/sga.hpp"
 #include "verify/check.hpp"
@@ -50,6 +54,107 @@ TEST(RoundedLegs, UnroundedLegsKeepTheFastPath) {
   const Problem p(std::move(d));
   EXPECT_EQ(sga::solve(p).objective, 10.0);
   EXPECT_EQ(solve(p).objective, 10.0);
+}
+
+/// A micro-instance on a few square metres with legs floored to whole metres,
+/// so that the triangle inequality fails often: `agents` agents and `tasks`
+/// tasks at random points of [0, 4]^2, v = 1 m/s, windows of width 0-2 s.
+Problem floored_micro(std::uint32_t seed, int agents, int tasks, FuelModel fuel) {
+  std::mt19937 rng(seed);
+  auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+  Problem::Data d{.name = "floored-micro-" + std::to_string(seed), .max_bundle = 3, .fuel_model = fuel};
+  for (int i = 0; i < agents; ++i) {
+    d.agents.push_back(Agent{.id = i, .type = "u", .start = {uniform(0, 4), uniform(0, 4), 0},
+                             .velocity = 1, .fuel = uniform(0, 0.5)});
+  }
+  for (int j = 0; j < tasks; ++j) {
+    const double start = uniform(0, 3);
+    d.tasks.push_back(Task{.id = j, .type = "t", .value = uniform(1, 10), .start = start,
+                           .end = start + uniform(0, 2), .duration = uniform(0, 0.5),
+                           .pos = {uniform(0, 4), uniform(0, 4), 0}, .discount = uniform(0, 0.2)});
+  }
+  d.distance = DistanceRule{.round = Rounding::floor, .decimals = 0};
+  return Problem(std::move(d));
+}
+
+/// Does inserting a task (at its best gap, as bundle building does) into a
+/// prefix that bundle building could reach raise another task's c_ij or make
+/// it feasible? Then marginal gains do not diminish, the premise of Theorem 1
+/// (Choi, Brunet & How 2009) fails, and CBBA need not reach SGA's assignment.
+bool insertion_raises_a_bid(const Problem& p, const scoring::PathState& path, int room) {
+  if (room <= 1) return false;
+  for (TaskIndex k = 0; k < p.num_tasks(); ++k) {
+    if (path.contains(k) || !p.compatible(path.agent(), k)) continue;
+    const scoring::Insertion first = path.best_insertion(k);
+    if (!first.feasible()) continue;
+    scoring::PathState longer = path;
+    longer.insert(k, first.position, first.time);
+    for (TaskIndex j = 0; j < p.num_tasks(); ++j) {
+      if (longer.contains(j) || !p.compatible(path.agent(), j)) continue;
+      const scoring::Insertion before = path.best_insertion(j);
+      const scoring::Insertion after = longer.best_insertion(j);
+      if (after.feasible() && (!before.feasible() || after.marginal > before.marginal)) return true;
+    }
+    if (insertion_raises_a_bid(p, longer, room - 1)) return true;
+  }
+  return false;
+}
+
+bool some_insertion_raises_a_bid(const Problem& p) {
+  for (AgentIndex i = 0; i < p.num_agents(); ++i) {
+    if (insertion_raises_a_bid(p, scoring::PathState(p, i), p.max_bundle())) return true;
+  }
+  return false;
+}
+
+TEST(RoundedLegs, MicroInstancesWithFlooredLegs) {
+  // One agent: CBBA is that agent's greedy, exactly SGA. Several agents:
+  // CBBA == SGA wherever gains diminish; the few departures (another
+  // assignment, or no convergence) all come with a bid that an insertion
+  // raised (docs/cbba.md, "Rounded distances").
+  int raised = 0;
+  int differ = 0;
+  int cycling = 0;
+  for (std::uint32_t seed = 1; seed <= 3000; ++seed) {
+    const int agents = 1 + static_cast<int>(seed % 3);
+    const Problem p = floored_micro(seed, agents, 3 + static_cast<int>(seed % 4), FuelModel::constant);
+    const Solution greedy = sga::solve(p);
+    const Solution s = solve(p, {.max_rounds = 200});
+    EXPECT_TRUE(verify::check(p, to_record(p, s)).ok()) << p.name();
+    const bool rises = some_insertion_raises_a_bid(p);
+    raised += rises ? 1 : 0;
+    if (s.status != Status::converged) {
+      // Growing gains can make CBBA cycle, as under the `path` model.
+      ++cycling;
+      EXPECT_GT(agents, 1) << p.name();
+      EXPECT_TRUE(rises) << p.name() << ": not converged without any raised bid";
+      continue;
+    }
+    EXPECT_EQ(s.stats.extra.at("repairs"), 0.0) << p.name();
+    if (s.plans == greedy.plans) continue;
+    ++differ;
+    EXPECT_GT(agents, 1) << p.name() << ": with one agent CBBA must equal SGA";
+    EXPECT_TRUE(rises) << p.name() << ": CBBA " << s.objective << ", SGA " << greedy.objective
+                       << " without any raised bid";
+  }
+  std::cout << "floored micro-instances: 3000, " << raised << " with a raised bid, " << differ
+            << " converged where CBBA != SGA, " << cycling << " not converged in 200 rounds\n";
+  EXPECT_GT(raised, 100);  // the premise does fail often here
+  EXPECT_LT(differ + cycling, 30);
+}
+
+TEST(RoundedLegs, TheSameMicroInstancesUnroundedEqualSga) {
+  // Control: without rounding gains diminish and Theorem 1 holds exactly.
+  for (std::uint32_t seed = 1; seed <= 3000; ++seed) {
+    Problem::Data d = floored_micro(seed, 1 + static_cast<int>(seed % 3), 3 + static_cast<int>(seed % 4),
+                                    FuelModel::constant).data();
+    d.distance = {};
+    const Problem p(std::move(d));
+    const Solution s = solve(p);
+    ASSERT_EQ(s.status, Status::converged) << p.name();
+    EXPECT_EQ(s.plans, sga::solve(p).plans) << p.name();
+    EXPECT_FALSE(some_insertion_raises_a_bid(p)) << p.name();
+  }
 }
 
 TEST(HugeBundleLimit, AllocatesByTheTaskCountNotByLt) {
