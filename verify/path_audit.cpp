@@ -123,8 +123,10 @@ PathAudit audit_paths(const Problem& problem, const SolutionRecord& solution,
     if (proved) ++audit.proved;
     audit.given += given;
     audit.best += best;
-    if (best - given > audit.worst_gain) {
-      audit.worst_gain = best - given;
+    // Gains within the tolerance are rounding, not a better schedule.
+    const double gain = best - given;
+    if (gain > options.tolerance * std::max(1.0, std::fabs(best)) && gain > audit.worst_gain) {
+      audit.worst_gain = gain;
       audit.worst_agent = a.id;
     }
   }

@@ -38,8 +38,8 @@ struct PathAudit {
   int proved = 0;       ///< of which the best times are proved optimal (every reward non-increasing)
   double given = 0.0;   ///< total reward at the times as given
   double best = 0.0;    ///< total reward at the best times found, >= given
-  double worst_gain = 0.0;          ///< the largest best - given of one path
-  std::optional<int> worst_agent;   ///< the agent id of that path (none: no path gains)
+  double worst_gain = 0.0;          ///< the largest best - given of one path beyond the tolerance
+  std::optional<int> worst_agent;   ///< the agent id of that path (none: no path gains more)
   std::optional<Violation> violation;  ///< a path above a proved optimum (path_above_optimum)
   bool ok() const { return !violation.has_value(); }
 };

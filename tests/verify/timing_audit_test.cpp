@@ -97,6 +97,11 @@ TEST(PathAudit, OptimalTimesGainNothing) {
   EXPECT_TRUE(a.ok());
   EXPECT_EQ(a.best, a.given);
   EXPECT_FALSE(a.worst_agent.has_value());
+  // 1e-9 s late gains 5e-10: rounding, within the tolerance, not named.
+  testing::agent(s, 0).times = {10.0, 40.0 + 1e-9};
+  const PathAudit late = audit_paths(p, s);
+  EXPECT_GT(late.best, late.given);
+  EXPECT_FALSE(late.worst_agent.has_value());
 }
 
 TEST(PathAudit, ARisingRewardIsRetimedToItsPeak) {
