@@ -9,7 +9,8 @@ foreach(scenario help_exits_0 usage_error_exits_2 unknown_method_exits_2 generat
     campaign_survives_kill campaign_jobs_equal_single campaign_mpi_equals_single campaign_bad_config_exits_2
     campaign_unverified_exits_1 campaign_above_optimum_exits_1 campaign_mpi_rank_dies
     gap_flags_objective_above_reference campaign_records_format_and_runs
-    report_from_campaign bench_scaling_quick timing_audit)
+    report_from_campaign bench_scaling_quick timing_audit generate_rounded_distances
+    cbba_no_stale_release non_finite_objective_is_an_error)
   add_test(NAME cli.${scenario} COMMAND bash ${CLI_TEST} ${scenario})
   set_tests_properties(cli.${scenario} PROPERTIES ENVIRONMENT "${CLI_ENV}" TIMEOUT 120)
 endforeach()
