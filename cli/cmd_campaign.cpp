@@ -3,6 +3,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli/arguments.hpp"
 #include "cli/campaign/config.hpp"
 #include "cli/campaign/runner.hpp"
 #include "cli/commands.hpp"
@@ -58,7 +59,9 @@ void add_campaign(CLI::App& app) {
   cmd->add_option("--print-preset", args->print_preset,
                   "Print a preset's JSON (a template for your own) and exit");
   cmd->add_option("--out,-o", args->out, "Output folder");
-  cmd->add_option("--jobs,-j", args->jobs, "Jobs run at once in this process")->default_val(1);
+  cmd->add_option("--jobs,-j", args->jobs, "Jobs run at once in this process (1..256)")
+      ->transform(integer_in(1, kMaxThreads))
+      ->default_val(1);
   cmd->add_flag("--quiet,-q", args->quiet, "No progress output");
   cmd->callback([args] { run(*args); });
 }

@@ -1,6 +1,8 @@
 // `teamtask generate --family F --agents N --tasks M --seed S ... --out PATH`
 
+#include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <iostream>
 #include <memory>
 
@@ -70,13 +72,21 @@ void add_generate(CLI::App& app) {
   std::string families;
   for (const auto& f : instances::family_names()) families += (families.empty() ? "" : ", ") + f;
   cmd->add_option("--family,-f", args->family, "Family: " + families)->default_val("uniform");
-  cmd->add_option("--agents,-n", args->options.agents, "Number of agents N_a")->required();
-  cmd->add_option("--tasks,-t", args->options.tasks, "Number of tasks N_t")->required();
+  constexpr long long kIntMax = std::numeric_limits<int>::max();
+  cmd->add_option("--agents,-n", args->options.agents, "Number of agents N_a")
+      ->required()
+      ->transform(integer_in(1, kIntMax));
+  cmd->add_option("--tasks,-t", args->options.tasks, "Number of tasks N_t")
+      ->required()
+      ->transform(integer_in(0, kIntMax));
   cmd->add_option("--seed,-s", args->options.seed, "Seed (first seed when --count > 1)")
+      ->transform(unsigned_in(std::numeric_limits<std::uint64_t>::max()))
       ->default_val(1);
-  cmd->add_option("--max-bundle,-L", args->max_bundle, "L_t (default: the family's)");
+  cmd->add_option("--max-bundle,-L", args->max_bundle, "L_t (default: the family's)")
+      ->transform(integer_in(1, kIntMax));
   cmd->add_option("--count,-k", args->count,
                   "Number of instances (seeds S..S+K-1); with K > 1, --out is a folder")
+      ->transform(integer_in(1, kIntMax))
       ->default_val(1);
   cmd->add_option("--network", args->network,
                   "Communication graph: full, line, ring, star, tree (random), range:R")

@@ -1,8 +1,10 @@
 // `teamtask import --format toptw|top FILE --vehicles M --out F`
 
 #include <iostream>
+#include <limits>
 #include <memory>
 
+#include "cli/arguments.hpp"
 #include "cli/commands.hpp"
 #include "instances/import.hpp"
 #include "io/json_io.hpp"
@@ -37,7 +39,9 @@ void add_import(CLI::App& app) {
       ->required()
       ->check(CLI::IsMember({"toptw", "top"}));
   cmd->add_option("file", args->file, "Benchmark file")->required();
-  cmd->add_option("--vehicles,-m", args->vehicles, "Number of vehicles (agents)")->default_val(1);
+  cmd->add_option("--vehicles,-m", args->vehicles, "Number of vehicles (agents)")
+      ->transform(integer_in(1, std::numeric_limits<int>::max()))
+      ->default_val(1);
   cmd->add_option("--out,-o", args->out, "Instance file to write")->required();
   cmd->callback([args] { run_import(*args); });
 }

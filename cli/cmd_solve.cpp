@@ -29,7 +29,13 @@ void run_solve(const SolveArgs& args) {
     throw InputError(problems.front());
   }
   const Problem problem = io::read_problem(args.instance);
-  Solution solution = method->run(problem, args.options);
+  Solution solution;
+  try {
+    solution = method->run(problem, args.options);
+  } catch (const UnsupportedError& e) {
+    // Name the file and the refused value like a reading error (docs/formats.md).
+    throw InputError(args.instance + ": " + (e.path().empty() ? "" : e.path() + ": ") + e.what());
+  }
   solution.options["threads"] = std::to_string(args.options.threads);
   const std::string json = io::solution_to_json(to_record(problem, solution));
   if (args.out.empty()) {

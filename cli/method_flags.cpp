@@ -1,8 +1,11 @@
 #include "cli/method_flags.hpp"
 
 #include <algorithm>
+#include <cstdint>
+#include <limits>
 #include <vector>
 
+#include "cli/arguments.hpp"
 #include "model/error.hpp"
 
 namespace teamtask::cli {
@@ -12,14 +15,18 @@ void add_method_flags(CLI::App& cmd, MethodOptions& options) {
                  "Wall-clock limit of exact methods in seconds")
       ->default_val(60.0);
   cmd.add_option("--threads", options.threads,
-                 "Worker threads; results are identical for any value")
+                 "Worker threads (1..256); results are identical for any value")
+      ->transform(integer_in(1, kMaxThreads))
       ->default_val(1);
   cmd.add_option("--max-rounds", options.max_rounds,
                  "Round limit of CBBA/CNP (0: the method's default)")
+      ->transform(integer_in(0, std::numeric_limits<int>::max()))
       ->default_val(0);
   cmd.add_flag("--bid-warping", options.bid_warping,
                "CBBA: bid min(c_ij, previous bid) so that the 'path' fuel model converges");
-  cmd.add_option("--seed", options.seed, "Random seed of stochastic methods")->default_val(1);
+  cmd.add_option("--seed", options.seed, "Random seed of stochastic methods (0..2^64-1)")
+      ->transform(unsigned_in(std::numeric_limits<std::uint64_t>::max()))
+      ->default_val(1);
   cmd.add_flag("--subcontract", options.subcontract,
                "CNP: holders re-announce tasks another agent would do better, until no "
                "re-award improves the objective");

@@ -9,7 +9,7 @@ add_library(teamtask_instances
   text_lines.cpp
   import.cpp)
 teamtask_target(teamtask_instances)
-target_link_libraries(teamtask_instances PUBLIC teamtask_model)
+target_link_libraries(teamtask_instances PUBLIC teamtask_model PRIVATE teamtask_io)
 # Byte-identical instances on every machine: no fused multiply-add contraction
 # (GCC contracts by default in GNU modes and on some targets).
 target_compile_options(teamtask_instances PRIVATE

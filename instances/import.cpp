@@ -8,6 +8,7 @@
 
 #include "instances/text_lines.hpp"
 #include "model/error.hpp"
+#include "model/message_text.hpp"
 
 namespace teamtask::instances {
 namespace {
@@ -22,7 +23,7 @@ double number_at(const std::string& file, const TextLine& line, std::size_t k,
                  const std::string& what) {
   bool ok = false;
   const double v = detail::parse_number(line.tokens[k], ok);
-  if (!ok) fail(file, line.number, what + " as a number, got \"" + line.tokens[k] + "\"");
+  if (!ok) fail(file, line.number, what + " as a number, got " + quoted_for_message(line.tokens[k]));
   return v;
 }
 
@@ -31,7 +32,7 @@ int count_at(const std::string& file, const TextLine& line, std::size_t k,
   bool ok = false;
   const int v = detail::parse_count(line.tokens[k], ok);
   if (!ok) {
-    fail(file, line.number, what + " as a non-negative integer, got \"" + line.tokens[k] + "\"");
+    fail(file, line.number, what + " as a non-negative integer, got " + quoted_for_message(line.tokens[k]));
   }
   return v;
 }

@@ -3,16 +3,15 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 
+#include "io/json_io.hpp"
 #include "model/error.hpp"
 
 namespace teamtask::instances::detail {
 
 std::vector<TextLine> read_lines(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file + ": cannot read the file");
+  std::istringstream in(io::read_file(file));  // bounded by the input limit
   std::vector<TextLine> lines;
   std::string line;
   int number = 0;

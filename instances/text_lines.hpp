@@ -14,7 +14,8 @@ struct TextLine {
 };
 
 /// The non-blank lines of `file` (LF or CRLF). Throws InputError
-/// "<file>: cannot read the file" when it cannot be opened.
+/// "<file>: cannot read: <reason>" when it cannot be read or is larger than
+/// the input limit (io::max_input_bytes()).
 std::vector<TextLine> read_lines(const std::string& file);
 
 /// `token` as a finite number; nullopt-like failure reported by `ok = false`.

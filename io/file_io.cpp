@@ -1,15 +1,22 @@
 // Whole-file reading and atomic writing (SPEC 1: "nothing is half-written").
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <charconv>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
 #include <cstdio>
 #include <string>
 #include <system_error>
 
 #include "io/json_io.hpp"
 #include "model/error.hpp"
+#include "model/message_text.hpp"
 
 namespace teamtask::io {
 namespace {
@@ -54,14 +61,46 @@ void write_file_atomic(const std::string& file, const std::string& content) {
   sync_directory_of(file);
 }
 
+std::size_t max_input_bytes() {
+  const char* text = std::getenv("TEAMTASK_MAX_INPUT_BYTES");
+  if (text == nullptr || *text == '\0') return kDefaultMaxInputBytes;
+  std::size_t value = 0;
+  const char* end = text + std::strlen(text);
+  const auto [stop, ec] = std::from_chars(text, end, value);
+  if (ec != std::errc{} || stop != end || value == 0) {
+    throw InputError(std::string("TEAMTASK_MAX_INPUT_BYTES: expected a byte count >= 1, got ") +
+                     quoted_for_message(text));
+  }
+  return value;
+}
+
 std::string read_file(const std::string& file) {
+  const std::size_t limit = max_input_bytes();
+  const auto too_large = [&] {
+    return InputError(file + ": cannot read: expected at most " + std::to_string(limit) +
+                      " bytes (TEAMTASK_MAX_INPUT_BYTES), got more");
+  };
   std::FILE* in = std::fopen(file.c_str(), "rb");
   if (in == nullptr) throw InputError(file + ": cannot read: " + error_text(errno));
+  // A regular file's size is known up front; pipes and devices (/dev/zero)
+  // are read until the limit is passed.
+  struct stat info {};
+  if (::fstat(::fileno(in), &info) == 0 && S_ISREG(info.st_mode) &&
+      static_cast<std::uintmax_t>(info.st_size) > limit) {
+    std::fclose(in);
+    throw too_large();
+  }
   std::string content;
   char buffer[1 << 16];
   std::size_t n = 0;
   errno = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, in)) > 0) content.append(buffer, n);
+  while ((n = std::fread(buffer, 1, sizeof buffer, in)) > 0) {
+    if (n > limit - std::min(limit, content.size())) {
+      std::fclose(in);
+      throw too_large();
+    }
+    content.append(buffer, n);
+  }
   const int err = std::ferror(in) != 0 ? last_error() : 0;
   std::fclose(in);
   if (err != 0) throw InputError(file + ": cannot read: " + error_text(err));

@@ -7,6 +7,7 @@
 // e.g. "inst.json: tasks[2].end: expected a number, got string". A syntax
 // error names the byte offset instead of a path.
 
+#include <cstddef>
 #include <string>
 
 #include "model/problem.hpp"
@@ -40,7 +41,18 @@ std::string solution_to_json(const SolutionRecord& solution);
 /// behind and InputError is thrown.
 void write_file_atomic(const std::string& file, const std::string& content);
 
-/// Whole content of a file. Throws InputError when it cannot be read.
+/// Default largest input file teamtask reads, in bytes (256 MiB; the
+/// largest generated instances are a few MB). The environment variable
+/// TEAMTASK_MAX_INPUT_BYTES overrides it (docs/formats.md, "Limits").
+inline constexpr std::size_t kDefaultMaxInputBytes = std::size_t{256} << 20;
+
+/// The input limit in force: TEAMTASK_MAX_INPUT_BYTES if set, else the
+/// default. Throws InputError when the variable is not a byte count >= 1.
+std::size_t max_input_bytes();
+
+/// Whole content of a file, of at most max_input_bytes() bytes (a larger
+/// regular file is refused before reading; a pipe or device as soon as it
+/// passes the limit). Throws InputError when it cannot be read.
 std::string read_file(const std::string& file);
 
 }  // namespace teamtask::io

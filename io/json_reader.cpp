@@ -1,11 +1,13 @@
 #include "io/json_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
 #include <vector>
 
 #include "model/error.hpp"
+#include "model/message_text.hpp"
 
 namespace teamtask::io::detail {
 namespace {
@@ -18,88 +20,188 @@ std::string index_path(const std::string& parent, std::size_t k) {
 }
 
 std::string key_path(const std::string& parent, std::string_view key) {
-  if (parent.empty() || parent == kRootPath) return std::string(key);
-  return parent + "." + std::string(key);
-}
-
-// The innermost containers open while parsing, to name a duplicate key's path.
-struct Frame {
-  bool object = false;
-  std::set<std::string> keys;  // keys seen so far (objects)
-  std::string key;             // current key (objects)
-  std::size_t count = 0;       // elements started so far (arrays)
-};
-
-struct DuplicateKey {
-  std::string path;
-};
-
-std::string frames_path(const std::vector<Frame>& frames) {
-  std::string path;
-  for (const Frame& f : frames) {
-    path = f.object ? key_path(path, f.key) : index_path(path, f.count - 1);
-  }
-  return path;
-}
-
-// "[json.exception.parse_error.101] parse error at line 1, column 8: syntax
-// error ..." -> "syntax error ... (line 1, column 8)".
-std::string short_reason(const std::string& what) {
-  const std::string marker = "parse error at ";
-  const auto at = what.find(marker);
-  if (at == std::string::npos) {
-    const auto bracket = what.find("] ");
-    return bracket == std::string::npos ? what : what.substr(bracket + 2);
-  }
-  const auto colon = what.find(": ", at);
-  if (colon == std::string::npos) return what.substr(at);
-  const std::string where = what.substr(at + marker.size(), colon - at - marker.size());
-  return what.substr(colon + 2) + " (" + where + ")";
+  return member_path(parent, key);
 }
 
 std::string describe(const Json& v) {
   return v.is_number() ? "number" : std::string(v.type_name());
 }
 
+// "(line L, column C)" of the character at 1-based byte offset `byte`, as
+// nlohmann counts them: a newline ends its line, columns count from 1.
+std::string line_and_column(const std::string& text, std::size_t byte) {
+  const std::size_t consumed = std::min(byte, text.size());
+  std::size_t line = 1;
+  std::size_t line_start = 0;  // byte count before the current line
+  for (std::size_t k = 0; k < consumed; ++k) {
+    if (text[k] == '\n') {
+      ++line;
+      line_start = k + 1;
+    }
+  }
+  return "(line " + std::to_string(line) + ", column " + std::to_string(byte - line_start) + ")";
+}
+
+// "[json.exception.parse_error.101] parse error at line 1, column 8: syntax
+// error ..." -> "syntax error ..."; "[json.exception.out_of_range.406] number
+// overflow ..." -> "number overflow ...".
+std::string short_reason(const std::string& what) {
+  const std::string marker = "parse error at ";
+  if (const auto at = what.find(marker); at != std::string::npos) {
+    const auto colon = what.find(": ", at);
+    if (colon != std::string::npos) return what.substr(colon + 2);
+  }
+  const auto bracket = what.find("] ");
+  return bracket == std::string::npos ? what : what.substr(bracket + 2);
+}
+
+[[noreturn]] void fail_syntax(const std::string& origin, const std::string& text, std::size_t byte,
+                              const std::string& reason) {
+  throw InputError(origin + ": invalid JSON at byte " + std::to_string(byte) + ": " + reason + " " +
+                   line_and_column(text, byte));
+}
+
+// Rejects documents nested deeper than kMaxJsonDepth before they are parsed,
+// naming the byte of the first bracket too many. Strings are skipped, so
+// brackets inside them do not count; syntax is left to the parser.
+void check_depth(const std::string& text, const std::string& origin) {
+  std::size_t depth = 0;
+  bool in_string = false;
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    const char c = text[k];
+    if (in_string) {
+      if (c == '\\') {
+        ++k;
+      } else if (c == '"') {
+        in_string = false;
+      }
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxJsonDepth) {
+        fail_syntax(origin, text, k + 1,
+                    "expected at most " + std::to_string(kMaxJsonDepth) +
+                        " nested arrays and objects");
+      }
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+}
+
+// Builds the document from nlohmann's SAX events: rejects a key given twice
+// in one object (naming its path) and keeps the byte offset of a syntax or
+// number-overflow error, which nlohmann's own DOM parser drops for overflows.
+class DocumentBuilder final : public nlohmann::json_sax<Json> {
+ public:
+  struct Failure {
+    std::size_t byte = 0;  ///< 0: a duplicate key (see `path`)
+    std::string reason;
+    std::string path;
+  };
+
+  Json& document() { return root_; }
+  const std::optional<Failure>& failure() const { return failure_; }
+
+  bool null() override { return add(Json(nullptr)); }
+  bool boolean(bool v) override { return add(Json(v)); }
+  bool number_integer(number_integer_t v) override { return add(Json(v)); }
+  bool number_unsigned(number_unsigned_t v) override { return add(Json(v)); }
+  bool number_float(number_float_t v, const string_t&) override { return add(Json(v)); }
+  bool string(string_t& v) override { return add(Json(std::move(v))); }
+  bool binary(binary_t& v) override { return add(Json::binary(std::move(v))); }
+
+  bool start_object(std::size_t) override { return open(Json::object(), true); }
+  bool start_array(std::size_t) override { return open(Json::array(), false); }
+  bool end_object() override { return close(); }
+  bool end_array() override { return close(); }
+
+  bool key(string_t& k) override {
+    Frame& f = frames_.back();
+    if (!f.keys.insert(k).second) {
+      f.key = k;
+      failure_ = Failure{.byte = 0, .reason = {}, .path = path_of_key()};
+      return false;
+    }
+    f.key = std::move(k);
+    return true;
+  }
+
+  bool parse_error(std::size_t position, const std::string&,
+                   const nlohmann::detail::exception& ex) override {
+    failure_ = Failure{.byte = position, .reason = short_reason(ex.what()), .path = {}};
+    return false;
+  }
+
+ private:
+  struct Frame {
+    Json* value = nullptr;
+    bool object = false;
+    std::set<std::string> keys;  // keys seen so far (objects)
+    std::string key;             // current key (objects)
+  };
+
+  // Stores `v` where the parser stands; returns false never (keeps parsing).
+  bool add(Json v) {
+    (void)place(std::move(v));
+    return true;
+  }
+
+  Json* place(Json v) {
+    if (frames_.empty()) {
+      root_ = std::move(v);
+      return &root_;
+    }
+    Frame& f = frames_.back();
+    if (f.object) return &((*f.value)[f.key] = std::move(v));
+    f.value->push_back(std::move(v));
+    return &f.value->back();
+  }
+
+  bool open(Json v, bool object) {
+    Json* slot = place(std::move(v));
+    frames_.push_back(Frame{.value = slot, .object = object, .keys = {}, .key = {}});
+    return true;
+  }
+
+  bool close() {
+    frames_.pop_back();
+    return true;
+  }
+
+  // Path of the current key of the innermost object, e.g. "a[1].b".
+  std::string path_of_key() const {
+    std::string path;
+    for (std::size_t k = 0; k < frames_.size(); ++k) {
+      const Frame& f = frames_[k];
+      if (f.object) {
+        path = key_path(path, f.key);
+      } else {
+        path = index_path(path, f.value->size() - 1);
+      }
+    }
+    return path;
+  }
+
+  Json root_;
+  std::vector<Frame> frames_;
+  std::optional<Failure> failure_;
+};
+
 }  // namespace
 
 Json parse_document(const std::string& text, const std::string& origin) {
-  std::vector<Frame> frames;
-  const Json::parser_callback_t track = [&frames](int, nlohmann::json::parse_event_t event,
-                                                  Json& parsed) {
-    using Event = nlohmann::json::parse_event_t;
-    switch (event) {
-      case Event::object_start:
-      case Event::array_start:
-        if (!frames.empty() && !frames.back().object) ++frames.back().count;
-        frames.push_back(Frame{.object = event == Event::object_start});
-        break;
-      case Event::value:
-        if (!frames.empty() && !frames.back().object) ++frames.back().count;
-        break;
-      case Event::key:
-        frames.back().key = parsed.get<std::string>();
-        if (!frames.back().keys.insert(frames.back().key).second) {
-          throw DuplicateKey{frames_path(frames)};
-        }
-        break;
-      case Event::object_end:
-      case Event::array_end:
-        frames.pop_back();
-        break;
+  check_depth(text, origin);
+  DocumentBuilder builder;
+  const bool ok = Json::sax_parse(text, &builder, Json::input_format_t::json, /*strict=*/true);
+  if (const auto& f = builder.failure(); f) {
+    if (f->byte == 0) {
+      throw InputError(origin + ": " + f->path + ": expected each key once, got a duplicate key");
     }
-    return true;
-  };
-  try {
-    return Json::parse(text, track);
-  } catch (const DuplicateKey& e) {
-    throw InputError(origin + ": " + e.path + ": expected each key once, got a duplicate key");
-  } catch (const Json::parse_error& e) {
-    throw InputError(origin + ": invalid JSON at byte " + std::to_string(e.byte) + ": " +
-                     short_reason(e.what()));
-  } catch (const Json::exception& e) {  // e.g. number overflow "1e400"
-    throw InputError(origin + ": invalid JSON: " + short_reason(e.what()));
+    fail_syntax(origin, text, f->byte, f->reason);
   }
+  if (!ok) fail_syntax(origin, text, text.size() + 1, "unexpected end of input");
+  return std::move(builder.document());
 }
 
 Json number(double value) {
@@ -110,7 +212,7 @@ Json number(double value) {
   return Json(value);
 }
 
-std::string quoted(const std::string& s) { return Json(s).dump(); }
+std::string quoted(const std::string& s) { return quoted_for_message(s); }
 
 std::string Node::child_path(std::string_view key) const { return key_path(path_, key); }
 

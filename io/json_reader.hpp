@@ -18,8 +18,14 @@ using Json = nlohmann::ordered_json;
 /// Path of the document root in messages.
 inline constexpr std::string_view kRootPath = "$";
 
+/// Deepest nesting of arrays and objects a document may have (instances need
+/// 5, solutions 4); deeper documents are refused before they are parsed, so
+/// no recursion over the value can exhaust the stack (docs/formats.md).
+inline constexpr std::size_t kMaxJsonDepth = 64;
+
 /// Parses `text` as one JSON document. Duplicate keys in an object are
-/// rejected (naming the key's path), as are trailing characters. Throws
+/// rejected (naming the key's path), as are trailing characters, numbers
+/// that overflow a double and nesting deeper than kMaxJsonDepth. Throws
 /// InputError "<origin>: invalid JSON at byte N: <reason> (line L, column C)".
 Json parse_document(const std::string& text, const std::string& origin);
 

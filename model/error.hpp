@@ -27,9 +27,19 @@ class InputError : public std::runtime_error {
 
 /// A method cannot handle a (valid) instance, e.g. moving targets before they
 /// are supported, or a disconnected network for a decentralized method. Exit 2.
+/// `path` is the JSON path of what the method refuses ("network",
+/// "max_bundle", "tasks[3].score", counted in file order as in ModelError;
+/// empty when no single value is to blame); the CLI prefixes it and the file
+/// name: "inst.json: network: method 'cnp' needs a connected ...".
 class UnsupportedError : public std::runtime_error {
  public:
   explicit UnsupportedError(const std::string& what) : std::runtime_error(what) {}
+  UnsupportedError(std::string path, const std::string& what)
+      : std::runtime_error(what), path_(std::move(path)) {}
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
 };
 
 }  // namespace teamtask

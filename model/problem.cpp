@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <map>
 #include <set>
 
 #include "model/error.hpp"
+#include "model/message_text.hpp"
 
 namespace teamtask {
 namespace {
@@ -18,10 +20,24 @@ void require_finite(double v, const std::string& path) {
   if (!std::isfinite(v)) throw ModelError(path, "expected a finite number");
 }
 
-void require_finite(const Point& p, const std::string& prefix) {
-  require_finite(p.x, prefix + "x");
-  require_finite(p.y, prefix + "y");
-  require_finite(p.z, prefix + "z");
+// A finite number within [lo, hi]; `what` names it in the message.
+void require_in(double v, double lo, double hi, const std::string& path, const std::string& what) {
+  require_finite(v, path);
+  if (v < lo || v > hi) {
+    throw ModelError(path, "expected " + what + " between " + number_for_message(lo) + " and " +
+                               number_for_message(hi) + ", got " + number_for_message(v));
+  }
+}
+
+void require_coordinates(const Point& p, const std::string& prefix) {
+  using limits::kCoordinate;
+  require_in(p.x, -kCoordinate, kCoordinate, prefix + "x", "a coordinate");
+  require_in(p.y, -kCoordinate, kCoordinate, prefix + "y", "a coordinate");
+  require_in(p.z, -kCoordinate, kCoordinate, prefix + "z", "a coordinate");
+}
+
+void require_time(double v, const std::string& path) {
+  require_in(v, -limits::kTime, limits::kTime, path, "a time");
 }
 
 void validate_agents(const std::vector<Agent>& agents) {
@@ -34,16 +50,19 @@ void validate_agents(const std::vector<Agent>& agents) {
                        "expected a unique agent id, but id " + std::to_string(a.id) +
                            " appears twice");
     }
-    require_finite(a.avail, at("agents", k, "avail"));
-    require_finite(a.start, at("agents", k, ""));
+    require_time(a.avail, at("agents", k, "avail"));
+    require_coordinates(a.start, at("agents", k, ""));
     require_finite(a.velocity, at("agents", k, "velocity"));
     if (!(a.velocity > 0.0)) {
       throw ModelError(at("agents", k, "velocity"), "expected a velocity > 0");
     }
+    require_in(a.velocity, limits::kMinVelocity, limits::kVelocity, at("agents", k, "velocity"),
+               "a velocity");
     require_finite(a.fuel, at("agents", k, "fuel"));
     if (a.fuel < 0.0) throw ModelError(at("agents", k, "fuel"), "expected a fuel cost >= 0");
-    if (a.return_by) require_finite(*a.return_by, at("agents", k, "return_by"));
-    if (a.return_to) require_finite(*a.return_to, at("agents", k, "return_to."));
+    require_in(a.fuel, 0.0, limits::kFuel, at("agents", k, "fuel"), "a fuel cost");
+    if (a.return_by) require_time(*a.return_by, at("agents", k, "return_by"));
+    if (a.return_to) require_coordinates(*a.return_to, at("agents", k, "return_to."));
   }
 }
 
@@ -58,8 +77,9 @@ void validate_tasks(const std::vector<Task>& tasks) {
     }
     require_finite(t.value, at("tasks", k, "value"));
     if (t.value < 0.0) throw ModelError(at("tasks", k, "value"), "expected a value >= 0");
-    require_finite(t.start, at("tasks", k, "start"));
-    require_finite(t.end, at("tasks", k, "end"));
+    require_in(t.value, 0.0, limits::kReward, at("tasks", k, "value"), "a value");
+    require_time(t.start, at("tasks", k, "start"));
+    require_time(t.end, at("tasks", k, "end"));
     if (t.start > t.end) {
       throw ModelError(at("tasks", k, "end"), "expected end >= start (" + std::to_string(t.start) +
                                                   "), got " + std::to_string(t.end));
@@ -68,12 +88,19 @@ void validate_tasks(const std::vector<Task>& tasks) {
     if (t.duration < 0.0) {
       throw ModelError(at("tasks", k, "duration"), "expected a duration >= 0");
     }
-    require_finite(t.pos, at("tasks", k, ""));
+    require_in(t.duration, 0.0, limits::kDuration, at("tasks", k, "duration"), "a duration");
+    require_coordinates(t.pos, at("tasks", k, ""));
     require_finite(t.discount, at("tasks", k, "discount"));
     if (t.discount < 0.0) {
       throw ModelError(at("tasks", k, "discount"), "expected a discount >= 0");
     }
-    if (t.vel) require_finite(*t.vel, at("tasks", k, "v"));
+    require_in(t.discount, 0.0, limits::kDiscount, at("tasks", k, "discount"), "a discount");
+    if (t.vel) {
+      const std::string prefix = at("tasks", k, "v");
+      for (const auto& [c, name] : {std::pair{t.vel->x, "x"}, {t.vel->y, "y"}, {t.vel->z, "z"}}) {
+        require_in(c, -limits::kVelocity, limits::kVelocity, prefix + name, "a velocity");
+      }
+    }
     detail::validate_score(t, "tasks[" + std::to_string(k) + "].score");
   }
 }
@@ -85,9 +112,9 @@ void validate_compatibility(const Problem::Data& d) {
   for (const auto& [agent_type, allowed] : *d.compatibility) {
     for (std::size_t k = 0; k < allowed.size(); ++k) {
       if (!task_types.contains(allowed[k])) {
-        throw ModelError("compatibility." + agent_type + "[" + std::to_string(k) + "]",
-                         "expected a task type used by some task, got unknown type \"" +
-                             allowed[k] + "\"");
+        throw ModelError(member_path("compatibility", agent_type) + "[" + std::to_string(k) + "]",
+                         "expected a task type used by some task, got unknown type " +
+                             quoted_for_message(allowed[k]));
       }
     }
   }
@@ -133,6 +160,20 @@ std::vector<std::pair<int, int>> id_table(const auto& items) {
   return table;  // items are already sorted by id, so the table is too
 }
 
+// Sorts `items` by id (ids are unique) and returns each item's former position.
+template <class Item>
+std::vector<int> sort_by_id(std::vector<Item>& items) {
+  std::vector<int> order(items.size());
+  for (std::size_t k = 0; k < items.size(); ++k) order[k] = static_cast<int>(k);
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return items[static_cast<std::size_t>(a)].id < items[static_cast<std::size_t>(b)].id; });
+  std::vector<Item> sorted;
+  sorted.reserve(items.size());
+  for (const int k : order) sorted.push_back(std::move(items[static_cast<std::size_t>(k)]));
+  items = std::move(sorted);
+  return order;
+}
+
 int lookup(const std::vector<std::pair<int, int>>& table, int id) {
   const auto it = std::lower_bound(table.begin(), table.end(), std::pair<int, int>{id, -1});
   return (it != table.end() && it->first == id) ? it->second : kNone;
@@ -142,24 +183,32 @@ int lookup(const std::vector<std::pair<int, int>>& table, int id) {
 
 Problem::Problem(Data data) : data_(std::move(data)) {
   validate(data_);
-  std::stable_sort(data_.agents.begin(), data_.agents.end(),
-                   [](const Agent& a, const Agent& b) { return a.id < b.id; });
-  std::stable_sort(data_.tasks.begin(), data_.tasks.end(),
-                   [](const Task& a, const Task& b) { return a.id < b.id; });
+  agent_position_ = sort_by_id(data_.agents);
+  task_position_ = sort_by_id(data_.tasks);
   agent_ids_ = id_table(data_.agents);
   task_ids_ = id_table(data_.tasks);
 
-  const std::size_t na = data_.agents.size();
-  const std::size_t nt = data_.tasks.size();
-  compatible_.assign(na * nt, 1);
   if (data_.compatibility) {
-    for (std::size_t i = 0; i < na; ++i) {
-      const auto it = data_.compatibility->find(data_.agents[i].type);
-      for (std::size_t j = 0; j < nt; ++j) {
-        const bool ok = it != data_.compatibility->end() &&
-                        std::find(it->second.begin(), it->second.end(), data_.tasks[j].type) !=
-                            it->second.end();
-        compatible_[i * nt + j] = ok ? 1 : 0;
+    // Number the distinct types in sorted order, then one row per agent type.
+    std::map<std::string, int> agent_types;
+    std::map<std::string, int> task_types;
+    for (const Agent& a : data_.agents) agent_types.emplace(a.type, 0);
+    for (const Task& t : data_.tasks) task_types.emplace(t.type, 0);
+    int next = 0;
+    for (auto& [name, number] : agent_types) number = next++;
+    next = 0;
+    for (auto& [name, number] : task_types) number = next++;
+    for (const Agent& a : data_.agents) agent_type_.push_back(agent_types.at(a.type));
+    for (const Task& t : data_.tasks) task_type_.push_back(task_types.at(t.type));
+    num_task_types_ = task_types.size();
+    compatible_types_.assign(agent_types.size() * num_task_types_, 0);
+    for (const auto& [agent_type, row] : agent_types) {
+      const auto it = data_.compatibility->find(agent_type);
+      if (it == data_.compatibility->end()) continue;
+      for (const std::string& task_type : it->second) {
+        // validate_compatibility made sure every listed type is some task's.
+        compatible_types_[static_cast<std::size_t>(row) * num_task_types_ +
+                          static_cast<std::size_t>(task_types.at(task_type))] = 1;
       }
     }
   }
@@ -168,42 +217,58 @@ Problem::Problem(Data data) : data_(std::move(data)) {
     task_non_increasing_.push_back(teamtask::reward_non_increasing(t) ? 1 : 0);
     rewards_non_increasing_ = rewards_non_increasing_ && task_non_increasing_.back() != 0;
   }
+}
 
-  neighbours_.assign(na, {});
-  switch (data_.network.kind) {
-    case Network::Kind::full:
-      for (std::size_t i = 0; i < na; ++i) {
-        for (std::size_t k = 0; k < na; ++k) {
-          if (k != i) neighbours_[i].push_back(static_cast<int>(k));
-        }
-      }
-      break;
-    case Network::Kind::range:
-      for (std::size_t i = 0; i < na; ++i) {
-        for (std::size_t k = 0; k < na; ++k) {
-          if (k != i && euclidean(data_.agents[i].start, data_.agents[k].start) <=
-                            data_.network.range) {
-            neighbours_[i].push_back(static_cast<int>(k));
+const std::vector<std::vector<AgentIndex>>& Problem::adjacency() const {
+  std::call_once(adjacency_->once, [this] {
+    const std::size_t na = data_.agents.size();
+    std::vector<std::vector<AgentIndex>>& lists = adjacency_->lists;
+    lists.assign(na, {});
+    switch (data_.network.kind) {
+      case Network::Kind::full:
+        for (std::size_t i = 0; i < na; ++i) {
+          lists[i].reserve(na - 1);
+          for (std::size_t k = 0; k < na; ++k) {
+            if (k != i) lists[i].push_back(static_cast<int>(k));
           }
         }
-      }
-      break;
-    case Network::Kind::edges:
-      for (const auto& [u, v] : data_.network.edges) {
-        const int a = agent_index(u);
-        const int b = agent_index(v);
-        neighbours_[a].push_back(b);
-        neighbours_[b].push_back(a);
-      }
-      for (auto& list : neighbours_) {
-        std::sort(list.begin(), list.end());
-        list.erase(std::unique(list.begin(), list.end()), list.end());
-      }
-      break;
-  }
+        break;
+      case Network::Kind::range:
+        for (std::size_t i = 0; i < na; ++i) {
+          for (std::size_t k = 0; k < na; ++k) {
+            if (k != i && euclidean(data_.agents[i].start, data_.agents[k].start) <=
+                              data_.network.range) {
+              lists[i].push_back(static_cast<int>(k));
+            }
+          }
+        }
+        break;
+      case Network::Kind::edges:
+        for (const auto& [u, v] : data_.network.edges) {
+          const int a = agent_index(u);
+          const int b = agent_index(v);
+          lists[a].push_back(b);
+          lists[b].push_back(a);
+        }
+        for (auto& list : lists) {
+          std::sort(list.begin(), list.end());
+          list.erase(std::unique(list.begin(), list.end()), list.end());
+        }
+        break;
+    }
+  });
+  return adjacency_->lists;
 }
 
 AgentIndex Problem::agent_index(int id) const { return lookup(agent_ids_, id); }
+
+std::string Problem::agent_path(AgentIndex i) const {
+  return "agents[" + std::to_string(agent_position_[static_cast<std::size_t>(i)]) + "]";
+}
+
+std::string Problem::task_path(TaskIndex j) const {
+  return "tasks[" + std::to_string(task_position_[static_cast<std::size_t>(j)]) + "]";
+}
 TaskIndex Problem::task_index(int id) const { return lookup(task_ids_, id); }
 
 namespace {
@@ -227,8 +292,8 @@ std::vector<int> bfs(const std::vector<std::vector<AgentIndex>>& adj, AgentIndex
 }  // namespace
 
 bool Problem::network_connected() const {
-  if (neighbours_.size() <= 1) return true;
-  const auto dist = bfs(neighbours_, 0);
+  if (num_agents() <= 1 || data_.network.kind == Network::Kind::full) return true;
+  const auto dist = bfs(adjacency(), 0);
   return std::none_of(dist.begin(), dist.end(), [](int d) { return d == kNone; });
 }
 
@@ -238,7 +303,7 @@ int Problem::network_diameter() const {
   if (data_.network.kind == Network::Kind::full) return 1;
   int diameter = 0;
   for (int s = 0; s < n; ++s) {
-    for (const int d : bfs(neighbours_, s)) {
+    for (const int d : bfs(adjacency(), s)) {
       if (d == kNone) return kNone;
       diameter = std::max(diameter, d);
     }
@@ -247,9 +312,13 @@ int Problem::network_diameter() const {
 }
 
 void require_static_targets(const Problem& problem, const std::string& method) {
-  if (problem.has_moving_tasks()) {
-    throw UnsupportedError("method '" + method +
-                           "' does not support moving targets (tasks with vx/vy/vz) yet");
+  if (!problem.has_moving_tasks()) return;
+  for (TaskIndex j = 0; j < problem.num_tasks(); ++j) {
+    if (problem.task(j).vel) {
+      throw UnsupportedError(problem.task_path(j) + ".vx",
+                             "method '" + method +
+                                 "' does not support moving targets (tasks with vx/vy/vz) yet");
+    }
   }
 }
 

@@ -14,6 +14,8 @@
 
 #include <cstdint>
 #include <map>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <utility>
@@ -30,6 +32,21 @@ inline constexpr int kNone = -1;  ///< "no agent" / "no task"
 
 /// Feasibility tolerance on every time inequality (SPEC 2), in seconds.
 inline constexpr double kTimeTolerance = 1e-6;
+
+/// Magnitude limits of instance numbers, checked by the Problem constructor
+/// (docs/formats.md, "Limits": with them every distance, travel time, fuel
+/// cost, reward and objective sum stays finite and far inside the range the
+/// LP solver handles).
+namespace limits {
+inline constexpr double kCoordinate = 1e9;   ///< |x|, |y|, |z| (m), start, task and return_to
+inline constexpr double kTime = 1e9;         ///< |avail|, |start|, |end|, |return_by|, score times (s)
+inline constexpr double kDuration = 1e9;     ///< duration, peak width (s)
+inline constexpr double kMinVelocity = 1e-6; ///< agent velocity >= (m/s)
+inline constexpr double kVelocity = 1e9;     ///< agent velocity <=, |vx|, |vy|, |vz| (m/s)
+inline constexpr double kFuel = 1e3;         ///< fuel cost per metre <=
+inline constexpr double kReward = 1e9;       ///< value, slope, the largest reward of a task
+inline constexpr double kDiscount = 1e3;     ///< discount lambda <= (1/s)
+}  // namespace limits
 
 enum class FuelModel {
   constant,  ///< each task costs fuel_i * d(agent_i, j), whatever the order (CBBA reference)
@@ -126,9 +143,16 @@ class Problem {
   AgentIndex agent_index(int id) const;
   TaskIndex task_index(int id) const;
 
+  /// JSON path of agent i / task j as the data was given (file order, before
+  /// sorting by id): "agents[k]", "tasks[k]"; for messages.
+  std::string agent_path(AgentIndex i) const;
+  std::string task_path(TaskIndex j) const;
+
   /// May agent i perform task j (by type)?
   bool compatible(AgentIndex i, TaskIndex j) const {
-    return compatible_[static_cast<std::size_t>(i) * data_.tasks.size() + j] != 0;
+    if (!data_.compatibility) return true;
+    return compatible_types_[static_cast<std::size_t>(agent_type_[i]) * num_task_types_ +
+                             task_type_[j]] != 0;
   }
 
   /// Leg length after the distance convention (SPEC 1 `distance`).
@@ -144,17 +168,34 @@ class Problem {
   /// reward_non_increasing(task(j)), precomputed.
   bool reward_non_increasing(TaskIndex j) const { return task_non_increasing_[j] != 0; }
 
-  /// Neighbours of agent i in the communication graph, ascending index.
-  const std::vector<AgentIndex>& neighbours(AgentIndex i) const { return neighbours_[i]; }
+  /// Neighbours of agent i in the communication graph, ascending index. The
+  /// lists are built on first use (thread-safe), so reading, generating and
+  /// writing an instance stays linear in the agents even for a full network.
+  const std::vector<AgentIndex>& neighbours(AgentIndex i) const { return adjacency()[i]; }
   /// Is the communication graph connected (true for 0 or 1 agents)?
   bool network_connected() const;
   /// Diameter (in hops) of the communication graph; kNone when disconnected.
   int network_diameter() const;
 
  private:
+  /// The neighbour lists, built once on first use.
+  struct Adjacency {
+    std::once_flag once;
+    std::vector<std::vector<AgentIndex>> lists;
+  };
+  const std::vector<std::vector<AgentIndex>>& adjacency() const;
+
   Data data_;
-  std::vector<std::uint8_t> compatible_;          ///< row-major N_a x N_t
-  std::vector<std::vector<AgentIndex>> neighbours_;
+  // Compatibility by type: agent_type_[i] and task_type_[j] number the
+  // distinct types; compatible_types_ is row-major (agent types x task types),
+  // so memory grows with the types, not with N_a x N_t.
+  std::vector<int> agent_type_;
+  std::vector<int> task_type_;
+  std::size_t num_task_types_ = 0;
+  std::vector<std::uint8_t> compatible_types_;
+  std::shared_ptr<Adjacency> adjacency_ = std::make_shared<Adjacency>();
+  std::vector<int> agent_position_;  ///< agent i's position in the given data
+  std::vector<int> task_position_;   ///< task j's position in the given data
   std::vector<std::pair<int, int>> agent_ids_;    ///< (id, index) sorted by id
   std::vector<std::pair<int, int>> task_ids_;     ///< (id, index) sorted by id
   bool has_moving_tasks_ = false;
@@ -162,7 +203,8 @@ class Problem {
   std::vector<std::uint8_t> task_non_increasing_;  ///< per task
 };
 
-/// Throws UnsupportedError naming `method` when the problem has moving targets.
+/// Throws UnsupportedError naming `method` and the first moving task's
+/// "tasks[k].vx" when the problem has moving targets.
 void require_static_targets(const Problem& problem, const std::string& method);
 
 }  // namespace teamtask

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "model/error.hpp"
+#include "model/message_text.hpp"
 #include "model/problem.hpp"
 
 namespace teamtask {
@@ -132,28 +133,57 @@ void detail::validate_score(const Task& task, const std::string& path) {
   auto finite = [](double v, const std::string& where) {
     if (!std::isfinite(v)) throw ModelError(where, "expected a finite number");
   };
+  // Magnitudes (docs/formats.md, "Limits"): times like window times, rewards
+  // at most limits::kReward, so c_j(t) <= kReward everywhere.
+  auto within = [&](double v, double lo, double hi, const std::string& where, const char* what) {
+    finite(v, where);
+    if (v < lo || v > hi) {
+      throw ModelError(where, std::string("expected ") + what + " between " +
+                                  number_for_message(lo) + " and " + number_for_message(hi) +
+                                  ", got " + number_for_message(v));
+    }
+  };
+  auto max_reward = [&](double v, const std::string& where, const char* formula) {
+    if (!(v <= limits::kReward)) {
+      throw ModelError(where, std::string("expected ") + formula + " <= " +
+                                  number_for_message(limits::kReward) + ", got " +
+                                  number_for_message(v));
+    }
+  };
   switch (f.kind) {
     case ScoreFunction::Kind::exponential: return;
-    case ScoreFunction::Kind::linear: finite(f.slope, path + ".slope"); return;
-    case ScoreFunction::Kind::revisit:
+    case ScoreFunction::Kind::linear:
+      within(f.slope, -limits::kReward, limits::kReward, path + ".slope", "a slope");
+      // A negative slope makes the reward grow over the window.
+      max_reward(task.value - f.slope * (task.end - task.start), path + ".slope",
+                 "the reward at the window's end, value - slope * (end - start),");
+      return;
+    case ScoreFunction::Kind::revisit: {
       if (f.peaks.empty()) throw ModelError(path + ".peaks", "expected at least one peak");
+      double weights = 0.0;
       for (std::size_t k = 0; k < f.peaks.size(); ++k) {
         const std::string at = path + ".peaks[" + std::to_string(k) + "]";
         const ScorePeak& p = f.peaks[k];
-        finite(p.time, at + ".time");
+        within(p.time, -limits::kTime, limits::kTime, at + ".time", "a time");
         finite(p.width, at + ".width");
         if (!(p.width > 0.0)) throw ModelError(at + ".width", "expected a width > 0");
+        within(p.width, 0.0, limits::kDuration, at + ".width", "a width");
         finite(p.weight, at + ".weight");
         if (p.weight < 0.0) throw ModelError(at + ".weight", "expected a weight >= 0");
+        within(p.weight, 0.0, limits::kReward, at + ".weight", "a weight");
+        weights += p.weight;
+        max_reward(task.value * weights, at + ".weight", "value * (sum of the weights)");
       }
       return;
+    }
     case ScoreFunction::Kind::piecewise:
       if (f.points.empty()) throw ModelError(path + ".points", "expected at least one point");
       for (std::size_t k = 0; k < f.points.size(); ++k) {
         const std::string at = path + ".points[" + std::to_string(k) + "]";
-        finite(f.points[k].t, at + "[0]");
+        within(f.points[k].t, -limits::kTime, limits::kTime, at + "[0]", "a time");
         finite(f.points[k].r, at + "[1]");
         if (f.points[k].r < 0.0) throw ModelError(at + "[1]", "expected a reward >= 0");
+        within(f.points[k].r, 0.0, limits::kReward, at + "[1]", "a reward");
         if (k > 0 && !(f.points[k].t > f.points[k - 1].t)) {
           throw ModelError(at + "[0]", "expected times in strictly increasing order");
         }

@@ -82,7 +82,7 @@ Solution solve(const Problem& problem, const Options& options) {
   }
   require_static_targets(problem, "cbba");
   if (!problem.network_connected()) {
-    throw UnsupportedError("cbba: the communication network of instance '" + problem.name() +
+    throw UnsupportedError("network", "cbba: the communication network of instance '" + problem.name() +
                            "' is disconnected; CBBA needs a connected network (SPEC 3)");
   }
   const auto started = std::chrono::steady_clock::now();

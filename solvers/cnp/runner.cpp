@@ -3,9 +3,11 @@
 // when the protocol is quiescent, or at the step limit.
 
 #include <chrono>
+#include <limits>
 #include <stdexcept>
 
 #include "model/error.hpp"
+#include "model/message_text.hpp"
 #include "scoring/path_score.hpp"
 #include "solvers/cnp/agent.hpp"
 #include "solvers/cnp/cnp.hpp"
@@ -31,16 +33,20 @@ std::optional<AnnounceOrder> parse_announce_order(const std::string& name) {
 }
 
 FailSpec parse_fail_spec(const std::string& text) {
-  const auto parse_int = [&](const std::string& s) {
-    if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos || s.size() > 15) {
-      throw std::invalid_argument("--fail: expected ID or ID@T (non-negative integers), got '" +
-                                  text + "'");
+  // Strict: decimal digits only, the id within int (no wrap-around: 2^32
+  // must not become agent 0), the time within 15 digits.
+  const auto parse_int = [&](const std::string& s, long long max) {
+    if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos || s.size() > 15 ||
+        std::stoll(s) > max) {
+      throw std::invalid_argument("--fail: expected ID or ID@T (non-negative integers, ID at most " +
+                                  std::to_string(std::numeric_limits<int>::max()) + "), got " +
+                                  quoted_for_message(text));
     }
     return std::stoll(s);
   };
   const auto at = text.find('@');
-  FailSpec spec{.agent_id = static_cast<int>(parse_int(text.substr(0, at)))};
-  if (at != std::string::npos) spec.time = parse_int(text.substr(at + 1));
+  FailSpec spec{.agent_id = static_cast<int>(parse_int(text.substr(0, at), std::numeric_limits<int>::max()))};
+  if (at != std::string::npos) spec.time = parse_int(text.substr(at + 1), 999'999'999'999'999);
   return spec;
 }
 
@@ -78,7 +84,7 @@ Solution solve(const Problem& problem, const Options& options) {
   }
   require_static_targets(problem, "cnp");
   if (!problem.network_connected()) {
-    throw UnsupportedError("method 'cnp' needs a connected communication network");
+    throw UnsupportedError("network", "method 'cnp' needs a connected communication network");
   }
   const auto started = std::chrono::steady_clock::now();
   const int na = problem.num_agents();

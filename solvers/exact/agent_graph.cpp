@@ -76,7 +76,7 @@ void require_exact_scores(const Problem& problem, const std::string& method) {
       const bool ni = problem.reward_non_increasing(j);
       const bool pl = reward_piecewise_linear(problem.task(j));
       if (!ni && !pl) {
-        throw UnsupportedError("method '" + method + "' does not support task " +
+        throw UnsupportedError(problem.task_path(j) + ".score", "method '" + method + "' does not support task " +
                                std::to_string(problem.task(j).id) + "'s " + describe_score(problem.task(j)) +
                                " score: its reward can increase in its window and is not piecewise " +
                                "linear, so no exact re-timing of a path containing it is available" +
@@ -87,7 +87,7 @@ void require_exact_scores(const Problem& problem, const std::string& method) {
     }
     if (rising != kNone && curved != kNone) {
       throw UnsupportedError(
-          "method '" + method + "' does not support agent " + std::to_string(problem.agent(i).id) +
+          problem.agent_path(i), "method '" + method + "' does not support agent " + std::to_string(problem.agent(i).id) +
           "'s mix of task " + std::to_string(problem.task(rising).id) + "'s " +
           describe_score(problem.task(rising)) + " score (its reward can increase in its window) and task " +
           std::to_string(problem.task(curved).id) + "'s " + describe_score(problem.task(curved)) +

@@ -44,7 +44,7 @@ std::vector<Column> single_task_columns(const Problem& problem) {
 void require_assignment(const Problem& problem, const std::string& method) {
   require_static_targets(problem, method);
   if (problem.max_bundle() != 1) {
-    throw UnsupportedError("method '" + method + "' solves only max_bundle = 1 (one task per agent); " +
+    throw UnsupportedError("max_bundle", "method '" + method + "' solves only max_bundle = 1 (one task per agent); " +
                            "this instance has max_bundle = " + std::to_string(problem.max_bundle()) +
                            ": use --method exact");
   }
@@ -53,7 +53,7 @@ void require_assignment(const Problem& problem, const std::string& method) {
     bool used = false;
     for (AgentIndex i = 0; i < problem.num_agents() && !used; ++i) used = problem.compatible(i, j);
     if (used && !timing::has_closed_form(t)) {
-      throw UnsupportedError("method '" + method + "' does not support task " + std::to_string(t.id) + "'s " +
+      throw UnsupportedError(problem.task_path(j) + ".score", "method '" + method + "' does not support task " + std::to_string(t.id) + "'s " +
                              describe_score(t) + " score: its best start time has no exact closed form; " +
                              "accepted: rewards non-increasing in their windows (any kind), piecewise-linear " +
                              "rewards (linear, piecewise, triangular revisit) and gaussian revisit with one " +

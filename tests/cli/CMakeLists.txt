@@ -7,7 +7,8 @@ foreach(scenario help_exits_0 usage_error_exits_2 unknown_method_exits_2 generat
     every_family_solves_and_verifies tampered_objective_fails_verify missing_agent_fails_verify
     import_c101 import_top networks_generate count_writes_folder campaign_writes_results
     campaign_survives_kill campaign_mpi_equals_single campaign_bad_config_exits_2
-    report_from_campaign bench_scaling_quick timing_audit)
+    report_from_campaign bench_scaling_quick timing_audit deep_json_refused magnitude_limits
+    integer_options_strict solver_refusals_name_path input_size_limit memory_linear_in_agents)
   add_test(NAME cli.${scenario} COMMAND bash ${CLI_TEST} ${scenario})
   set_tests_properties(cli.${scenario} PROPERTIES ENVIRONMENT "${CLI_ENV}" TIMEOUT 120)
 endforeach()

@@ -183,6 +183,131 @@ PY
     grep -q "frobnicate" "$work/out" || { cat "$work/out"; fail "option not named"; }
     expect 2 "$TEAMTASK" campaign "$TEST_DATA/bad/malformed_json.json" --out "$work/x"
     expect 2 "$TEAMTASK" campaign --preset nonsense --out "$work/x" ;;
+  deep_json_refused)
+    # 70,000 nested arrays crashed solve and verify (stack overflow).
+    # (an instance whose x- extension nests them; writing it back recursed).
+    "$TEAMTASK" generate --agents 2 --tasks 3 --out "$work/i.json" >/dev/null || fail generate
+    "$TEAMTASK" solve "$work/i.json" --method sga --out "$work/s.json" >/dev/null || fail solve
+    python3 - "$work" <<'PY'
+import sys
+w = sys.argv[1]
+text = open(w + "/i.json").read().rstrip().rstrip("}")
+open(w + "/deep.json", "w").write(text + ', "x-deep": ' + "[" * 70000 + "]" * 70000 + "}")
+open(w + "/deeps.json", "w").write("[" * 70000 + "]" * 70000)
+PY
+    expect 2 "$TEAMTASK" solve "$work/deep.json" --method sga --out "$work/t.json"
+    grep -q "deep.json: invalid JSON at byte [0-9]*: expected at most 64 nested arrays and objects (line [0-9]*, column [0-9]*)" "$work/out" || { cat "$work/out"; fail "depth not named"; }
+    [ ! -e "$work/t.json" ] || fail "output written for bad input"
+    expect 2 "$TEAMTASK" verify "$work/deep.json" "$work/s.json"
+    grep -q "deep.json: invalid JSON at byte" "$work/out" || { cat "$work/out"; fail "depth not named"; }
+    expect 2 "$TEAMTASK" verify "$work/i.json" "$work/deeps.json"
+    grep -q "deeps.json: invalid JSON at byte 65: expected at most 64 nested" "$work/out" || { cat "$work/out"; fail "depth not named"; }
+    python3 -c 'print("{\"format\": 1e999}")' >"$work/big.json"
+    expect 2 "$TEAMTASK" solve "$work/big.json" --method sga
+    grep -q "big.json: invalid JSON at byte 16: number overflow parsing '1e999' (line 1, column 16)" "$work/out" || { cat "$work/out"; fail "overflow position"; } ;;
+  magnitude_limits)
+    # 1e25 tripped a Clp assertion (SIGABRT) in lp-bound and exact.
+    python3 - "$work" <<'PY'
+import json, sys
+def inst(value, x):
+    return {"format": "teamtask-instance/1", "name": "m", "max_bundle": 2, "fuel_model": "path",
+            "agents": [{"id": 0, "type": "a", "avail": -1e9, "x": -x, "y": 0, "z": 0, "velocity": 1e9, "fuel": 1e-6},
+                       {"id": 1, "type": "a", "avail": 0, "x": x, "y": x, "z": x, "velocity": 1e9, "fuel": 0, "return_by": 1e9}],
+            "tasks": [{"id": 0, "type": "t", "value": value, "start": -1e9, "end": 1e9, "duration": 1e9, "x": x, "y": -x, "z": 0, "discount": 1e-9},
+                      {"id": 1, "type": "t", "value": value, "start": -1e9, "end": 1e9, "duration": 0, "x": -x, "y": x, "z": x, "discount": 0},
+                      {"id": 2, "type": "t", "value": 1, "start": 0, "end": 0, "duration": 0, "x": 0, "y": 0, "z": 0, "discount": 1e3}]}
+json.dump(inst(1e9, 1e9), open(sys.argv[1] + "/max.json", "w"))
+json.dump(inst(1e25, 1e9), open(sys.argv[1] + "/value.json", "w"))
+json.dump(inst(1e9, 1e25), open(sys.argv[1] + "/coord.json", "w"))
+PY
+    for m in lp-bound exact; do
+      expect 2 "$TEAMTASK" solve "$work/value.json" --method $m --out "$work/s.json"
+      grep -q "value.json: tasks\[0\].value: expected a value between 0 and 1e9, got 1e25" "$work/out" || { cat "$work/out"; fail "value limit"; }
+      expect 2 "$TEAMTASK" solve "$work/coord.json" --method $m --out "$work/s.json"
+      grep -q "coord.json: agents\[0\].x: expected a coordinate between -1e9 and 1e9, got -1e25" "$work/out" || { cat "$work/out"; fail "coordinate limit"; }
+    done
+    [ ! -e "$work/s.json" ] || fail "output written for bad input"
+    for m in exact lp-bound sga cbba cnp; do
+      expect 0 "$TEAMTASK" solve "$work/max.json" --method $m --out "$work/$m.json"
+      expect 0 "$TEAMTASK" verify "$work/max.json" "$work/$m.json"
+      python3 - "$work/$m.json" <<'PY' || fail "$m: objective not finite"
+import json, math, sys
+s = json.load(open(sys.argv[1]))
+assert isinstance(s["objective"], float) or isinstance(s["objective"], int), s["objective"]
+assert math.isfinite(s["objective"]) and s["objective"] >= 1e9, s["objective"]
+PY
+    done ;;
+  integer_options_strict)
+    "$TEAMTASK" generate --agents 3 --tasks 6 --out "$work/i.json" >/dev/null || fail generate
+    # 2^32 wrapped around to agent 0; -1 and 2^64+1 were accepted as seeds.
+    expect 2 "$TEAMTASK" solve "$work/i.json" --method cnp --fail 4294967296
+    grep -q -- "--fail: expected ID or ID@T" "$work/out" || { cat "$work/out"; fail "--fail not named"; }
+    expect 2 "$TEAMTASK" solve "$work/i.json" --method cnp --fail 0@9999999999999999
+    for seed in -1 18446744073709551616 18446744073709551617 1.5 0x10 " 3" +3; do
+      expect 2 "$TEAMTASK" solve "$work/i.json" --method cnp --seed "$seed"
+      grep -q -- "--seed: expected an integer between 0 and 18446744073709551615" "$work/out" || { cat "$work/out"; fail "--seed '$seed' not refused"; }
+      expect 2 "$TEAMTASK" generate --agents 3 --tasks 6 --seed "$seed" --out "$work/x.json"
+    done
+    expect 0 "$TEAMTASK" solve "$work/i.json" --method cnp --seed 18446744073709551615
+    expect 0 "$TEAMTASK" solve "$work/i.json" --method cnp --seed 010 --out "$work/s.json"
+    grep -q '"seed": "10"' "$work/s.json" || fail "010 not read as decimal 10"
+    expect 2 "$TEAMTASK" solve "$work/i.json" --method sga --threads 0x2
+    expect 2 "$TEAMTASK" solve "$work/i.json" --method sga --threads 100000
+    expect 2 "$TEAMTASK" solve "$work/i.json" --method cbba --max-rounds 2147483648
+    expect 2 "$TEAMTASK" generate --agents 4294967297 --tasks 6 --out "$work/x.json"
+    expect 2 "$TEAMTASK" generate --agents 3 --tasks -1 --out "$work/x.json"
+    expect 2 "$TEAMTASK" generate --agents 3 --tasks 6 --max-bundle 0 --out "$work/x.json"
+    expect 2 "$TEAMTASK" generate --agents 3 --tasks 6 --count 0 --out "$work/x.json"
+    expect 2 "$TEAMTASK" import --format top "$BENCHMARKS/top_chao/Set_21_234/p2.2.a.txt" --vehicles 4294967297 --out "$work/x.json"
+    [ ! -e "$work/x.json" ] || fail "output written for a bad option" ;;
+  solver_refusals_name_path)
+    python3 - "$work" <<'PY'
+import json, sys
+agent = lambda i, x: {"id": i, "type": "a", "avail": 0, "x": x, "y": 0, "z": 0, "velocity": 10, "fuel": 0}
+task = lambda i, x, **kw: dict({"id": i, "type": "t", "value": 10, "start": 0, "end": 1000, "duration": 1,
+                                 "x": x, "y": 0, "z": 0, "discount": 0}, **kw)
+base = {"format": "teamtask-instance/1", "name": "r", "max_bundle": 2, "fuel_model": "constant",
+        "agents": [agent(1, 0), agent(0, 50)], "tasks": [task(5, 10), task(2, 20)]}
+def save(name, **changes):
+    json.dump(dict(base, **changes), open(sys.argv[1] + "/" + name, "w"))
+save("split.json", network={"kind": "edges", "edges": []})
+save("bundle.json")
+gauss = {"kind": "revisit", "peaks": [{"time": 500, "width": 100}]}
+save("score.json", tasks=[task(5, 10), task(2, 20, score=gauss)])
+save("moving.json", tasks=[task(5, 10), task(2, 20, vx=1, vy=0, vz=0)])
+PY
+    for m in cbba cnp; do
+      expect 2 "$TEAMTASK" solve "$work/split.json" --method $m --out "$work/s.json"
+      grep -q "split.json: network: " "$work/out" || { cat "$work/out"; fail "$m: network not named"; }
+    done
+    expect 2 "$TEAMTASK" solve "$work/bundle.json" --method assignment --out "$work/s.json"
+    grep -q "bundle.json: max_bundle: method 'assignment' solves only max_bundle = 1" "$work/out" || { cat "$work/out"; fail "max_bundle not named"; }
+    expect 2 "$TEAMTASK" solve "$work/score.json" --method exact --out "$work/s.json"
+    grep -q "score.json: tasks\[1\].score: method 'exact' does not support task 2" "$work/out" || { cat "$work/out"; fail "score not named"; }
+    for m in sga cbba cnp exact lp-bound; do
+      expect 2 "$TEAMTASK" solve "$work/moving.json" --method $m --out "$work/s.json"
+      grep -q "moving.json: tasks\[1\].vx: method '$m' does not support moving targets" "$work/out" || { cat "$work/out"; fail "$m: moving task not named"; }
+    done
+    [ ! -e "$work/s.json" ] || fail "output written for a refused instance" ;;
+  input_size_limit)
+    # solve /dev/zero read without limit.
+    TEAMTASK_MAX_INPUT_BYTES=100000 expect 2 "$TEAMTASK" solve /dev/zero --method sga
+    grep -q "/dev/zero: cannot read: expected at most 100000 bytes (TEAMTASK_MAX_INPUT_BYTES), got more" "$work/out" || { cat "$work/out"; fail "/dev/zero not refused"; }
+    "$TEAMTASK" generate --agents 3 --tasks 6 --out "$work/i.json" >/dev/null || fail generate
+    TEAMTASK_MAX_INPUT_BYTES=100 expect 2 "$TEAMTASK" solve "$work/i.json" --method sga
+    grep -q "i.json: cannot read: expected at most 100 bytes" "$work/out" || { cat "$work/out"; fail "large file not refused"; }
+    TEAMTASK_MAX_INPUT_BYTES=100 expect 2 "$TEAMTASK" import --format top "$BENCHMARKS/top_chao/Set_21_234/p2.2.a.txt" --out "$work/x.json"
+    TEAMTASK_MAX_INPUT_BYTES=lots expect 2 "$TEAMTASK" solve "$work/i.json" --method sga
+    grep -q "TEAMTASK_MAX_INPUT_BYTES: expected a byte count >= 1" "$work/out" || { cat "$work/out"; fail "bad limit not refused"; }
+    TEAMTASK_MAX_INPUT_BYTES=1000000 expect 0 "$TEAMTASK" solve "$work/i.json" --method sga ;;
+  memory_linear_in_agents)
+    # Peak memory was quadratic in the agents (450 MB for 10,000).
+    command -v /usr/bin/time >/dev/null || { echo "no /usr/bin/time"; exit 0; }
+    /usr/bin/time -f "%M" -o "$work/rss" "$TEAMTASK" generate --agents 10000 --tasks 100 --out "$work/g.json" >/dev/null || fail generate
+    [ "$(cat "$work/rss")" -lt 200000 ] || fail "generate --agents 10000 peaked at $(cat "$work/rss") kB"
+    /usr/bin/time -f "%M" -o "$work/rss" "$TEAMTASK" import --format toptw "$BENCHMARKS/optw_toptw/c_r_rc_100_100/c101.txt" --vehicles 10000 --out "$work/c.json" >/dev/null || fail import
+    [ "$(cat "$work/rss")" -lt 200000 ] || fail "import --vehicles 10000 peaked at $(cat "$work/rss") kB"
+    expect 0 "$TEAMTASK" solve "$work/c.json" --method sga --out "$work/s.json" ;;
   bad_fixture)
     fixture=$1; json_path=$2
     expect 2 "$TEAMTASK" solve "$TEST_DATA/bad/$fixture" --method sga --out "$work/s.json"

@@ -109,8 +109,9 @@ TEST(ProblemJson, MessagesHaveTheDocumentedForm) {
             "x.json: a: expected each key once, got a duplicate key");
   EXPECT_EQ(error_of(R"({"a": [0, {"b": 1, "b": 2}]})"),
             "x.json: a[1].b: expected each key once, got a duplicate key");
-  EXPECT_EQ(error_of(doc(R"(, "x-big": 1e400)")),
-            "x.json: invalid JSON: number overflow parsing '1e400'");
+  EXPECT_EQ(error_of(doc(R"(, "x-big": 1e400)")).substr(0, 32), "x.json: invalid JSON at byte 419");
+  EXPECT_NE(error_of(doc(R"(, "x-big": 1e400)")).find("number overflow parsing '1e400' (line 5, column"),
+            std::string::npos);
   EXPECT_EQ(error_of(doc(R"(, "network": {"kind": "edges", "edges": [[0, 1, 2]]})")),
             "x.json: network.edges[0]: expected a pair [agent id, agent id], got an array of 3");
   EXPECT_EQ(error_of(doc(R"(, "network": {"kind": "edges", "edges": [[0, "1"]]})")),
@@ -216,14 +217,15 @@ TEST(ProblemJson, RoundTripKeepsEveryFeatureAndEveryBit) {
   d.max_bundle = 5;
   d.fuel_model = FuelModel::path;
   d.distance = DistanceRule{.round = Rounding::floor, .decimals = 1};
-  d.network = Network{.kind = Network::Kind::range, .range = 1.0 / 3.0, .edges = {}};
+  // A range beyond 2^53 is written as a double, not an integer.
+  d.network = Network{.kind = Network::Kind::range, .range = 9007199254740994.0, .edges = {}};
   d.agents.push_back(Agent{.id = 4,
                            .type = "car",
                            .avail = 0.1,
-                           .start = {1e-300, -0.0, 2e300},
+                           .start = {1e-300, -0.0, 987654321.98765432},  // within the limits (docs/formats.md)
                            .velocity = 123456789.123456789,
                            .fuel = 0.0,
-                           .return_by = 9007199254740993.0,
+                           .return_by = 999999999.99999994,
                            .return_to = Point{1, 2, 3}});
   d.agents.push_back(Agent{.id = 1,
                            .type = "quad",
@@ -244,7 +246,7 @@ TEST(ProblemJson, RoundTripKeepsEveryFeatureAndEveryBit) {
                          .vel = Point{-1, 0.5, 1e-9}});
   d.tasks.push_back(Task{.id = 2,
                          .type = "rescue",
-                         .value = 1e15 + 0.5,
+                         .value = 999999999.5,
                          .start = 0,
                          .end = 0,
                          .duration = 2.5,
