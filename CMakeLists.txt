@@ -21,12 +21,25 @@ endif()
 option(TEAMTASK_BUILD_TESTS "Build the test suite" ON)
 option(TEAMTASK_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
 option(TEAMTASK_WERROR "Treat warnings as errors" OFF)
+# libFuzzer targets of the input readers (tests/fuzz, scripts/fuzz.sh): clang
+# only; instruments every library with ASan, UBSan and fuzzer coverage. Use a
+# separate build folder (build-fuzz) and build only the fuzz_* targets.
+option(TEAMTASK_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(TEAMTASK_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "TEAMTASK_FUZZ needs clang (libFuzzer), got ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 add_library(teamtask_warnings INTERFACE)
 target_compile_options(teamtask_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
   -Wconversion -Wno-sign-conversion -Wno-missing-field-initializers
   -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual
-  -Wno-restrict)  # GCC 12 false positives in std::string concatenation (GCC bug 105329)
+  # GCC 12 false positives in std::string concatenation (GCC bug 105329)
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 if(TEAMTASK_WERROR)
   target_compile_options(teamtask_warnings INTERFACE -Werror)
 endif()
@@ -50,6 +63,9 @@ add_subdirectory(verify)
 add_subdirectory(report)
 add_subdirectory(solvers)
 add_subdirectory(cli)
+if(TEAMTASK_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(TEAMTASK_BUILD_TESTS)
   enable_testing()

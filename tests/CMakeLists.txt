@@ -22,3 +22,8 @@ foreach(module model io timing scoring instances verify solvers cli report)
     add_subdirectory(${module})
   endif()
 endforeach()
+# The fuzz targets replaying their corpus (a libFuzzer build adds tests/fuzz
+# from the top level instead).
+if(NOT TEAMTASK_FUZZ)
+  add_subdirectory(fuzz)
+endif()
