@@ -55,7 +55,11 @@ auto with_retime(std::function<Solution(const Problem&, const MethodOptions&)> r
 
 std::vector<std::string> MethodOptions::validate() const {
   std::vector<std::string> problems;
-  if (!(time_limit_s > 0.0)) problems.emplace_back("--time-limit must be > 0");
+  // Bounded: a limit of 1e308 s overflowed the solvers' clock deadline
+  // (a past deadline, so "feasible" at once instead of "optimal").
+  if (!(time_limit_s > 0.0 && time_limit_s <= kMaxTimeLimit)) {
+    problems.emplace_back("--time-limit must be > 0 and at most 1e9 s");
+  }
   if (threads < 1) problems.emplace_back("--threads must be >= 1");
   if (max_rounds < 0) problems.emplace_back("--max-rounds must be >= 0");
   if (timing != "optimal" && timing != "earliest") {

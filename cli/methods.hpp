@@ -11,6 +11,9 @@
 
 namespace teamtask::cli {
 
+/// Largest --time-limit (s, about 31 years): longer limits overflow a clock deadline.
+inline constexpr double kMaxTimeLimit = 1e9;
+
 /// Options shared by the methods; each method reads those that apply to it.
 struct MethodOptions {
   double time_limit_s = 60.0;  ///< wall-clock limit of exact methods (s)

@@ -251,6 +251,11 @@ PY
     expect 0 "$TEAMTASK" solve "$work/i.json" --method cnp --seed 18446744073709551615
     expect 0 "$TEAMTASK" solve "$work/i.json" --method cnp --seed 010 --out "$work/s.json"
     grep -q '"seed": "10"' "$work/s.json" || fail "010 not read as decimal 10"
+    # A limit of 1e308 s overflowed the deadline: "feasible" at once.
+    for limit in 1e308 inf nan 0 -1; do
+      expect 2 "$TEAMTASK" solve "$work/i.json" --method exact --time-limit $limit
+    done
+    grep -q -- "--time-limit must be > 0 and at most 1e9 s" "$work/out" || { cat "$work/out"; fail "--time-limit not refused"; }
     expect 2 "$TEAMTASK" solve "$work/i.json" --method sga --threads 0x2
     expect 2 "$TEAMTASK" solve "$work/i.json" --method sga --threads 100000
     expect 2 "$TEAMTASK" solve "$work/i.json" --method cbba --max-rounds 2147483648
