@@ -11,12 +11,21 @@
 
 namespace teamtask::cli {
 
+/// Largest --time-limit (s, about 31 years): longer limits overflow a clock deadline.
+inline constexpr double kMaxTimeLimit = 1e9;
+
 /// Options shared by the methods; each method reads those that apply to it.
 struct MethodOptions {
   double time_limit_s = 60.0;  ///< wall-clock limit of exact methods (s)
   int threads = 1;             ///< worker threads (results never depend on it)
   int max_rounds = 0;          ///< CBBA/CNP round limit; 0 = the method's default
+  /// exact/lp-bound deterministic work limits (docs/exact.md "Work limits"; 0: none).
+  long long max_labels = 0;
+  int max_nodes = 0;
+  long long max_columns = 0;
+  int max_cg_rounds = 0;
   bool bid_warping = false;    ///< CBBA bid warping (SPEC 3)
+  bool no_stale_release = false;  ///< CBBA: the seed's release rule alone (--no-stale-release)
   std::uint64_t seed = 1;      ///< random seed of stochastic methods (message loss...)
   bool subcontract = false;    ///< CNP: sub-contracting passes (--subcontract)
   double message_loss = 0.0;   ///< CNP: per-hop loss probability (--message-loss P)

@@ -27,9 +27,27 @@ class InputError : public std::runtime_error {
 
 /// A method cannot handle a (valid) instance, e.g. moving targets before they
 /// are supported, or a disconnected network for a decentralized method. Exit 2.
+/// `path` is the JSON path of what the method refuses ("network",
+/// "max_bundle", "tasks[3].score", counted in file order as in ModelError;
+/// empty when no single value is to blame); the CLI prefixes it and the file
+/// name: "inst.json: network: method 'cnp' needs a connected ...".
 class UnsupportedError : public std::runtime_error {
  public:
   explicit UnsupportedError(const std::string& what) : std::runtime_error(what) {}
+  UnsupportedError(std::string path, const std::string& what)
+      : std::runtime_error(what), path_(std::move(path)) {}
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+/// A broken internal invariant that the program detected instead of hiding,
+/// e.g. a proved upper bound below a verified objective. The message names
+/// the numbers involved. The CLI maps it to exit status 3 ("internal error").
+class InternalError : public std::logic_error {
+ public:
+  explicit InternalError(const std::string& what) : std::logic_error(what) {}
 };
 
 }  // namespace teamtask

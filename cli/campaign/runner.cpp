@@ -2,10 +2,14 @@
 
 #include <unistd.h>
 
+#include <charconv>
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
+#include <cstdlib>
+#include <optional>
 #include <deque>
+#include <exception>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -13,6 +17,7 @@
 #include <thread>
 
 #include "cli/campaign/jobs.hpp"
+#include "cli/campaign/metadata.hpp"
 #include "cli/campaign/summary.hpp"
 #include "cli/campaign/transport.hpp"
 #include "io/json_io.hpp"
@@ -94,58 +99,115 @@ struct ResultQueue {
   std::size_t finished_workers = 0;
 };
 
-std::string run_job(const Job& job, const InstanceEntry& instance, const MethodEntry& method) {
+std::string run_job(const InstanceEntry& instance, const MethodEntry& method) {
   Solution solution = method.info->run(instance.problem, method.options);
   for (const auto& [key, value] : method.spec.options) solution.options[key] = value;
   return io::solution_to_json(to_record(instance.problem, solution));
-  (void)job;
+}
+
+/// The test hook of docs/campaign.md: TEAMTASK_TEST_RANK_EXIT=R:K makes rank
+/// R end abruptly (std::_Exit, no MPI_Finalize) once it has committed its
+/// K-th job, as a crash or `kill -9` would. committed() is called under the
+/// result queue's lock.
+class ExitHook {
+ public:
+  explicit ExitHook(int rank) {
+    const char* value = std::getenv("TEAMTASK_TEST_RANK_EXIT");
+    if (value == nullptr) return;
+    const std::string text = value;
+    const auto colon = text.find(':');
+    int r = -1;
+    std::size_t k = 0;
+    auto whole = [](const std::string& part, auto& number) {
+      const char* end = part.data() + part.size();
+      const auto [ptr, error] = std::from_chars(part.data(), end, number);
+      return !part.empty() && error == std::errc() && ptr == end;
+    };
+    if (colon == std::string::npos || !whole(text.substr(0, colon), r) ||
+        !whole(text.substr(colon + 1), k) || r < 0 || k == 0) {
+      throw InputError("TEAMTASK_TEST_RANK_EXIT: expected RANK:K with K >= 1, got '" + text + "'");
+    }
+    if (r == rank) after_ = k;
+  }
+  void committed() {
+    if (after_ != 0 && ++done_ == after_) std::_Exit(70);
+  }
+
+ private:
+  std::size_t after_ = 0;
+  std::size_t done_ = 0;
+};
+
+void print_findings(const std::vector<report::Finding>& findings) {
+  if (findings.empty()) return;
+  std::cerr << "campaign: " << findings.size()
+            << " error(s) in results.csv (unverified rows, objectives above a proved optimum or "
+               "bound; left out of every statistic, with their instances' rows if contradicted):\n";
+  for (const report::Finding& f : findings) {
+    std::cerr << "  " << report::to_string(f.kind) << ": " << f.message << "\n";
+  }
 }
 
 }  // namespace
 
-int run_campaign(const Config& config, const RunOptions& options) {
+Outcome run_campaign(const Config& config, const RunOptions& options) {
   Transport transport;
   const bool writer = transport.rank() == 0;
   const fs::path out(options.out_dir);
-  if (writer) {
-    fs::create_directories(out / "instances");
-    fs::create_directories(out / "solutions");
-    remove_stale_temporaries(out);
-    remove_stale_temporaries(out / "solutions");
-  }
-
   const std::vector<InstanceEntry> instances = expand_instances(config, options.out_dir);
   std::vector<std::string> skipped;
   const std::vector<MethodEntry> methods =
       resolve_methods(config, options.skip_unknown_methods, skipped);
   const std::vector<Job> jobs = expand_jobs(instances, methods, options.out_dir);
-  if (writer) {
-    for (const std::string& label : skipped) {
-      std::cerr << "campaign: method " << label << " is not in this build; skipped\n";
-    }
-    for (const InstanceEntry& e : instances) write_if_changed(e.file, io::problem_to_json(e.problem));
-  }
+  ExitHook exit_hook(transport.rank());
 
-  // A job is finished when its solution file exists and parses.
+  // Rank 0 prepares the folder and decides which jobs are pending (a job is
+  // finished when its solution file exists and parses; its folder is the
+  // campaign's), then tells the other ranks: the list, or that it failed.
   std::map<std::size_t, Row> rows;
   std::vector<std::size_t> pending;
-  for (std::size_t k = 0; k < jobs.size(); ++k) {
-    const Job& job = jobs[k];
-    bool done = false;
-    if (fs::exists(job.solution_file)) {
-      try {
-        const SolutionRecord record = io::read_solution(job.solution_file);
-        if (writer) {
-          rows[k] = make_row(job, k, instances[job.instance], methods[job.method], record);
-        }
-        done = true;
-      } catch (const InputError&) {
-        // corrupt or foreign: run the job again
+  std::optional<Metadata> metadata;
+  std::exception_ptr failure;
+  if (writer) {
+    try {
+      // A foreign campaign.json stops the run before anything is written.
+      metadata.emplace((out / "campaign.json").string(), config.name, options.preset,
+                       options.config_json,
+                       RunInfo{.ranks = transport.size(), .threads = options.jobs,
+                               .jobs = jobs.size()});
+      fs::create_directories(out / "instances");
+      fs::create_directories(out / "solutions");
+      remove_stale_temporaries(out);
+      remove_stale_temporaries(out / "solutions");
+      for (const std::string& label : skipped) {
+        std::cerr << "campaign: method " << label << " is not in this build; skipped\n";
       }
+      for (const InstanceEntry& e : instances) write_if_changed(e.file, io::problem_to_json(e.problem));
+      for (std::size_t k = 0; k < jobs.size(); ++k) {
+        const Job& job = jobs[k];
+        bool done = false;
+        if (fs::exists(job.solution_file)) {
+          try {
+            const SolutionRecord record = io::read_solution(job.solution_file);
+            rows[k] = make_row(job, k, instances[job.instance], methods[job.method], record);
+            done = true;
+          } catch (const InputError&) {
+            // corrupt or foreign: run the job again
+          }
+        }
+        if (!done) pending.push_back(k);
+      }
+      metadata->set_pending(pending.size());
+      metadata->write();
+    } catch (...) {
+      failure = std::current_exception();
     }
-    if (!done) pending.push_back(k);
   }
-  transport.barrier();  // every rank has the same view of what is pending
+  if (!transport.broadcast(pending, failure != nullptr)) {
+    if (failure) std::rethrow_exception(failure);
+    return {};  // rank 0 failed and says why
+  }
+  if (!writer) fs::create_directories(out / "solutions");  // a folder of this machine's own
   if (writer && !options.quiet) {
     std::cerr << "campaign " << config.name << ": " << instances.size() << " instances, "
               << jobs.size() << " jobs, " << (jobs.size() - pending.size())
@@ -168,6 +230,8 @@ int run_campaign(const Config& config, const RunOptions& options) {
     for (const auto& [k, row] : rows) all.push_back(row);
     io::write_file_atomic(results_file, results_csv(std::move(all)));
   };
+  // Rank 0 records every result: its own (already on disk) and the other
+  // ranks' (written again here unless the folder is shared and has it).
   const ResultSink sink = [&](std::size_t k, const std::string& json) {
     const Job& job = jobs[k];
     const std::string label = instances[job.instance].name + " " + methods[job.method].spec.label();
@@ -176,7 +240,7 @@ int run_campaign(const Config& config, const RunOptions& options) {
       progress.job_done(label + "  FAILED");
       return;
     }
-    io::write_file_atomic(job.solution_file, json);
+    write_if_changed(job.solution_file, json);
     const SolutionRecord record = io::parse_solution(json, job.solution_file);
     rows[k] = make_row(job, k, instances[job.instance], methods[job.method], record);
     write_results();
@@ -184,7 +248,8 @@ int run_campaign(const Config& config, const RunOptions& options) {
   };
   if (writer) write_results();
 
-  // Worker threads solve; this thread delivers (rank 0 writes, others send).
+  // Worker threads solve and write each solution file; this thread delivers
+  // (rank 0 records, others send).
   ResultQueue queue;
   std::atomic<std::size_t> next{0};
   const int workers = std::max(1, std::min<int>(options.jobs, static_cast<int>(mine.size())));
@@ -198,12 +263,17 @@ int run_campaign(const Config& config, const RunOptions& options) {
         const Job& job = jobs[k];
         std::string json;
         try {
-          json = run_job(job, instances[job.instance], methods[job.method]);
+          json = run_job(instances[job.instance], methods[job.method]);
+          // Each rank commits each finished job at once, so that a rank that
+          // dies, or an mpirun that ends the job, never loses a finished one.
+          io::write_file_atomic(job.solution_file, json);
         } catch (const std::exception& e) {
           std::cerr << "\ncampaign: " << instances[job.instance].name << " "
                     << methods[job.method].spec.label() << " failed: " << e.what() << "\n";
+          json.clear();
         }
         const std::lock_guard lock(queue.mutex);
+        exit_hook.committed();
         queue.items.emplace_back(k, std::move(json));
         queue.ready.notify_one();
       }
@@ -235,15 +305,24 @@ int run_campaign(const Config& config, const RunOptions& options) {
   }
   for (std::thread& t : threads) t.join();
   transport.finish(sink);
-  if (!writer) return 0;
+  if (!writer) return {};
 
-  write_results();
   std::vector<Row> all;
-  for (const auto& [k, row] : rows) all.push_back(row);
-  if (!options.quiet) {
-    std::cout << summary_table(results_csv(all)) << "\nresults: " << results_file << "\n";
+  for (const auto& [k, row] : rows) {
+    if (!row.verified) {
+      std::cerr << "campaign: " << jobs[k].solution_file << ": not verified: " << row.violation << "\n";
+    }
+    all.push_back(row);
   }
-  return failed;
+  const std::string csv = results_csv(std::move(all));
+  io::write_file_atomic(results_file, csv);
+  Outcome outcome{.failed = failed, .findings = audit_findings(csv, results_file)};
+  metadata->finish(static_cast<std::size_t>(failed), outcome.findings.size());
+  if (!options.quiet) {
+    std::cout << summary_table(csv, results_file) << "\nresults: " << results_file << "\n";
+  }
+  print_findings(outcome.findings);
+  return outcome;
 }
 
 }  // namespace teamtask::cli::campaign

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # cli_test.sh SCENARIO [ARGS...]: one end-to-end scenario of the teamtask CLI.
-# Environment: TEAMTASK (the executable), TEST_DATA, BENCHMARKS.
+# Environment: TEAMTASK (the executable), TEST_DATA, BENCHMARKS, MPIEXEC,
+# TEAMTASK_SOURCE (the source tree).
 set -uo pipefail
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -147,11 +148,26 @@ PY
     done_before=$(ls "$work/cut/solutions" | grep -vc '\.tmp\.' || true)
     echo "killed with $done_before of 24 solutions on disk"
     # Whatever is on disk is whole: results.csv parses row by row.
-    awk -F, 'NR > 1 && NF != 23 { exit 1 }' "$work/cut/results.csv" || fail "corrupt row after kill"
+    awk -F, 'NR == 1 { n = NF } NR > 1 && NF != n { exit 1 }' "$work/cut/results.csv" || fail "corrupt row after kill"
     "$TEAMTASK" campaign "$config" --out "$work/cut" --quiet || fail "resumed run"
     cut -d, -f18 --complement "$work/full/results.csv" >"$work/a.csv"
     cut -d, -f18 --complement "$work/cut/results.csv" >"$work/b.csv"
     cmp -s "$work/a.csv" "$work/b.csv" || { diff "$work/a.csv" "$work/b.csv" | head; fail "resumed results differ"; } ;;
+  campaign_jobs_equal_single)
+    # docs/exact.md "Work limits": the smoke preset's results, exact and
+    # lp-bound included, are the same with --jobs 1 and with --jobs 2 under
+    # extra load, apart from the runtime column.
+    expect 0 "$TEAMTASK" campaign --preset smoke --out "$work/one" --quiet
+    ( end=$((SECONDS + 60)); while [ $SECONDS -lt $end ]; do :; done ) &
+    hog=$!
+    expect 0 "$TEAMTASK" campaign --preset smoke --out "$work/two" --jobs 2 --quiet
+    kill $hog 2>/dev/null; wait $hog 2>/dev/null || true
+    col=$(head -1 "$work/one/results.csv" | tr ',' '\n' | grep -n '^runtime_s$' | cut -d: -f1)
+    [ -n "$col" ] || fail "no runtime_s column"
+    cut -d, -f"$col" --complement "$work/one/results.csv" >"$work/a.csv"
+    cut -d, -f"$col" --complement "$work/two/results.csv" >"$work/b.csv"
+    cmp -s "$work/a.csv" "$work/b.csv" || { diff "$work/a.csv" "$work/b.csv" | head; fail "--jobs 2 results differ"; }
+    grep -q ",exact," "$work/a.csv" || fail "no exact rows" ;;
   campaign_mpi_equals_single)
     # The smoke preset (every method) on 2 MPI ranks equals the 1-process run.
     [ -n "${MPIEXEC:-}" ] || { echo "no MPI in this build"; exit 0; }
@@ -165,6 +181,133 @@ PY
     [ "$rows" -ge 30 ] || fail "smoke campaign has only $rows rows"
     [ "$(ls "$work/two/solutions" | wc -l)" -eq "$rows" ] || fail "2-rank run wrote $(ls "$work/two/solutions" | wc -l) solutions for $rows rows"
     ! grep -q ",no$" "$work/two/results.csv" || fail "unverified row" ;;
+  campaign_unverified_exits_1)
+    # A tampered solution is an unverified row: no gap, in no statistic, exit 1 naming it.
+    config="$TEST_DATA/campaign/tiny.json"
+    expect 0 "$TEAMTASK" campaign "$config" --out "$work/c" --quiet
+    victim=$(ls "$work/c/solutions" | head -1)
+    sed -i -E 's/"objective": ([-0-9.e+]+)/"objective": 1e9/' "$work/c/solutions/$victim"
+    expect 1 "$TEAMTASK" campaign "$config" --out "$work/c"
+    grep -q "unverified: ${victim%%.*}: sga" "$work/out" || fail "unverified row not listed"
+    grep -q "not verified: objective" "$work/out" || fail "the checker's reason not given"
+    grep -Eq "^sga +9 .* 8/9 +1$" "$work/out" || fail "summary does not leave the row out"
+    awk -F, -v inst="${victim%%.*}" '$1 == inst && ($17 != "" || $22 != "no") { exit 1 }' \
+      "$work/c/results.csv" || fail "the unverified row has a gap or says verified" ;;
+  campaign_above_optimum_exits_1)
+    # A verified objective above a proved optimum is an error naming both numbers.
+    config="$TEST_DATA/campaign/contradiction.json"
+    expect 0 "$TEAMTASK" campaign "$config" --out "$work/c" --quiet
+    sga="$work/c/solutions/uniform-a3-t8-s1-L3-constant-full.sga.json"
+    sed -i 's/"status": "converged"/"status": "optimal"/' "$sga"  # a false optimum
+    expect 1 "$TEAMTASK" campaign "$config" --out "$work/c" --quiet
+    grep -q "above_optimum: uniform-a3-t8-s1-L3-constant-full: cnp" "$work/out" || fail "not listed"
+    grep -q "exceeds the optimum 226.8921609509207 proved by sga" "$work/out" || fail "numbers not named"
+    expect 0 "$TEAMTASK" report "$work/c"
+    grep -q "above_optimum" "$work/c/report.md" || fail "report does not list the finding" ;;
+  campaign_mpi_rank_dies)
+    # A rank that dies abruptly (test hook: rank R exits after its K-th job)
+    # ends the MPI job; every job any rank finished is on disk and whole, and
+    # a rerun finishes the campaign with the results of an uninterrupted run.
+    [ -n "${MPIEXEC:-}" ] || { echo "no MPI in this build"; exit 0; }
+    config="$TEST_DATA/campaign/ranks.json"
+    export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+    expect 0 "$TEAMTASK" campaign "$config" --out "$work/full" --quiet
+    # Jobs alternate sga, cbba; 2 ranks deal them round-robin, so rank 1 runs
+    # every cbba job: it dies after the first three (uniform seeds 1-3).
+    for dying in 1 0; do
+      out="$work/cut$dying"
+      TEAMTASK_TEST_RANK_EXIT=$dying:3 "$MPIEXEC" --oversubscribe -np 2 -x TEAMTASK_TEST_RANK_EXIT \
+        "$TEAMTASK" campaign "$config" --out "$out" --quiet >"$work/out" 2>&1 &&
+        fail "rank $dying died but the job exited 0"
+      if [ "$dying" = 1 ]; then
+        for s in 1 2 3; do
+          [ -e "$out/solutions/uniform-a3-t8-s$s-L3-constant-full.cbba.json" ] ||
+            fail "rank 1 finished cbba on seed $s before dying, but its solution is lost"
+        done
+        [ ! -e "$out/solutions/uniform-a3-t8-s4-L3-constant-full.cbba.json" ] ||
+          fail "rank 1 died after 3 jobs, yet its 4th is on disk"
+      else
+        [ "$(ls "$out/solutions" | grep -c '\.sga\.json$')" -ge 3 ] || fail "rank 0's 3 jobs lost"
+      fi
+      kept=$(ls "$out/solutions" | grep -vc '\.tmp\.' || true)
+      echo "rank $dying died: $kept of 16 solutions on disk"
+      for s in "$out"/solutions/*.json; do
+        inst="$out/instances/$(basename "$s" | sed -E 's/\.(sga|cbba)\.json$//').json"
+        expect 0 "$TEAMTASK" verify "$inst" "$s"
+      done
+      # Rerun on 2 ranks after rank 1 died, on 1 process after rank 0 died.
+      launcher=("$MPIEXEC" --oversubscribe -np 2); [ "$dying" = 0 ] && launcher=()
+      expect 0 "${launcher[@]}" "$TEAMTASK" campaign "$config" --out "$out"
+      grep -q "$kept already done, $((16 - kept)) to run" "$work/out" || { cat "$work/out"; fail "rerun did not skip the $kept finished jobs"; }
+      cut -d, -f18 --complement "$work/full/results.csv" >"$work/a.csv"
+      cut -d, -f18 --complement "$out/results.csv" >"$work/b.csv"
+      cmp -s "$work/a.csv" "$work/b.csv" || { diff "$work/a.csv" "$work/b.csv" | head; fail "resumed results differ"; }
+    done ;;
+  gap_flags_objective_above_reference)
+    # An objective above a proved optimum is flagged in the row, never a
+    # negative gap; an unverified solution is never the reference.
+    "$TEAMTASK" generate --family uniform --agents 3 --tasks 8 --max-bundle 3 --seed 1 --out "$work/i.json" >/dev/null || fail generate
+    "$TEAMTASK" solve "$work/i.json" --method sga --out "$work/sga.json" >/dev/null || fail "solve sga"
+    "$TEAMTASK" solve "$work/i.json" --method cnp --out "$work/cnp.json" >/dev/null || fail "solve cnp"
+    python3 - "$work/sga.json" "$work/cnp.json" <<'PY' || fail "this test needs cnp above sga on this instance"
+import json, sys
+a, b = (json.load(open(f))["objective"] for f in sys.argv[1:3])
+sys.exit(0 if b > a * (1 + 1e-3) else 1)
+PY
+    sed 's/"status": "converged"/"status": "optimal"/' "$work/sga.json" >"$work/false-opt.json"
+    "$TEAMTASK" gap "$work/i.json" "$work/false-opt.json" "$work/cnp.json" --csv >"$work/gap.csv" 2>"$work/err"
+    [ $? -eq 1 ] || fail "an objective above the optimum did not exit 1"
+    grep -q ",above_optimum,$work/cnp.json$" "$work/gap.csv" || { cat "$work/gap.csv"; fail "row not flagged"; }
+    ! cut -d, -f6 "$work/gap.csv" | grep -q -- "^-" || { cat "$work/gap.csv"; fail "a negative gap was printed"; }
+    grep -q "exceeds the optimum" "$work/err" || fail "no message naming both numbers"
+    sed -E 's/"objective": ([-0-9.e+]+)/"objective": 1e9/' "$work/false-opt.json" >"$work/tampered.json"
+    expect 2 "$TEAMTASK" gap "$work/i.json" "$work/tampered.json" "$work/cnp.json"
+    grep -q "not verified, so no reference" "$work/out" || fail "an invalid solution was taken as the reference"
+    expect 1 "$TEAMTASK" gap "$work/i.json" "$work/cnp.json" --reference "$work/tampered.json"
+    grep -q "the reference is not verified" "$work/out" || fail "an invalid --reference was accepted" ;;
+  campaign_records_format_and_runs)
+    # campaign.json names the format, the build and every run; results.csv has
+    # the statistics columns; report reads format 2 and the format-1 baselines.
+    config="$TEST_DATA/campaign/tiny.json"
+    expect 0 "$TEAMTASK" campaign "$config" --out "$work/c" --quiet
+    expect 0 "$TEAMTASK" campaign "$config" --out "$work/c" --quiet
+    version=$("$TEAMTASK" --version | sed 's/^teamtask //')
+    python3 - "$work/c/campaign.json" "$version" <<'PY' || fail "campaign.json content"
+import json, re, sys
+d = json.load(open(sys.argv[1]))
+assert d["format"] == "teamtask-results/2", d["format"]
+assert d["campaign"] == "tiny" and d["preset"] is None, d
+assert d["config"]["format"] == "teamtask-campaign/1", d["config"]
+assert len(d["runs"]) == 2, d["runs"]
+for run in d["runs"]:
+    assert run["version"] == sys.argv[2], run
+    assert run["commit"] == "unknown" or re.fullmatch(r"[0-9a-f]{40}", run["commit"]), run
+    assert run["host"] and re.fullmatch(r"\d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ", run["started"]), run
+    assert run["ended"] and run["failed"] == 0 and run["findings"] == 0 and run["jobs"] == 9, run
+assert d["runs"][0]["pending"] == 9 and d["runs"][1]["pending"] == 0, d["runs"]
+PY
+    head -1 "$work/c/results.csv" | grep -q ",verified,score,lp_bound,cg_rounds,labels,repairs,stats$" || fail "header"
+    grep -q "assignments=" "$work/c/results.csv" || fail "sga's stats not carried"
+    expect 0 "$TEAMTASK" report "$work/c" --quiet
+    grep -q "format teamtask-results/2).* Run by teamtask $version" "$work/c/report.md" || fail "report names no format or run"
+    # Every committed baseline (format 1, some without the score column) still reads.
+    for base in "$TEAMTASK_SOURCE"/reports/*/; do
+      [ -e "$base/results.csv" ] || continue
+      rm -rf "$work/old"; mkdir "$work/old"; cp "$base/results.csv" "$work/old/"
+      expect 0 "$TEAMTASK" report "$work/old" --quiet
+      grep -q "format teamtask-results/1" "$work/old/report.md" || fail "$base: not read as format 1"
+    done
+    # Format 2 requires its columns; an unknown format is refused.
+    cp "$work/c/campaign.json" "$work/old/"
+    expect 2 "$TEAMTASK" report "$work/old"
+    grep -q "expected a column" "$work/out" || fail "a format-1 file passed as format 2"
+    sed -i 's#teamtask-results/2#teamtask-results/9#' "$work/old/campaign.json"
+    expect 2 "$TEAMTASK" report "$work/old"
+    grep -q "campaign.json: format: expected" "$work/out" || fail "unknown format not named"
+    mkdir "$work/foreign"; echo '{"runs": 3}' >"$work/foreign/campaign.json"
+    expect 2 "$TEAMTASK" campaign "$config" --out "$work/foreign" --quiet
+    grep -q "campaign.json: runs: expected a list" "$work/out" || fail "a foreign campaign.json was overwritten"
+    [ "$(ls "$work/foreign")" = campaign.json ] || fail "files written next to a foreign campaign.json" ;;
   report_from_campaign)
     expect 0 "$TEAMTASK" campaign --preset smoke --out "$work/c" --quiet
     expect 0 "$TEAMTASK" report "$work/c"
@@ -183,6 +326,191 @@ PY
     grep -q "frobnicate" "$work/out" || { cat "$work/out"; fail "option not named"; }
     expect 2 "$TEAMTASK" campaign "$TEST_DATA/bad/malformed_json.json" --out "$work/x"
     expect 2 "$TEAMTASK" campaign --preset nonsense --out "$work/x" ;;
+  generate_rounded_distances)
+    expect 0 "$TEAMTASK" generate --agents 4 --tasks 12 --seed 2 --distance-round floor --distance-decimals 1 --out "$work/r.json"
+    python3 - "$work/r.json" <<'PY' || fail "rounded instance content"
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["distance"] == {"round": "floor", "decimals": 1}, d.get("distance")
+assert d["name"] == "uniform-a4-t12-s2-floor1", d["name"]
+assert d["x-generator"]["distance"] == {"round": "floor", "decimals": 1}, d["x-generator"]
+PY
+    expect 0 "$TEAMTASK" generate --agents 4 --tasks 12 --seed 2 --out "$work/u.json"
+    python3 - "$work/r.json" "$work/u.json" <<'PY' || fail "rounding changed drawn values"
+import json, sys
+a, b = (json.load(open(f)) for f in sys.argv[1:3])
+assert a["tasks"] == b["tasks"] and a["agents"] == b["agents"]
+PY
+    for m in sga cbba; do
+      expect 0 "$TEAMTASK" solve "$work/r.json" --method $m --out "$work/$m.json"
+      expect 0 "$TEAMTASK" verify "$work/r.json" "$work/$m.json"
+    done
+    expect 2 "$TEAMTASK" generate --agents 4 --tasks 12 --distance-round ceil --out "$work/x.json"
+    grep -q -- "--distance-round" "$work/out" || fail "bad --distance-round not named"
+    expect 2 "$TEAMTASK" generate --agents 4 --tasks 12 --distance-decimals 2 --out "$work/x.json"
+    expect 2 "$TEAMTASK" generate --agents 4 --tasks 12 --distance-round nearest --distance-decimals 10 --out "$work/x.json"
+    [ ! -e "$work/x.json" ] || fail "output written despite the error" ;;
+  cbba_no_stale_release)
+    "$TEAMTASK" generate --family tight-windows --agents 12 --tasks 40 --seed 5 --out "$work/i.json" >/dev/null || fail generate
+    expect 0 "$TEAMTASK" solve "$work/i.json" --method cbba --no-stale-release --out "$work/lit.json"
+    expect 0 "$TEAMTASK" verify "$work/i.json" "$work/lit.json"
+    expect 0 "$TEAMTASK" solve "$work/i.json" --method cbba --out "$work/def.json"
+    expect 0 "$TEAMTASK" solve "$work/i.json" --method sga --out "$work/sga.json"
+    python3 - "$work/lit.json" "$work/def.json" "$work/sga.json" <<'PY' || fail "--no-stale-release"
+import json, sys
+lit, dflt, sga = (json.load(open(f)) for f in sys.argv[1:4])
+assert lit["options"]["release_stale"] == "false" and dflt["options"]["release_stale"] == "true"
+assert lit["stats"]["stale_releases"] == 0 and dflt["stats"]["stale_releases"] > 0
+assert dflt["agents"] == sga["agents"], "default CBBA differs from SGA"
+assert lit["agents"] != sga["agents"], "the seed's rules alone should settle elsewhere here"
+assert lit["stats"]["repairs"] == 0 and dflt["stats"]["repairs"] == 0
+PY
+    ;;
+  non_finite_objective_is_an_error)
+    # Rewards whose sum overflows a double: no "objective": null, exit 2, nothing written.
+    python3 - "$work/i.json" <<'PY'
+import json, sys
+d = {"format": "teamtask-instance/1", "name": "overflow", "max_bundle": 2, "fuel_model": "constant",
+     "agents": [{"id": 0, "type": "u", "avail": 0, "x": 0, "y": 0, "z": 0, "velocity": 1, "fuel": 0}],
+     "tasks": [{"id": k, "type": "t", "value": 1.5e308, "start": 0, "end": 100, "duration": 0,
+                "x": k + 1, "y": 0, "z": 0, "discount": 0} for k in range(2)]}
+json.dump(d, open(sys.argv[1], "w"))
+PY
+    expect 2 "$TEAMTASK" solve "$work/i.json" --method sga --out "$work/s.json"
+    [ "$(wc -l <"$work/out")" -eq 1 ] || { cat "$work/out"; fail "expected one message line"; }
+    [ ! -e "$work/s.json" ] || fail "a solution was written for a non-finite objective"
+    expect 2 "$TEAMTASK" solve "$work/i.json" --method sga
+    ! grep -q '"objective": null' "$work/out" || fail "null objective printed" ;;
+  deep_json_refused)
+    # 70,000 nested arrays crashed solve and verify (stack overflow).
+    # (an instance whose x- extension nests them; writing it back recursed).
+    "$TEAMTASK" generate --agents 2 --tasks 3 --out "$work/i.json" >/dev/null || fail generate
+    "$TEAMTASK" solve "$work/i.json" --method sga --out "$work/s.json" >/dev/null || fail solve
+    python3 - "$work" <<'PY'
+import sys
+w = sys.argv[1]
+text = open(w + "/i.json").read().rstrip().rstrip("}")
+open(w + "/deep.json", "w").write(text + ', "x-deep": ' + "[" * 70000 + "]" * 70000 + "}")
+open(w + "/deeps.json", "w").write("[" * 70000 + "]" * 70000)
+PY
+    expect 2 "$TEAMTASK" solve "$work/deep.json" --method sga --out "$work/t.json"
+    grep -q "deep.json: invalid JSON at byte [0-9]*: expected at most 64 nested arrays and objects (line [0-9]*, column [0-9]*)" "$work/out" || { cat "$work/out"; fail "depth not named"; }
+    [ ! -e "$work/t.json" ] || fail "output written for bad input"
+    expect 2 "$TEAMTASK" verify "$work/deep.json" "$work/s.json"
+    grep -q "deep.json: invalid JSON at byte" "$work/out" || { cat "$work/out"; fail "depth not named"; }
+    expect 2 "$TEAMTASK" verify "$work/i.json" "$work/deeps.json"
+    grep -q "deeps.json: invalid JSON at byte 65: expected at most 64 nested" "$work/out" || { cat "$work/out"; fail "depth not named"; }
+    python3 -c 'print("{\"format\": 1e999}")' >"$work/big.json"
+    expect 2 "$TEAMTASK" solve "$work/big.json" --method sga
+    grep -q "big.json: invalid JSON at byte 16: number overflow parsing '1e999' (line 1, column 16)" "$work/out" || { cat "$work/out"; fail "overflow position"; } ;;
+  magnitude_limits)
+    # 1e25 tripped a Clp assertion (SIGABRT) in lp-bound and exact.
+    python3 - "$work" <<'PY'
+import json, sys
+def inst(value, x):
+    return {"format": "teamtask-instance/1", "name": "m", "max_bundle": 2, "fuel_model": "path",
+            "agents": [{"id": 0, "type": "a", "avail": -1e9, "x": -x, "y": 0, "z": 0, "velocity": 1e9, "fuel": 1e-6},
+                       {"id": 1, "type": "a", "avail": 0, "x": x, "y": x, "z": x, "velocity": 1e9, "fuel": 0, "return_by": 1e9}],
+            "tasks": [{"id": 0, "type": "t", "value": value, "start": -1e9, "end": 1e9, "duration": 1e9, "x": x, "y": -x, "z": 0, "discount": 1e-9},
+                      {"id": 1, "type": "t", "value": value, "start": -1e9, "end": 1e9, "duration": 0, "x": -x, "y": x, "z": x, "discount": 0},
+                      {"id": 2, "type": "t", "value": 1, "start": 0, "end": 0, "duration": 0, "x": 0, "y": 0, "z": 0, "discount": 1e3}]}
+json.dump(inst(1e9, 1e9), open(sys.argv[1] + "/max.json", "w"))
+json.dump(inst(1e25, 1e9), open(sys.argv[1] + "/value.json", "w"))
+json.dump(inst(1e9, 1e25), open(sys.argv[1] + "/coord.json", "w"))
+PY
+    for m in lp-bound exact; do
+      expect 2 "$TEAMTASK" solve "$work/value.json" --method $m --out "$work/s.json"
+      grep -q "value.json: tasks\[0\].value: expected a value between 0 and 1e9, got 1e25" "$work/out" || { cat "$work/out"; fail "value limit"; }
+      expect 2 "$TEAMTASK" solve "$work/coord.json" --method $m --out "$work/s.json"
+      grep -q "coord.json: agents\[0\].x: expected a coordinate between -1e9 and 1e9, got -1e25" "$work/out" || { cat "$work/out"; fail "coordinate limit"; }
+    done
+    [ ! -e "$work/s.json" ] || fail "output written for bad input"
+    for m in exact lp-bound sga cbba cnp; do
+      expect 0 "$TEAMTASK" solve "$work/max.json" --method $m --out "$work/$m.json"
+      expect 0 "$TEAMTASK" verify "$work/max.json" "$work/$m.json"
+      python3 - "$work/$m.json" <<'PY' || fail "$m: objective not finite"
+import json, math, sys
+s = json.load(open(sys.argv[1]))
+assert isinstance(s["objective"], float) or isinstance(s["objective"], int), s["objective"]
+assert math.isfinite(s["objective"]) and s["objective"] >= 1e9, s["objective"]
+PY
+    done ;;
+  integer_options_strict)
+    "$TEAMTASK" generate --agents 3 --tasks 6 --out "$work/i.json" >/dev/null || fail generate
+    # 2^32 wrapped around to agent 0; -1 and 2^64+1 were accepted as seeds.
+    expect 2 "$TEAMTASK" solve "$work/i.json" --method cnp --fail 4294967296
+    grep -q -- "--fail: expected ID or ID@T" "$work/out" || { cat "$work/out"; fail "--fail not named"; }
+    expect 2 "$TEAMTASK" solve "$work/i.json" --method cnp --fail 0@9999999999999999
+    for seed in -1 18446744073709551616 18446744073709551617 1.5 0x10 " 3" +3; do
+      expect 2 "$TEAMTASK" solve "$work/i.json" --method cnp --seed "$seed"
+      grep -q -- "--seed: expected an integer between 0 and 18446744073709551615" "$work/out" || { cat "$work/out"; fail "--seed '$seed' not refused"; }
+      expect 2 "$TEAMTASK" generate --agents 3 --tasks 6 --seed "$seed" --out "$work/x.json"
+    done
+    expect 0 "$TEAMTASK" solve "$work/i.json" --method cnp --seed 18446744073709551615
+    expect 0 "$TEAMTASK" solve "$work/i.json" --method cnp --seed 010 --out "$work/s.json"
+    grep -q '"seed": "10"' "$work/s.json" || fail "010 not read as decimal 10"
+    # A limit of 1e308 s overflowed the deadline: "feasible" at once.
+    for limit in 1e308 inf nan 0 -1; do
+      expect 2 "$TEAMTASK" solve "$work/i.json" --method exact --time-limit $limit
+    done
+    grep -q -- "--time-limit must be > 0 and at most 1e9 s" "$work/out" || { cat "$work/out"; fail "--time-limit not refused"; }
+    expect 2 "$TEAMTASK" solve "$work/i.json" --method sga --threads 0x2
+    expect 2 "$TEAMTASK" solve "$work/i.json" --method sga --threads 100000
+    expect 2 "$TEAMTASK" solve "$work/i.json" --method cbba --max-rounds 2147483648
+    expect 2 "$TEAMTASK" generate --agents 4294967297 --tasks 6 --out "$work/x.json"
+    expect 2 "$TEAMTASK" generate --agents 3 --tasks -1 --out "$work/x.json"
+    expect 2 "$TEAMTASK" generate --agents 3 --tasks 6 --max-bundle 0 --out "$work/x.json"
+    expect 2 "$TEAMTASK" generate --agents 3 --tasks 6 --count 0 --out "$work/x.json"
+    expect 2 "$TEAMTASK" import --format top "$BENCHMARKS/top_chao/Set_21_234/p2.2.a.txt" --vehicles 4294967297 --out "$work/x.json"
+    [ ! -e "$work/x.json" ] || fail "output written for a bad option" ;;
+  solver_refusals_name_path)
+    python3 - "$work" <<'PY'
+import json, sys
+agent = lambda i, x: {"id": i, "type": "a", "avail": 0, "x": x, "y": 0, "z": 0, "velocity": 10, "fuel": 0}
+task = lambda i, x, **kw: dict({"id": i, "type": "t", "value": 10, "start": 0, "end": 1000, "duration": 1,
+                                 "x": x, "y": 0, "z": 0, "discount": 0}, **kw)
+base = {"format": "teamtask-instance/1", "name": "r", "max_bundle": 2, "fuel_model": "constant",
+        "agents": [agent(1, 0), agent(0, 50)], "tasks": [task(5, 10), task(2, 20)]}
+def save(name, **changes):
+    json.dump(dict(base, **changes), open(sys.argv[1] + "/" + name, "w"))
+save("split.json", network={"kind": "edges", "edges": []})
+save("bundle.json")
+gauss = {"kind": "revisit", "peaks": [{"time": 500, "width": 100}]}
+save("score.json", tasks=[task(5, 10), task(2, 20, score=gauss)])
+save("moving.json", tasks=[task(5, 10), task(2, 20, vx=1, vy=0, vz=0)])
+PY
+    for m in cbba cnp; do
+      expect 2 "$TEAMTASK" solve "$work/split.json" --method $m --out "$work/s.json"
+      grep -q "split.json: network: " "$work/out" || { cat "$work/out"; fail "$m: network not named"; }
+    done
+    expect 2 "$TEAMTASK" solve "$work/bundle.json" --method assignment --out "$work/s.json"
+    grep -q "bundle.json: max_bundle: method 'assignment' solves only max_bundle = 1" "$work/out" || { cat "$work/out"; fail "max_bundle not named"; }
+    expect 2 "$TEAMTASK" solve "$work/score.json" --method exact --out "$work/s.json"
+    grep -q "score.json: tasks\[1\].score: method 'exact' does not support task 2" "$work/out" || { cat "$work/out"; fail "score not named"; }
+    for m in sga cbba cnp exact lp-bound; do
+      expect 2 "$TEAMTASK" solve "$work/moving.json" --method $m --out "$work/s.json"
+      grep -q "moving.json: tasks\[1\].vx: method '$m' does not support moving targets" "$work/out" || { cat "$work/out"; fail "$m: moving task not named"; }
+    done
+    [ ! -e "$work/s.json" ] || fail "output written for a refused instance" ;;
+  input_size_limit)
+    # solve /dev/zero read without limit.
+    TEAMTASK_MAX_INPUT_BYTES=100000 expect 2 "$TEAMTASK" solve /dev/zero --method sga
+    grep -q "/dev/zero: cannot read: expected at most 100000 bytes (TEAMTASK_MAX_INPUT_BYTES), got more" "$work/out" || { cat "$work/out"; fail "/dev/zero not refused"; }
+    "$TEAMTASK" generate --agents 3 --tasks 6 --out "$work/i.json" >/dev/null || fail generate
+    TEAMTASK_MAX_INPUT_BYTES=100 expect 2 "$TEAMTASK" solve "$work/i.json" --method sga
+    grep -q "i.json: cannot read: expected at most 100 bytes" "$work/out" || { cat "$work/out"; fail "large file not refused"; }
+    TEAMTASK_MAX_INPUT_BYTES=100 expect 2 "$TEAMTASK" import --format top "$BENCHMARKS/top_chao/Set_21_234/p2.2.a.txt" --out "$work/x.json"
+    TEAMTASK_MAX_INPUT_BYTES=lots expect 2 "$TEAMTASK" solve "$work/i.json" --method sga
+    grep -q "TEAMTASK_MAX_INPUT_BYTES: expected a byte count >= 1" "$work/out" || { cat "$work/out"; fail "bad limit not refused"; }
+    TEAMTASK_MAX_INPUT_BYTES=1000000 expect 0 "$TEAMTASK" solve "$work/i.json" --method sga ;;
+  memory_linear_in_agents)
+    # Peak memory was quadratic in the agents (450 MB for 10,000).
+    command -v /usr/bin/time >/dev/null || { echo "no /usr/bin/time"; exit 0; }
+    /usr/bin/time -f "%M" -o "$work/rss" "$TEAMTASK" generate --agents 10000 --tasks 100 --out "$work/g.json" >/dev/null || fail generate
+    [ "$(cat "$work/rss")" -lt 200000 ] || fail "generate --agents 10000 peaked at $(cat "$work/rss") kB"
+    /usr/bin/time -f "%M" -o "$work/rss" "$TEAMTASK" import --format toptw "$BENCHMARKS/optw_toptw/c_r_rc_100_100/c101.txt" --vehicles 10000 --out "$work/c.json" >/dev/null || fail import
+    [ "$(cat "$work/rss")" -lt 200000 ] || fail "import --vehicles 10000 peaked at $(cat "$work/rss") kB"
+    expect 0 "$TEAMTASK" solve "$work/c.json" --method sga --out "$work/s.json" ;;
   bad_fixture)
     fixture=$1; json_path=$2
     expect 2 "$TEAMTASK" solve "$TEST_DATA/bad/$fixture" --method sga --out "$work/s.json"
