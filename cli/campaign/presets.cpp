@@ -61,6 +61,7 @@ constexpr const char* kDefault = R"({
      "when": {"scores": ["revisit-triangular", "piecewise", "revisit-gaussian"]}},
     {"method": "cbba"},
     {"method": "cbba", "options": {"bid-warping": true}},
+    {"method": "cbba", "options": {"no-stale-release": true}},
     {"method": "cnp"},
     {"method": "cnp", "options": {"subcontract": true}},
     {"method": "exact", "options": {"time-limit": 300, "max-labels": 4000000, "max-nodes": 20000,
