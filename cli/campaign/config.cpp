@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/json_io.hpp"
+#include "io/json_reader.hpp"
 #include "model/error.hpp"
 
 namespace teamtask::cli::campaign {
@@ -170,12 +171,9 @@ std::string MethodSpec::label() const {
 Config read_config(const std::string& file) { return parse_config(io::read_file(file), file); }
 
 Config parse_config(const std::string& text, const std::string& file) {
-  json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError(file + ": invalid JSON at byte " + std::to_string(e.byte));
-  }
+  // The instance reader's parser: depth limit, duplicate keys, overflowing
+  // numbers, byte/line/column in its messages (docs/formats.md).
+  const json doc(io::detail::parse_document(text, file));
   const Reader r(file);
   if (!doc.is_object()) r.fail("$", "a JSON object");
   if (!doc.contains("format") || doc.at("format") != "teamtask-campaign/1") {

@@ -325,7 +325,16 @@ PY
     expect 2 "$TEAMTASK" campaign "$TEST_DATA/campaign/bad_option.json" --out "$work/x"
     grep -q "frobnicate" "$work/out" || { cat "$work/out"; fail "option not named"; }
     expect 2 "$TEAMTASK" campaign "$TEST_DATA/bad/malformed_json.json" --out "$work/x"
-    expect 2 "$TEAMTASK" campaign --preset nonsense --out "$work/x" ;;
+    expect 2 "$TEAMTASK" campaign --preset nonsense --out "$work/x"
+    # A campaign file goes through the instance reader's parser: depth limit,
+    # duplicate keys, line and column.
+    python3 -c 'print("{\"format\": \"teamtask-campaign/1\", \"x\": " + "[" * 100000 + "]" * 100000 + "}")' >"$work/deep.json"
+    expect 2 "$TEAMTASK" campaign "$work/deep.json" --out "$work/x"
+    grep -q "expected at most 64 nested" "$work/out" || { cat "$work/out"; fail "depth not refused"; }
+    printf '{"format": "teamtask-campaign/1", "name": "a", "name": "b"}\n' >"$work/dup.json"
+    expect 2 "$TEAMTASK" campaign "$work/dup.json" --out "$work/x"
+    grep -q "duplicate" "$work/out" || { cat "$work/out"; fail "duplicate key not refused"; }
+    [ ! -e "$work/x" ] || fail "output written for a bad campaign file" ;;
   generate_rounded_distances)
     expect 0 "$TEAMTASK" generate --agents 4 --tasks 12 --seed 2 --distance-round floor --distance-decimals 1 --out "$work/r.json"
     python3 - "$work/r.json" <<'PY' || fail "rounded instance content"
