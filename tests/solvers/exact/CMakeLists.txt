@@ -2,7 +2,7 @@
 # (brute_force.cpp) on random tiny instances and every instance family, with
 # every score kind (score_kinds_test.cpp).
 teamtask_test(test_exact
-  SOURCES brute_force.cpp tiny.cpp oracle_test.cpp family_test.cpp assignment_test.cpp
+  SOURCES brute_force.cpp oracle_timing.cpp tiny.cpp oracle_test.cpp family_test.cpp assignment_test.cpp
           time_limit_test.cpp labeling_test.cpp score_kinds_test.cpp
   LIBS teamtask_exact teamtask_sga teamtask_scoring teamtask_timing teamtask_instances
        teamtask_verify teamtask_model)
@@ -14,3 +14,11 @@ foreach(method cbba cnp)
     target_compile_definitions(test_exact PRIVATE TEAMTASK_TEST_${upper})
   endif()
 endforeach()
+# exact == a compact arc/time MILP (compact_milp.cpp, CBC directly) == the
+# brute force on seeded micro-instances at the tolerance edges (micro.cpp);
+# TEAMTASK_MICRO_COUNT sets how many.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CBC REQUIRED IMPORTED_TARGET cbc)
+teamtask_test(test_exact_micro
+  SOURCES brute_force.cpp oracle_timing.cpp tiny.cpp micro.cpp compact_milp.cpp micro_test.cpp
+  LIBS teamtask_exact teamtask_instances teamtask_verify teamtask_io teamtask_model PkgConfig::CBC)

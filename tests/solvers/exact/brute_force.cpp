@@ -5,65 +5,10 @@
 #include <limits>
 #include <optional>
 #include <stdexcept>
-#include <string>
 
-#include "timing/retime.hpp"
+#include "oracle_timing.hpp"
 
 namespace teamtask::testing {
-namespace {
-
-constexpr double kSlack = 1e-6;  // SPEC 2 tolerance on time inequalities
-
-/// Score of agent i doing `order` at its best start times, or nullopt when infeasible.
-std::optional<double> order_score(const Problem& p, AgentIndex i, const std::vector<TaskIndex>& order) {
-  const Agent& a = p.agent(i);
-  double clock = a.avail;
-  Point here = a.start;
-  double fuel = 0.0;
-  std::vector<double> lower;  // earliest start times (SPEC 2)
-  for (const TaskIndex j : order) {
-    const Task& t = p.task(j);
-    const double leg = p.distance(here, t.pos);
-    const double begin = std::max(t.start, clock + leg / a.velocity);
-    if (begin > t.end + kSlack) return std::nullopt;
-    fuel += a.fuel * (p.fuel_model() == FuelModel::constant ? p.distance(a.start, t.pos) : leg);
-    lower.push_back(begin);
-    clock = begin + t.duration;
-    here = t.pos;
-  }
-  if (a.return_by && !order.empty()) {
-    const double back = p.distance(here, a.home());
-    if (clock + back / a.velocity > *a.return_by + kSlack) return std::nullopt;
-    if (p.fuel_model() == FuelModel::path) fuel += a.fuel * back;
-  }
-  const auto r = timing::retime_path(p, i, order, timing::RetimeMethod::automatic);
-  if (!r) throw std::logic_error("brute_force: retime_path calls a feasible order infeasible");
-  if (!r->proved) throw std::logic_error("brute_force: retime_path cannot prove the best times of a path");
-  // The times must be feasible (tolerance scaled by the path length) and no
-  // earlier than the earliest ones; the reward is recomputed from them.
-  clock = a.avail;
-  here = a.start;
-  double reward = 0.0;
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    const Task& t = p.task(order[k]);
-    const double tau = r->times[k];
-    const double slack = kSlack * static_cast<double>(k + 2);
-    if (tau < lower[k] - slack || tau < clock + p.distance(here, t.pos) / a.velocity - slack ||
-        tau < t.start - slack || tau > t.end + slack) {
-      throw std::logic_error("brute_force: retime_path returned infeasible times");
-    }
-    reward += reward_at(t, tau);
-    clock = tau + t.duration;
-    here = t.pos;
-  }
-  if (a.return_by && !order.empty() &&
-      clock + p.distance(here, a.home()) / a.velocity > *a.return_by + kSlack * static_cast<double>(order.size() + 2)) {
-    throw std::logic_error("brute_force: retime_path times miss the return deadline");
-  }
-  return reward - fuel;
-}
-
-}  // namespace
 
 BruteForce brute_force(const Problem& p) {
   const int n = p.num_tasks();
@@ -88,7 +33,7 @@ BruteForce brute_force(const Problem& p) {
       }
       if (!ok || static_cast<int>(tasks.size()) > p.max_bundle()) continue;
       do {
-        if (const auto s = order_score(p, i, tasks); s && *s > best[i][mask]) {
+        if (const auto s = oracle::path_score(p, i, tasks); s && *s > best[i][mask]) {
           best[i][mask] = *s;
           order[i][mask] = tasks;
         }

@@ -1,10 +1,9 @@
 #pragma once
-// Test oracle for tiny instances, written independently of solvers/exact and
-// scoring/: every assignment of tasks to agents (or to nobody), every order of
-// each agent's tasks; per order, feasibility and fuel computed here, the best
-// start times by timing::retime_path (automatic: earliest times when every
-// reward is non-increasing, else the exact dynamic programme), which must be
-// proved optimal and feasible (checked here), rewards by reward_at.
+// Test oracle for tiny instances, written independently of solvers/,
+// scoring/ and timing/: every assignment of tasks to agents (or to nobody),
+// every order of each agent's tasks, each order scored at its best times by
+// oracle::path_score (oracle_timing.hpp: its own earliest times, vertex
+// re-timing for piecewise-linear rewards, rewards and fuel).
 
 #include <vector>
 
@@ -18,7 +17,8 @@ struct BruteForce {
 };
 
 /// Exhaustive optimum. Practical up to about 8 tasks; throws std::invalid_argument above 10,
-/// std::logic_error when a path cannot be re-timed provably (e.g. gaussian revisit).
+/// std::logic_error when an order has no exact re-timing in the oracle (a
+/// nonlinear reward that rises, e.g. gaussian revisit with a peak in the window).
 BruteForce brute_force(const Problem& problem);
 
 }  // namespace teamtask::testing

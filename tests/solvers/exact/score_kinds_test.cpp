@@ -1,5 +1,5 @@
 // Per-task score functions (issue 6) in exact, lp-bound and assignment:
-// exact == brute force (which re-times every order with timing::retime_path)
+// exact == brute force (which re-times every order with its own oracle_timing)
 // for every accepted kind, on random tiny instances and every family, with
 // both column sources; lp-bound never below the optimum; no heuristic above
 // it; refused kinds throw UnsupportedError with a message naming the task.
@@ -9,6 +9,7 @@
 #include <random>
 
 #include "brute_force.hpp"
+#include "oracle_timing.hpp"
 #include "model/error.hpp"
 #include "scoring/path_score.hpp"
 #include "solvers/exact/exact.hpp"
@@ -283,8 +284,9 @@ TEST(ScoreKindsAssignment, OnePeakGaussianAcceptedTwoPeaksRefused) {
   }
 }
 
-// The oracle's re-timing (timing::retime_path, dp) against an independent
-// one: for piecewise-linear rewards some optimal schedule is a vertex, where
+// timing::retime_path (dp) and the oracle's own re-timing (oracle_timing.cpp:
+// a dynamic programme over vertex candidates) against a third, plain one:
+// for piecewise-linear rewards some optimal schedule is a vertex, where
 // every start time equals an "anchor" (a breakpoint, a window end, the first
 // arrival or the latest return) of some position shifted by the minimal
 // separations in between. Enumerating those candidates finds the optimum.
@@ -334,6 +336,9 @@ TEST(ScoreKindsRetiming, DynamicProgrammeEqualsVertexEnumeration) {
       }
       ASSERT_GE(best, 0.0);
       EXPECT_NEAR(dp->reward, best, 1e-6 * std::max(1.0, best)) << p.name();
+      const auto own = oracle::best_times(p, 0, order);
+      ASSERT_TRUE(own.has_value());
+      EXPECT_NEAR(own->reward, best, 1e-6 * std::max(1.0, best)) << p.name();
       ++compared;
     } while (std::next_permutation(order.begin(), order.end()));
   }

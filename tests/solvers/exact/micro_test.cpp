@@ -1,0 +1,192 @@
+// exact == compact MILP == brute force on seeded micro-instances built to sit
+// on the tolerance edges (micro.hpp): three formulations sharing no solver
+// code must agree on the optimum within 1e-6 * max(1, |z|) (docs/exact.md).
+// Discounted instances (nonlinear rewards) are checked against the brute
+// force only. TEAMTASK_MICRO_COUNT overrides the number of instances
+// (default 2000; the sanitizer builds run fewer).
+
+#include <gtest/gtest.h>
+
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <iomanip>
+#include <sstream>
+#include <string>
+
+#include "brute_force.hpp"
+#include "compact_milp.hpp"
+#include "io/json_io.hpp"
+#include "micro.hpp"
+#include "oracle_timing.hpp"
+#include "solvers/exact/exact.hpp"
+#include "tiny.hpp"
+
+namespace teamtask::testing {
+namespace {
+
+constexpr int kDefaultCount = 2000;
+constexpr int kPrintedFailures = 25;  // per test; the rest are counted
+
+double tol(double z) { return 1e-6 * std::max(1.0, std::abs(z)); }
+
+std::string num(double v) {
+  std::ostringstream out;
+  out << std::setprecision(17) << v;
+  return out.str();
+}
+
+/// TEAMTASK_MICRO_COUNT when set (a positive integer), else the default.
+int micro_count() {
+  const char* text = std::getenv("TEAMTASK_MICRO_COUNT");
+  if (text == nullptr || *text == '\0') return kDefaultCount;
+  int value = 0;
+  const char* end = text + std::strlen(text);
+  const auto [ptr, ec] = std::from_chars(text, end, value);
+  if (ec != std::errc() || ptr != end || value < 1) {
+    ADD_FAILURE() << "TEAMTASK_MICRO_COUNT: expected a positive integer, got \"" << text << "\"";
+    return kDefaultCount;
+  }
+  return value;
+}
+
+/// Collects disagreements: prints the first few with seed and both numbers.
+struct Disagreements {
+  int count = 0;
+  void add(std::uint64_t seed, const Problem& p, const std::string& what) {
+    ++count;
+    if (count <= kPrintedFailures) ADD_FAILURE() << "seed " << seed << " (" << p.name() << "): " << what;
+    if (count == 1) std::cout << "the first instance that disagrees:\n" << io::problem_to_json(p) << "\n";
+  }
+  void compare(std::uint64_t seed, const Problem& p, const char* a, double za, const char* b, double zb) {
+    if (!(std::abs(za - zb) <= tol(std::max(std::abs(za), std::abs(zb))))) {
+      add(seed, p, std::string(a) + " " + num(za) + " != " + b + " " + num(zb));
+    }
+  }
+};
+
+/// Does an optimal path of the brute force use the tolerance (an earliest
+/// time after its window end or a return after return_by, within 1e-6)?
+bool uses_tolerance(const Problem& p, const BruteForce& best) {
+  for (AgentIndex i = 0; i < p.num_agents(); ++i) {
+    const auto& path = best.paths[static_cast<std::size_t>(i)];
+    const auto times = oracle::earliest_times(p, i, path);
+    if (!times) continue;
+    double ready = 0.0;
+    for (std::size_t k = 0; k < path.size(); ++k) {
+      if ((*times)[k] > p.task(path[k]).end) return true;
+      ready = (*times)[k] + p.task(path[k]).duration;
+    }
+    const Agent& a = p.agent(i);
+    if (a.return_by && !path.empty() &&
+        ready + p.distance(p.task(path.back()).pos, a.home()) / a.velocity > *a.return_by) {
+      return true;
+    }
+  }
+  return false;
+}
+
+/// Do the instance's distances break the triangle inequality (some leg longer
+/// than a detour through a third point)?
+bool breaks_triangle(const Problem& p) {
+  std::vector<Point> points;
+  for (const Agent& a : p.agents()) {
+    points.push_back(a.start);
+    points.push_back(a.home());
+  }
+  for (const Task& t : p.tasks()) points.push_back(t.pos);
+  for (const Point& a : points) {
+    for (const Point& b : points) {
+      for (const Point& c : points) {
+        if (p.distance(a, c) > p.distance(a, b) + p.distance(b, c)) return true;
+      }
+    }
+  }
+  return false;
+}
+
+TEST(MicroCrossCheck, ExactEqualsCompactMilpAndBruteForce) {
+  const int count = micro_count();
+  Disagreements bad;
+  int milp_checked = 0, milp_cuts = 0, at_tolerance = 0, broken_triangle = 0;
+  for (std::uint64_t seed = 1; seed <= static_cast<std::uint64_t>(count); ++seed) {
+    const bool discounted = seed % 4 == 0;
+    const Problem p = micro_problem(seed, {.discounted = discounted});
+    const BruteForce brute = brute_force(p);
+    at_tolerance += uses_tolerance(p, brute) ? 1 : 0;
+    broken_triangle += breaks_triangle(p) ? 1 : 0;
+    exact::Options options{.time_limit_s = 30.0};
+    if (seed % 2 == 1) options.enumeration_budget = 0;  // labeling pricing, not the full enumeration
+    const Solution s = exact::solve(p, options);
+    if (s.status != Status::optimal) bad.add(seed, p, std::string("exact's status is ") + to_string(s.status));
+    bad.compare(seed, p, "exact", s.objective, "brute force", brute.objective);
+    if (const std::string v = violation(p, s); !v.empty()) bad.add(seed, p, "exact's solution: " + v);
+    if (!s.bound || *s.bound < brute.objective - tol(brute.objective)) {
+      bad.add(seed, p, "exact's bound " + (s.bound ? num(*s.bound) : std::string("(none)")) +
+                           " below the brute force " + num(brute.objective));
+    }
+    if (discounted) continue;
+    const CompactMilp milp = compact_milp(p);
+    ++milp_checked;
+    milp_cuts += milp.cuts;
+    bad.compare(seed, p, "compact MILP", milp.objective, "brute force", brute.objective);
+    bad.compare(seed, p, "exact", s.objective, "compact MILP", milp.objective);
+  }
+  EXPECT_EQ(bad.count, 0) << "disagreements on " << count << " micro-instances";
+  // The families must reach the edges they are built for.
+  EXPECT_GT(milp_checked, count / 2);
+  EXPECT_GT(at_tolerance, count / 100) << "optima that need the 1e-6 s tolerance";
+  EXPECT_GT(broken_triangle, count / 20) << "instances whose distances break the triangle inequality";
+  std::cout << count << " micro-instances, " << milp_checked << " with the compact MILP (" << milp_cuts
+            << " routes cut off at the 1e-6 s edge), " << at_tolerance
+            << " optima within the tolerance, " << broken_triangle << " breaking the triangle inequality\n";
+}
+
+/// One agent on a line, windows of width 0: task A (1.0) alone, or B (0.6)
+/// then C (0.400005), 5e-6 better. SGA starts at A's 1.0.
+TEST(MicroCrossCheck, RewardSumsThatTieTo1e5) {
+  Problem::Data d{.name = "tie-1e-5", .max_bundle = 3};
+  d.agents.push_back(Agent{.id = 0, .start = {0, 0, 0}, .velocity = 1});
+  d.tasks.push_back(Task{.id = 0, .value = 1.0, .start = 10, .end = 10, .pos = {10, 0, 0}});
+  d.tasks.push_back(Task{.id = 1, .value = 0.6, .start = 5, .end = 5, .pos = {-5, 0, 0}});
+  d.tasks.push_back(Task{.id = 2, .value = 0.400005, .start = 10, .end = 10, .pos = {-10, 0, 0}});
+  const Problem p(std::move(d));
+  const double expected = 0.6 + 0.400005;
+  EXPECT_NEAR(brute_force(p).objective, expected, 1e-12);
+  EXPECT_NEAR(compact_milp(p).objective, expected, 1e-9);
+  for (const long long budget : {50'000LL, 0LL}) {
+    const Solution s = exact::solve(p, {.enumeration_budget = budget});
+    EXPECT_EQ(s.status, Status::optimal);
+    EXPECT_NEAR(s.objective, expected, 1e-9) << "budget " << budget;
+  }
+}
+
+/// The compact MILP against the brute force on the general tiny instances
+/// (3 agents, 7 tasks, types, avail, return_to, floored distances), every
+/// reward its value.
+TEST(CompactMilp, EqualsBruteForceOnTinyInstances) {
+  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+    const Problem base = tiny_problem(seed * 4241 + 5, {.max_agents = 3, .max_tasks = 6,
+                                                        .fuel = seed % 2 ? FuelModel::path : FuelModel::constant});
+    Problem::Data d = base.data();
+    for (Task& t : d.tasks) t.discount = 0.0;
+    const Problem p(std::move(d));
+    SCOPED_TRACE(p.name());
+    const BruteForce brute = brute_force(p);
+    const CompactMilp milp = compact_milp(p);
+    EXPECT_NEAR(milp.objective, brute.objective, tol(brute.objective));
+    EXPECT_GE(milp.bound, milp.objective - tol(milp.objective));
+  }
+}
+
+TEST(CompactMilp, RefusesTimeDependentRewards) {
+  Problem::Data d{.name = "discounted", .max_bundle = 1};
+  d.agents.push_back(Agent{.id = 0});
+  d.tasks.push_back(Task{.id = 0, .value = 1.0, .end = 10, .discount = 0.1});
+  EXPECT_THROW(compact_milp(Problem(std::move(d))), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace teamtask::testing
