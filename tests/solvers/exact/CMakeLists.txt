@@ -2,10 +2,12 @@
 # (brute_force.cpp) on random tiny instances and every instance family, with
 # every score kind (score_kinds_test.cpp).
 teamtask_test(test_exact
-  SOURCES brute_force.cpp oracle_timing.cpp tiny.cpp oracle_test.cpp family_test.cpp assignment_test.cpp
+  SOURCES brute_force.cpp tiny.cpp oracle_test.cpp family_test.cpp assignment_test.cpp
           time_limit_test.cpp labeling_test.cpp score_kinds_test.cpp
   LIBS teamtask_exact teamtask_sga teamtask_scoring teamtask_timing teamtask_instances
        teamtask_verify teamtask_model)
+# The brute force's own timing (shares no code with timing/, scoring/, solvers/).
+target_sources(test_exact PRIVATE oracle_timing.cpp)
 # The heuristics checked against the proved optimum, when they are built.
 foreach(method cbba cnp)
   if(TARGET teamtask_${method})

@@ -53,7 +53,7 @@ Problem micro_problem(std::uint64_t seed, const MicroOptions& o) {
     const double s = coordinate(-15, 15);
     return Point{origin.x + s * direction.x, origin.y + s * direction.y, origin.z + s * direction.z};
   };
-  const bool ties = chance(0.4);
+  const bool ties = chance(0.4);  // values from kTieValues, or tied per route below
   const bool typed = na == 2 && chance(0.15);
   d.name += std::string(line ? " line" : " plane") + (ties ? " ties" : "") + (typed ? " typed" : "") +
             " round" + std::to_string(static_cast<int>(d.distance.round)) + "." +
@@ -80,28 +80,30 @@ Problem micro_problem(std::uint64_t seed, const MicroOptions& o) {
     d.tasks.push_back(t);
   }
 
-  // Reference routes: each task to a random agent (or none), in random order;
+  // Reference routes, alternatives for their agents (route r belongs to
+  // agent r mod na): each task on a random route (or none), in random order;
   // windows and deadlines are placed around the arrival times along them.
+  const int routes = na + integer(0, 2);
   std::vector<int> order(static_cast<std::size_t>(nt));
   std::iota(order.begin(), order.end(), 0);
   std::shuffle(order.begin(), order.end(), rng);
-  std::vector<double> ready(static_cast<std::size_t>(na));
-  std::vector<Point> at(static_cast<std::size_t>(na));
-  std::vector<bool> used(static_cast<std::size_t>(na), false);
-  for (int i = 0; i < na; ++i) {
-    ready[i] = d.agents[i].avail;
-    at[i] = d.agents[i].start;
+  std::vector<double> ready(static_cast<std::size_t>(routes));
+  std::vector<Point> at(static_cast<std::size_t>(routes));
+  std::vector<std::vector<int>> members(static_cast<std::size_t>(routes));
+  for (int r = 0; r < routes; ++r) {
+    ready[r] = d.agents[r % na].avail;
+    at[r] = d.agents[r % na].start;
   }
   for (const int j : order) {
     Task& t = d.tasks[j];
-    const int i = integer(0, na);  // na: on no route
-    if (i == na) {
+    const int r = integer(0, routes);  // routes: on none
+    if (r == routes) {
       t.start = coordinate(0, 30);
       t.end = t.start + (chance(0.4) ? 0.0 : coordinate(0, 20));
       continue;
     }
-    const Agent& a = d.agents[i];
-    const double arrive = ready[i] + d.distance.apply(euclidean(at[i], t.pos)) / a.velocity;
+    const Agent& a = d.agents[r % na];
+    const double arrive = ready[r] + d.distance.apply(euclidean(at[r], t.pos)) / a.velocity;
     switch (integer(0, 5)) {
       case 0: case 1: t.start = t.end = std::max(0.0, arrive + shift()); break;  // width 0 at the arrival
       case 2: t.end = std::max(0.0, arrive + shift()); t.start = std::max(0.0, t.end - coordinate(0.5, 10)); break;
@@ -109,16 +111,31 @@ Problem micro_problem(std::uint64_t seed, const MicroOptions& o) {
               t.end = t.start + coordinate(0, 10); break;  // waits for the start
       default: t.start = 0.0; t.end = arrive + coordinate(0, 40); break;
     }
-    ready[i] = std::max(t.start, arrive) + t.duration;
-    at[i] = t.pos;
-    used[i] = true;
+    ready[r] = std::max(t.start, arrive) + t.duration;
+    at[r] = t.pos;
+    members[r].push_back(j);
+  }
+  if (ties) {
+    // Every route worth 1 up to a few 1e-6: 1.0 vs 0.6 + 0.400005, ...
+    constexpr double kSplits[][3] = {{1.0, 0, 0}, {0.6, 0.4, 0}, {0.5, 0.3, 0.2}};
+    constexpr double kNudges[] = {0.0, 5e-6, -5e-6, 1e-6, 2e-6};
+    for (const auto& route : members) {
+      for (std::size_t k = 0; k < route.size(); ++k) {
+        d.tasks[route[k]].value = route.size() <= 3 ? kSplits[route.size() - 1][k] : 0.25;
+      }
+      if (!route.empty()) d.tasks[route.back()].value += kNudges[integer(0, 4)];
+    }
+    for (Agent& a : d.agents) {
+      if (chance(0.8)) a.fuel = 0.0;
+    }
   }
   for (int i = 0; i < na; ++i) {
     Agent& a = d.agents[i];
     if (chance(0.3)) a.return_to = place();
-    const double back = ready[i] + d.distance.apply(euclidean(at[i], a.home())) / a.velocity;
+    const int r = i + na * integer(0, (routes - 1 - i) / na);  // one of the agent's routes
+    const double back = ready[r] + d.distance.apply(euclidean(at[r], a.home())) / a.velocity;
     const int kind = integer(0, 4);
-    if (used[i] && kind <= 1) {
+    if (!members[r].empty() && kind <= 1) {
       a.return_by = back + shift();  // tight at the reference route
     } else if (kind == 2) {
       a.return_by = back + coordinate(0, 30);

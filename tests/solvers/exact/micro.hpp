@@ -1,11 +1,12 @@
 #pragma once
 // Seeded micro-instances (1-2 agents, 2-5 tasks) built to sit on the
 // tolerance edges of docs/scoring.md: points on a line, windows of width 0 at
-// the arrival time of a reference route (shifted by 0, +-0.5e-6, +-1e-6,
-// +-2e-6 s), distances floored or rounded to k decimals (which break the
-// triangle inequality; k = 6 puts the break at the 1e-6 s tolerance), values
-// whose sums tie to 1e-5 (1.0 against 0.6 + 0.400005), zero durations and
-// return deadlines at the reference route's return time (same shifts).
+// the arrival time along reference routes (several per agent: alternatives
+// that exclude each other), shifted by 0, +-0.5e-6, +-1e-6, +-(1e-6 +- 1e-9),
+// +-2e-6 s; distances floored or rounded to k decimals (which break the
+// triangle inequality; k = 6 puts the break at the 1e-6 s tolerance); values
+// whose route sums tie to 1e-5 (1.0 against 0.6 + 0.400005); zero durations;
+// return deadlines at a reference route's return time (same shifts).
 
 #include <cstdint>
 

@@ -123,6 +123,16 @@ TEST(MicroCrossCheck, ExactEqualsCompactMilpAndBruteForce) {
     if (s.status != Status::optimal) bad.add(seed, p, std::string("exact's status is ") + to_string(s.status));
     bad.compare(seed, p, "exact", s.objective, "brute force", brute.objective);
     if (const std::string v = violation(p, s); !v.empty()) bad.add(seed, p, "exact's solution: " + v);
+    // Each order of exact's solution must be feasible at its earliest times
+    // (docs/scoring.md), and the orders must score the claimed objective.
+    double rescored = 0.0;
+    for (AgentIndex i = 0; i < static_cast<AgentIndex>(s.plans.size()); ++i) {
+      const auto score = oracle::path_score(p, i, s.plans[static_cast<std::size_t>(i)].path);
+      if (!score) bad.add(seed, p, "exact's order of agent " + std::to_string(p.agent(i).id) +
+                                       " misses a window or return_by at its earliest times");
+      rescored += score.value_or(0.0);
+    }
+    bad.compare(seed, p, "exact", s.objective, "the oracle's score of exact's orders", rescored);
     if (!s.bound || *s.bound < brute.objective - tol(brute.objective)) {
       bad.add(seed, p, "exact's bound " + (s.bound ? num(*s.bound) : std::string("(none)")) +
                            " below the brute force " + num(brute.objective));
