@@ -3,7 +3,7 @@
 // code must agree on the optimum within 1e-6 * max(1, |z|) (docs/exact.md).
 // Discounted instances (nonlinear rewards) are checked against the brute
 // force only. TEAMTASK_MICRO_COUNT overrides the number of instances
-// (default 2000; the sanitizer builds run fewer).
+// (default 3000; the sanitizer builds run fewer).
 
 #include <gtest/gtest.h>
 
@@ -27,7 +27,7 @@
 namespace teamtask::testing {
 namespace {
 
-constexpr int kDefaultCount = 2000;
+constexpr int kDefaultCount = 3000;
 constexpr int kPrintedFailures = 25;  // per test; the rest are counted
 
 double tol(double z) { return 1e-6 * std::max(1.0, std::abs(z)); }
