@@ -7,7 +7,7 @@ teamtask_test(test_exact
   LIBS teamtask_exact teamtask_sga teamtask_scoring teamtask_timing teamtask_instances
        teamtask_verify teamtask_model)
 # The brute force's own timing (shares no code with timing/, scoring/, solvers/).
-target_sources(test_exact PRIVATE oracle_timing.cpp)
+target_sources(test_exact PRIVATE oracle_timing.cpp oracle_timing_test.cpp)
 # The heuristics checked against the proved optimum, when they are built.
 foreach(method cbba cnp)
   if(TARGET teamtask_${method})
