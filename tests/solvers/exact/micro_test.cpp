@@ -1,16 +1,21 @@
 // exact == compact MILP == brute force on seeded micro-instances built to sit
 // on the tolerance edges (micro.hpp): three formulations sharing no solver
-// code must agree on the optimum within 1e-6 * max(1, |z|) (docs/exact.md).
-// Discounted instances (nonlinear rewards) are checked against the brute
-// force only. TEAMTASK_MICRO_COUNT overrides the number of instances
-// (default 3000; the sanitizer builds run fewer).
+// code must agree on the optimum within 1e-6 * max(1, |z|) (docs/exact.md),
+// and exact's orders must be feasible at their earliest times; lp-bound's
+// bound never below the optimum, its solution never above. Instances with
+// time-dependent rewards are checked against the brute force only.
+// TEAMTASK_MICRO_COUNT overrides the number of instances (default 3000; the
+// sanitizer builds run fewer). The instances where exact was found wrong are
+// kept in tests/data/exact_edges.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <iomanip>
 #include <sstream>
@@ -52,20 +57,84 @@ int micro_count() {
   return value;
 }
 
-/// Collects disagreements: prints the first few with seed and both numbers.
+/// Collects disagreements: prints the first few with the instance (seed or
+/// file) and both numbers, and the first disagreeing instance as JSON.
 struct Disagreements {
   int count = 0;
-  void add(std::uint64_t seed, const Problem& p, const std::string& what) {
+  void add(const std::string& where, const Problem& p, const std::string& what) {
     ++count;
-    if (count <= kPrintedFailures) ADD_FAILURE() << "seed " << seed << " (" << p.name() << "): " << what;
+    if (count <= kPrintedFailures) ADD_FAILURE() << where << " (" << p.name() << "): " << what;
     if (count == 1) std::cout << "the first instance that disagrees:\n" << io::problem_to_json(p) << "\n";
   }
-  void compare(std::uint64_t seed, const Problem& p, const char* a, double za, const char* b, double zb) {
+  void compare(const std::string& where, const Problem& p, const char* a, double za, const char* b, double zb) {
     if (!(std::abs(za - zb) <= tol(std::max(std::abs(za), std::abs(zb))))) {
-      add(seed, p, std::string(a) + " " + num(za) + " != " + b + " " + num(zb));
+      add(where, p, std::string(a) + " " + num(za) + " != " + b + " " + num(zb));
     }
   }
 };
+
+/// The oracle's score of a solution's orders (each at its best times);
+/// adds a disagreement for an order infeasible at its earliest times.
+double rescore(const std::string& where, const Problem& p, const Solution& s, const char* method,
+               Disagreements& bad) {
+  double total = 0.0;
+  for (AgentIndex i = 0; i < static_cast<AgentIndex>(s.plans.size()); ++i) {
+    const auto score = oracle::path_score(p, i, s.plans[static_cast<std::size_t>(i)].path);
+    if (!score) {
+      bad.add(where, p, std::string(method) + "'s order of agent " + std::to_string(p.agent(i).id) +
+                            " misses a window or return_by at its earliest times");
+    }
+    total += score.value_or(0.0);
+  }
+  return total;
+}
+
+struct Checked {
+  bool milp = false;  ///< the compact MILP took part
+  int cuts = 0;       ///< its routes cut off at the tolerance edge
+};
+
+/// Every comparison on one instance: exact (labeling pricing or full
+/// enumeration) == brute force (== compact MILP when every reward is its
+/// value), exact's bound and orders; lp-bound's bound and solution when asked.
+Checked cross_check(const std::string& where, const Problem& p, const BruteForce& brute, bool pricing,
+                    bool with_lp_bound, Disagreements& bad) {
+  const double z = brute.objective;
+  exact::Options options{.time_limit_s = 30.0};
+  if (pricing) options.enumeration_budget = 0;  // labeling pricing, not the full enumeration
+  const Solution s = exact::solve(p, options);
+  if (s.status != Status::optimal) bad.add(where, p, std::string("exact's status is ") + to_string(s.status));
+  bad.compare(where, p, "exact", s.objective, "brute force", z);
+  if (const std::string v = violation(p, s); !v.empty()) bad.add(where, p, "exact's solution: " + v);
+  // Each order of exact's solution must be feasible at its earliest times
+  // (docs/scoring.md), and the orders must score the claimed objective.
+  bad.compare(where, p, "exact", s.objective, "the oracle's score of exact's orders",
+              rescore(where, p, s, "exact", bad));
+  if (!s.bound || *s.bound < z - tol(z)) {
+    bad.add(where, p, "exact's bound " + (s.bound ? num(*s.bound) : std::string("(none)")) +
+                          " below the brute force " + num(z));
+  }
+  if (with_lp_bound) {
+    const Solution lp = exact::lp_bound(p, options);
+    if (!lp.bound || *lp.bound < z - tol(z)) {
+      bad.add(where, p, "lp-bound's bound " + (lp.bound ? num(*lp.bound) : std::string("(none)")) +
+                            " below the brute force " + num(z));
+    }
+    if (lp.objective > z + tol(z)) bad.add(where, p, "lp-bound's objective " + num(lp.objective) +
+                                                         " above the brute force " + num(z));
+    rescore(where, p, lp, "lp-bound", bad);
+  }
+  Checked out;
+  const bool constant_rewards = std::all_of(p.tasks().begin(), p.tasks().end(), [](const Task& t) {
+    return t.score.kind == ScoreFunction::Kind::exponential && t.discount == 0.0;
+  });
+  if (!constant_rewards) return out;
+  const CompactMilp milp = compact_milp(p);
+  out = {.milp = true, .cuts = milp.cuts};
+  bad.compare(where, p, "compact MILP", milp.objective, "brute force", z);
+  bad.compare(where, p, "exact", s.objective, "compact MILP", milp.objective);
+  return out;
+}
 
 /// Does an optimal path of the brute force use the tolerance (an earliest
 /// time after its window end or a return after return_by, within 1e-6)?
@@ -117,41 +186,38 @@ TEST(MicroCrossCheck, ExactEqualsCompactMilpAndBruteForce) {
     const BruteForce brute = brute_force(p);
     at_tolerance += uses_tolerance(p, brute) ? 1 : 0;
     broken_triangle += breaks_triangle(p) ? 1 : 0;
-    exact::Options options{.time_limit_s = 30.0};
-    if (seed % 2 == 1) options.enumeration_budget = 0;  // labeling pricing, not the full enumeration
-    const Solution s = exact::solve(p, options);
-    if (s.status != Status::optimal) bad.add(seed, p, std::string("exact's status is ") + to_string(s.status));
-    bad.compare(seed, p, "exact", s.objective, "brute force", brute.objective);
-    if (const std::string v = violation(p, s); !v.empty()) bad.add(seed, p, "exact's solution: " + v);
-    // Each order of exact's solution must be feasible at its earliest times
-    // (docs/scoring.md), and the orders must score the claimed objective.
-    double rescored = 0.0;
-    for (AgentIndex i = 0; i < static_cast<AgentIndex>(s.plans.size()); ++i) {
-      const auto score = oracle::path_score(p, i, s.plans[static_cast<std::size_t>(i)].path);
-      if (!score) bad.add(seed, p, "exact's order of agent " + std::to_string(p.agent(i).id) +
-                                       " misses a window or return_by at its earliest times");
-      rescored += score.value_or(0.0);
-    }
-    bad.compare(seed, p, "exact", s.objective, "the oracle's score of exact's orders", rescored);
-    if (!s.bound || *s.bound < brute.objective - tol(brute.objective)) {
-      bad.add(seed, p, "exact's bound " + (s.bound ? num(*s.bound) : std::string("(none)")) +
-                           " below the brute force " + num(brute.objective));
-    }
-    if (discounted) continue;
-    const CompactMilp milp = compact_milp(p);
-    ++milp_checked;
-    milp_cuts += milp.cuts;
-    bad.compare(seed, p, "compact MILP", milp.objective, "brute force", brute.objective);
-    bad.compare(seed, p, "exact", s.objective, "compact MILP", milp.objective);
+    const Checked c = cross_check("seed " + std::to_string(seed), p, brute, seed % 2 == 1, seed % 3 == 0, bad);
+    milp_checked += c.milp ? 1 : 0;
+    milp_cuts += c.cuts;
   }
   EXPECT_EQ(bad.count, 0) << "disagreements on " << count << " micro-instances";
   // The families must reach the edges they are built for.
   EXPECT_GT(milp_checked, count / 2);
+  EXPECT_LT(milp_checked, count) << "discounted instances (brute force only)";
   EXPECT_GT(at_tolerance, count / 100) << "optima that need the 1e-6 s tolerance";
   EXPECT_GT(broken_triangle, count / 20) << "instances whose distances break the triangle inequality";
   std::cout << count << " micro-instances, " << milp_checked << " with the compact MILP (" << milp_cuts
             << " routes cut off at the 1e-6 s edge), " << at_tolerance
             << " optima within the tolerance, " << broken_triangle << " breaking the triangle inequality\n";
+}
+
+/// Micro-instances on which the cross-check found exact wrong, kept as files
+/// (tests/data/exact_edges) so that they stay whatever the generator becomes:
+/// `cutoff-*` (a better solution within 1e-5), `floor6-*` (distances floored
+/// to 6 decimals), `incumbent-*` (an order infeasible at its earliest times).
+TEST(MicroCrossCheck, PinnedEdgeInstances) {
+  Disagreements bad;
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(TEAMTASK_TEST_DATA) + "/exact_edges")) {
+    const Problem p = io::read_problem(entry.path().string());
+    const BruteForce brute = brute_force(p);
+    for (const bool pricing : {false, true}) {
+      cross_check(entry.path().filename().string(), p, brute, pricing, pricing, bad);
+    }
+    ++files;
+  }
+  EXPECT_GE(files, 8);
+  EXPECT_EQ(bad.count, 0);
 }
 
 /// One agent on a line, windows of width 0: task A (1.0) alone, or B (0.6)
