@@ -19,6 +19,7 @@
 #include <iostream>
 #include <iomanip>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "brute_force.hpp"
@@ -97,7 +98,7 @@ struct Checked {
 /// Every comparison on one instance: exact (labeling pricing or full
 /// enumeration) == brute force (== compact MILP when every reward is its
 /// value), exact's bound and orders; lp-bound's bound and solution when asked.
-Checked cross_check(const std::string& where, const Problem& p, const BruteForce& brute, bool pricing,
+Checked compare_all(const std::string& where, const Problem& p, const BruteForce& brute, bool pricing,
                     bool with_lp_bound, Disagreements& bad) {
   const double z = brute.objective;
   exact::Options options{.time_limit_s = 30.0};
@@ -134,6 +135,18 @@ Checked cross_check(const std::string& where, const Problem& p, const BruteForce
   bad.compare(where, p, "compact MILP", milp.objective, "brute force", z);
   bad.compare(where, p, "exact", s.objective, "compact MILP", milp.objective);
   return out;
+}
+
+/// compare_all, with an exception (e.g. exact's internal error when a proof
+/// contradicts a solution) counted as a disagreement of this instance.
+Checked cross_check(const std::string& where, const Problem& p, const BruteForce& brute, bool pricing,
+                    bool with_lp_bound, Disagreements& bad) {
+  try {
+    return compare_all(where, p, brute, pricing, with_lp_bound, bad);
+  } catch (const std::exception& e) {
+    bad.add(where, p, std::string("threw: ") + e.what() + " (brute force " + num(brute.objective) + ")");
+    return {};
+  }
 }
 
 /// Does an optimal path of the brute force use the tolerance (an earliest
