@@ -217,7 +217,8 @@ TEST(MicroCrossCheck, ExactEqualsCompactMilpAndBruteForce) {
 /// Micro-instances on which the cross-check found exact wrong, kept as files
 /// (tests/data/exact_edges) so that they stay whatever the generator becomes:
 /// `cutoff-*` (a better solution within 1e-5), `floor6-*` (distances floored
-/// to 6 decimals), `incumbent-*` (an order infeasible at its earliest times).
+/// to 6 decimals), `incumbent-*` (an order infeasible at its earliest times),
+/// `bound-*` (a Lagrangian bound below the optimum).
 TEST(MicroCrossCheck, PinnedEdgeInstances) {
   Disagreements bad;
   int files = 0;
@@ -229,7 +230,7 @@ TEST(MicroCrossCheck, PinnedEdgeInstances) {
     }
     ++files;
   }
-  EXPECT_GE(files, 8);
+  EXPECT_GE(files, 13);
   EXPECT_EQ(bad.count, 0);
 }
 
