@@ -7,6 +7,8 @@ teamtask_test(test_exact
           work_limits_test.cpp
   LIBS teamtask_exact teamtask_sga teamtask_scoring teamtask_timing teamtask_instances
        teamtask_verify teamtask_model)
+# The brute force's own timing (shares no code with timing/, scoring/, solvers/).
+target_sources(test_exact PRIVATE oracle_timing.cpp oracle_timing_test.cpp)
 # The heuristics checked against the proved optimum, when they are built.
 foreach(method cbba cnp)
   if(TARGET teamtask_${method})
@@ -15,3 +17,11 @@ foreach(method cbba cnp)
     target_compile_definitions(test_exact PRIVATE TEAMTASK_TEST_${upper})
   endif()
 endforeach()
+# exact == a compact arc/time MILP (compact_milp.cpp, CBC directly) == the
+# brute force on seeded micro-instances at the tolerance edges (micro.cpp);
+# TEAMTASK_MICRO_COUNT sets how many.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CBC REQUIRED IMPORTED_TARGET cbc)
+teamtask_test(test_exact_micro
+  SOURCES brute_force.cpp oracle_timing.cpp tiny.cpp micro.cpp compact_milp.cpp micro_test.cpp
+  LIBS teamtask_exact teamtask_instances teamtask_verify teamtask_io teamtask_model PkgConfig::CBC)
