@@ -8,8 +8,10 @@
 #include <iostream>
 #include <memory>
 
+#include "cli/arguments.hpp"
 #include "cli/commands.hpp"
 #include "io/json_io.hpp"
+#include "model/error.hpp"
 #include "verify/check.hpp"
 #include "verify/timing.hpp"
 
@@ -62,7 +64,13 @@ bool report_insertions(const Problem& problem, const SolutionRecord& record,
 void run_verify(const VerifyArgs& args) {
   const Problem problem = io::read_problem(args.instance);
   const SolutionRecord record = io::read_solution(args.solution);
-  const verify::CheckReport report = verify::check(problem, record);
+  verify::CheckReport report;
+  try {
+    report = verify::check(problem, record);
+  } catch (const UnsupportedError& e) {
+    // Name the file and the refused value like a reading error (docs/formats.md).
+    throw InputError(args.instance + ": " + (e.path().empty() ? "" : e.path() + ": ") + e.what());
+  }
   if (!report.ok()) {
     std::cout << "FAIL " << args.solution << ": " << verify::to_string(report.violation->kind)
               << ": " << report.violation->message << "\n";
@@ -92,7 +100,7 @@ void add_verify(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--timing-samples", args->audit.samples, "Samples per window of the independent re-solve")
       ->default_val(2000)
-      ->check(CLI::Range(2, 10'000'000));
+      ->transform(integer_in(2, 10'000'000));
   cmd->callback([args] { run_verify(*args); });
 }
 

@@ -80,9 +80,7 @@ const char* to_string(ViolationKind kind) {
 }
 
 CheckReport check(const Problem& problem, const SolutionRecord& solution) {
-  if (problem.has_moving_tasks()) {
-    throw UnsupportedError("verify does not support moving targets yet");
-  }
+  require_static_targets(problem, "verify");  // names the first moving task's path
   CheckReport report;
   report.violation = detail::check_structure(problem, solution);
   if (report.violation) return report;

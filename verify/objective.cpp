@@ -39,9 +39,7 @@ double path_score(const Problem& problem, AgentIndex i, const AgentRecord& recor
 }  // namespace detail
 
 double recompute_objective(const Problem& problem, const SolutionRecord& solution) {
-  if (problem.has_moving_tasks()) {
-    throw UnsupportedError("verify does not support moving targets yet");
-  }
+  require_static_targets(problem, "verify");  // names the first moving task's path
   double total = 0.0;
   for (const AgentRecord& a : solution.agents) {
     const AgentIndex i = problem.agent_index(a.id);

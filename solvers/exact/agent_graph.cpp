@@ -165,7 +165,10 @@ AgentGraph build_agent_graph(const Problem& problem, AgentIndex i) {
   g.min_in_travel.assign(nn, 0.0);
   g.min_in_fuel.assign(nn, 0.0);
   if (g.path_fuel) g.leg_fuel.assign(nn * nn, 0.0);
-  const double inv_v = 1.0 / agent.velocity;
+  // Travel time d / v, as the scoring model writes it (docs/scoring.md) and
+  // the checker computes it: d * (1 / v) can differ in the last bit, which
+  // decides feasibility at the tolerance edge.
+  const double v = agent.velocity;
   const Point home = agent.home();
   for (TaskIndex j = 0; j < n; ++j) {
     const Task& t = problem.task(j);
@@ -175,17 +178,17 @@ AgentGraph build_agent_graph(const Problem& problem, AgentIndex i) {
     g.value[j] = t.value;
     g.discount[j] = t.discount;
     const double d0 = problem.distance(agent.start, t.pos);
-    g.travel_from_start[j] = d0 * inv_v;
+    g.travel_from_start[j] = d0 / v;
     g.task_fuel[j] = agent.fuel * d0;
     if (g.has_return) {
       const double dh = problem.distance(t.pos, home);
-      g.travel_home[j] = dh * inv_v;
+      g.travel_home[j] = dh / v;
       if (g.path_fuel) g.home_fuel[j] = agent.fuel * dh;
     }
     for (TaskIndex k = 0; k < n; ++k) {
       if (k == j) continue;
       const double d = problem.distance(t.pos, problem.task(k).pos);
-      g.travel[static_cast<std::size_t>(j) * nn + k] = d * inv_v;
+      g.travel[static_cast<std::size_t>(j) * nn + k] = d / v;
       if (g.path_fuel) g.leg_fuel[static_cast<std::size_t>(j) * nn + k] = agent.fuel * d;
     }
   }

@@ -100,6 +100,14 @@ Context start(const Problem& problem, const Options& /*options*/) {
     ctx.graphs.push_back(build_agent_graph(problem, i));
   }
   ctx.incumbent_columns = to_columns(problem, ctx.graphs, ctx.incumbent);
+  std::size_t busy = 0;
+  for (const AgentPlan& plan : ctx.incumbent.plans) busy += plan.path.empty() ? 0 : 1;
+  if (ctx.incumbent_columns.size() != busy) {
+    // Some SGA path is no column of the model (see to_columns): start from
+    // the paths that are.
+    ctx.incumbent_paths_dropped = static_cast<int>(busy - ctx.incumbent_columns.size());
+    ctx.incumbent = to_solution(problem, ctx.incumbent_columns, "sga");
+  }
   return ctx;
 }
 
@@ -187,6 +195,7 @@ void improve(const Problem& problem, Context& ctx, const Options& options,
 
 void record_limits(Solution& out, const Options& options, const Context& ctx) {
   out.stats.extra["work_limited"] = ctx.work_limited ? 1.0 : 0.0;
+  out.stats.extra["incumbent_paths_dropped"] = ctx.incumbent_paths_dropped;
   out.stats.extra["time_limited"] = ctx.time_limited || ctx.mip_time_limited ? 1.0 : 0.0;
   out.options["time_limit_s"] = std::to_string(options.time_limit_s);
   out.options["threads"] = std::to_string(options.threads);

@@ -27,6 +27,7 @@ struct Context {
   bool work_limited = false;               ///< a work limit (Options) cut a phase short
   bool mip_time_limited = false;           ///< CBC or its root LP stopped at the clock
   bool time_limited = false;               ///< the clock cut a labeling phase short
+  int incumbent_paths_dropped = 0;         ///< SGA paths outside the model (to_columns)
 };
 
 /// `budget`, or less when options.max_labels leaves fewer labels.

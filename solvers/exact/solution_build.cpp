@@ -49,18 +49,40 @@ double optimistic_score(const AgentGraph& g, const std::vector<TaskIndex>& order
 
 }  // namespace
 
+bool feasible_at_earliest_times(const AgentGraph& g, const std::vector<TaskIndex>& order) {
+  double t = g.avail;
+  TaskIndex prev = kNone;
+  for (const TaskIndex j : order) {
+    const auto uj = static_cast<std::size_t>(j);
+    const double arrive = prev == kNone ? t + g.travel_from_start[uj] : t + g.tt(prev, j);
+    const double start = std::max(g.start_time[uj], arrive);
+    if (late(start, g.end_time[uj])) return false;
+    t = start + g.duration[uj];
+    prev = j;
+  }
+  return !(g.has_return && prev != kNone &&
+           late(t + g.travel_home[static_cast<std::size_t>(prev)], g.return_by));
+}
+
 std::vector<Column> to_columns(const Problem& problem, const std::vector<AgentGraph>& graphs,
                                const Solution& solution) {
   std::vector<Column> out;
   for (AgentIndex i = 0; i < static_cast<AgentIndex>(solution.plans.size()); ++i) {
     const AgentPlan& p = solution.plans[static_cast<std::size_t>(i)];
     if (p.path.empty()) continue;
+    const AgentGraph& graph = graphs[static_cast<std::size_t>(i)];
+    // The optimum exact proves is over orders feasible at their earliest
+    // times, the tolerance applied once per window end and return deadline
+    // (docs/exact.md, "Tolerances"). A heuristic path whose fixed times use
+    // the checker's per-inequality tolerance several times in a row may fall
+    // outside that set: it is no column of the model, so it is left out.
+    if (!feasible_at_earliest_times(graph, p.path)) continue;
     Column c{.agent = i,
              .order = p.path,
              .times = p.times,
              .score = scoring::evaluate_path(problem, i, p.path, p.times).score()};
     c.optimistic = c.score;
-    const AgentGraph& g = graphs[static_cast<std::size_t>(i)];
+    const AgentGraph& g = graph;
     if (g.retime) {
       c.optimistic = std::max(c.score, optimistic_score(g, c.order));
       Column best = c;
