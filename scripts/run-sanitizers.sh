@@ -2,7 +2,7 @@
 # The suite under sanitizers (docs/testing.md), in Debug builds so that the
 # assert()s the docs promise are compiled in:
 #   asan: AddressSanitizer + UndefinedBehaviorSanitizer, the whole suite;
-#   tsan: ThreadSanitizer, the tests that run CBBA with threads.
+#   tsan: ThreadSanitizer, the tests that run CBBA and exact's pricing with threads.
 # Usage: scripts/run-sanitizers.sh [asan] [tsan]   (default: both)
 # Build folders: build-asan, build-tsan (BUILD_ROOT overrides the parent).
 # Any sanitizer report fails the run (halt_on_error, no recovery).
@@ -41,9 +41,9 @@ for kind in "${kinds[@]}"; do
     tsan)
       dir="$BUILD_ROOT/build-tsan"
       configure "$dir" thread
-      cmake --build "$dir" --parallel "$JOBS" --target test_cbba
+      cmake --build "$dir" --parallel "$JOBS" --target test_cbba test_exact
       export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
-      (cd "$dir" && ctest --output-on-failure --timeout 900 -R 'CbbaThreads')
+      (cd "$dir" && ctest --output-on-failure --timeout 900 -R 'CbbaThreads|WorkLimits.ExactStoppedByLabels')
       ;;
     *) echo "run-sanitizers: unknown kind '$kind' (expected asan or tsan)" >&2; exit 2 ;;
   esac
