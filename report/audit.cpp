@@ -76,24 +76,20 @@ Audit audit_results(const std::vector<ResultRow>& rows) {
     }
     if (!row.objective) continue;
     const Claims& c = claims[row.instance];
-    if (c.optimum != nullptr && exceeds(*row.objective, *c.optimum->objective)) {
+    // A verified objective above what another row proved: both rows named.
+    const auto contradict = [&](const ResultRow* proof, double proved, FindingKind kind,
+                                const char* what) {
+      if (proof == nullptr || !exceeds(*row.objective, proved)) return;
       Finding f = base;
-      f.kind = FindingKind::above_optimum;
-      f.message = where + ": verified objective " + number(*row.objective) +
-                  " exceeds the optimum " + number(*c.optimum->objective) + " proved by " +
-                  c.optimum->key.label() + " (line " + std::to_string(c.optimum->line) + ")";
+      f.kind = kind;
+      f.message = where + ": verified objective " + number(*row.objective) + " exceeds the " +
+                  what + " " + number(proved) + " proved by " + proof->key.label() + " (line " +
+                  std::to_string(proof->line) + ")";
       audit.findings.push_back(std::move(f));
       audit.contradicted.insert(row.instance);
-    }
-    if (c.bound != nullptr && exceeds(*row.objective, *c.bound->bound)) {
-      Finding f = base;
-      f.kind = FindingKind::above_bound;
-      f.message = where + ": verified objective " + number(*row.objective) +
-                  " exceeds the bound " + number(*c.bound->bound) + " proved by " +
-                  c.bound->key.label() + " (line " + std::to_string(c.bound->line) + ")";
-      audit.findings.push_back(std::move(f));
-      audit.contradicted.insert(row.instance);
-    }
+    };
+    if (c.optimum != nullptr) contradict(c.optimum, *c.optimum->objective, FindingKind::above_optimum, "optimum");
+    if (c.bound != nullptr) contradict(c.bound, *c.bound->bound, FindingKind::above_bound, "bound");
   }
   return audit;
 }
