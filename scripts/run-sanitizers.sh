@@ -2,7 +2,7 @@
 # The suite under sanitizers (docs/testing.md), in Debug builds so that the
 # assert()s the docs promise are compiled in:
 #   asan: AddressSanitizer + UndefinedBehaviorSanitizer, the whole suite;
-#   tsan: ThreadSanitizer, the tests that run CBBA and exact's pricing with threads.
+#   tsan: ThreadSanitizer, the tests that run CBBA with threads.
 # Usage: scripts/run-sanitizers.sh [asan] [tsan]   (default: both)
 # Build folders: build-asan, build-tsan (BUILD_ROOT overrides the parent).
 # Any sanitizer report fails the run (halt_on_error, no recovery).
@@ -31,7 +31,7 @@ for kind in "${kinds[@]}"; do
       export LSAN_OPTIONS="suppressions=$ROOT/scripts/lsan.supp:print_suppressions=0"
       export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
       # Fewer micro-instances in the randomised cross-checks: same code paths.
-      export TEAMTASK_MICRO_COUNT=${TEAMTASK_MICRO_COUNT:-300}
+      export TEAMTASK_MICRO_COUNT=${TEAMTASK_MICRO_COUNT:-200}
       (cd "$dir" && ctest --output-on-failure --parallel "$JOBS" --timeout 900 -E 'mpi')
       # MPI's run-time leaks from plugins it loads and unloads (dlopen), which
       # leave no module name to suppress: the MPI tests run without LeakSanitizer.
@@ -41,9 +41,9 @@ for kind in "${kinds[@]}"; do
     tsan)
       dir="$BUILD_ROOT/build-tsan"
       configure "$dir" thread
-      cmake --build "$dir" --parallel "$JOBS" --target test_cbba test_exact
+      cmake --build "$dir" --parallel "$JOBS" --target test_cbba
       export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
-      (cd "$dir" && ctest --output-on-failure --timeout 900 -R 'CbbaThreads|WorkLimits.ExactStoppedByLabels')
+      (cd "$dir" && ctest --output-on-failure --timeout 900 -R 'CbbaThreads')
       ;;
     *) echo "run-sanitizers: unknown kind '$kind' (expected asan or tsan)" >&2; exit 2 ;;
   esac

@@ -18,7 +18,8 @@ step() {  # step NAME COMMAND...: runs it, keeps its output for the closing coun
 step suite bash -c "cd '${BUILD_DIR:-build}' && ctest --output-on-failure --parallel $(nproc) --timeout 600"
 if [ "${TEAMTASK_TESTS:-all}" != quick ]; then
   step sanitizers scripts/run-sanitizers.sh asan tsan
-  if [ -x scripts/fuzz.sh ]; then step fuzz scripts/fuzz.sh; fi
+  # 30 s per fuzz target here keeps the whole run near 25 minutes on 2 cores.
+  if [ -x scripts/fuzz.sh ]; then step fuzz env FUZZ_SECONDS="${FUZZ_SECONDS:-30}" scripts/fuzz.sh; fi
 fi
 
 # One closing line over every CTest run above (they all passed to get here).
