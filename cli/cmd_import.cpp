@@ -16,14 +16,18 @@ namespace {
 struct ImportArgs {
   std::string format;
   std::string file;
-  int vehicles = 1;
+  int vehicles = 0;  ///< 0: not given (TOP: the file's P; TOPTW: 1)
   std::string out;
 };
 
 void run_import(const ImportArgs& args) {
-  if (args.vehicles < 1) throw InputError("--vehicles: expected a number >= 1");
-  const Problem problem = args.format == "toptw" ? instances::import_toptw(args.file, args.vehicles)
-                                                 : instances::import_top(args.file, args.vehicles);
+  // A TOP file states its number of paths; an OPTW/TOPTW file does not (the
+  // literature runs m = 1..4 on each), so m = 1 unless given.
+  const bool given = args.vehicles > 0;
+  const Problem problem =
+      args.format == "toptw"
+          ? instances::import_toptw(args.file, given ? args.vehicles : 1)
+          : instances::import_top(args.file, given ? args.vehicles : instances::kVehiclesFromFile);
   io::write_file_atomic(args.out, io::problem_to_json(problem));
   std::cout << args.out << ": " << problem.num_tasks() << " tasks, " << problem.num_agents()
             << " agents\n";
@@ -39,9 +43,10 @@ void add_import(CLI::App& app) {
       ->required()
       ->check(CLI::IsMember({"toptw", "top"}));
   cmd->add_option("file", args->file, "Benchmark file")->required();
-  cmd->add_option("--vehicles,-m", args->vehicles, "Number of vehicles (agents)")
-      ->transform(integer_in(1, std::numeric_limits<int>::max()))
-      ->default_val(1);
+  cmd->add_option("--vehicles,-m", args->vehicles,
+                  "Number of vehicles (agents); default: the file's number of paths P for "
+                  "top, 1 for toptw")
+      ->transform(integer_in(1, std::numeric_limits<int>::max()));
   cmd->add_option("--out,-o", args->out, "Instance file to write")->required();
   cmd->callback([args] { run_import(*args); });
 }

@@ -178,7 +178,7 @@ Problem import_toptw(const std::string& file, int vehicles) {
 }
 
 Problem import_top(const std::string& file, int vehicles) {
-  require_vehicles(file, vehicles);
+  if (vehicles != kVehiclesFromFile) require_vehicles(file, vehicles);
   const std::vector<TextLine> lines = detail::read_lines(file);
   const char* keys[] = {"n", "m", "tmax"};
   for (std::size_t k = 0; k < 3; ++k) {
@@ -216,6 +216,14 @@ Problem import_top(const std::string& file, int vehicles) {
     const double score = number_at(file, line, 2, "the score S");
     if (score < 0.0) fail(file, line.number, "a score S >= 0");
     pts.emplace_back(p, score);
+  }
+
+  if (vehicles == kVehiclesFromFile) {
+    if (paths < 1 || paths > points) {
+      fail(file, lines[1].number, "1 <= P <= N = " + std::to_string(points) +
+                                      " paths (more paths than points serve nothing), or give --vehicles");
+    }
+    vehicles = paths;
   }
 
   Problem::Data data;

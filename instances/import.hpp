@@ -18,6 +18,8 @@ Problem import_toptw(const std::string& file, int vehicles);
 
 /// TOP (Chao, Golden & Wasil 1996, TOP_format.txt): first point start, last
 /// point end depot, path length <= tmax, distances not rounded.
+/// `vehicles` = kVehiclesFromFile: the number of paths P the file states.
+inline constexpr int kVehiclesFromFile = 0;
 Problem import_top(const std::string& file, int vehicles);
 
 }  // namespace teamtask::instances

@@ -107,6 +107,12 @@ PY
     expect 0 "$TEAMTASK" import --format top "$BENCHMARKS/top_chao/Set_21_234/p2.2.a.txt" --vehicles 2 --out "$work/top.json"
     expect 0 "$TEAMTASK" solve "$work/top.json" --method sga --out "$work/s.json"
     expect 0 "$TEAMTASK" verify "$work/top.json" "$work/s.json"
+    # Without --vehicles a TOP file gives the number of paths it states (m 2),
+    # the same instance as --vehicles 2.
+    expect 0 "$TEAMTASK" import --format top "$BENCHMARKS/top_chao/Set_21_234/p2.2.a.txt" --out "$work/top-default.json"
+    cmp -s "$work/top.json" "$work/top-default.json" || fail "TOP default is not the file's number of paths"
+    python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert len(d["agents"]) == 2, len(d["agents"])' "$work/top-default.json" || fail "TOP default agents"
+    expect 2 "$TEAMTASK" import --format top "$BENCHMARKS/top_chao/Set_21_234/p2.2.a.txt" --vehicles 0 --out "$work/x.json"
     expect 2 "$TEAMTASK" import --format toptw "$work/missing.txt" --out "$work/x.json"
     [ ! -e "$work/x.json" ] || fail "output written for a missing input" ;;
   networks_generate)

@@ -38,8 +38,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (out == nullptr) std::abort();
   if (size > 0 && std::fwrite(data, 1, size, out) != size) std::abort();
   if (std::fclose(out) != 0) std::abort();
-  // A few vehicles: the agent count comes from the command line, not the file.
+  // A few vehicles from the command line; for TOP also 0, the file's own P.
+#ifdef TEAMTASK_FUZZ_TOPTW
   const int vehicles = size > 0 ? 1 + data[0] % 3 : 1;
+#else
+  const int vehicles = size > 0 ? data[0] % 4 : 1;
+#endif
   try {
 #ifdef TEAMTASK_FUZZ_TOPTW
     (void)teamtask::instances::import_toptw(file, vehicles);

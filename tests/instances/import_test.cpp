@@ -84,6 +84,14 @@ TEST(ImportToptw, EveryPublicFileImports) {
   EXPECT_GE(files, 100);
 }
 
+TEST(ImportTop, DefaultVehiclesAreTheFilesPaths) {
+  // p2.2.a states `m 2`; p2.3.a `m 3`. Without --vehicles, each its own P.
+  EXPECT_EQ(import_top(kBench + "/top_chao/Set_21_234/p2.2.a.txt", kVehiclesFromFile).num_agents(), 2);
+  EXPECT_EQ(import_top(kBench + "/top_chao/Set_21_234/p2.3.a.txt", kVehiclesFromFile).num_agents(), 3);
+  EXPECT_EQ(import_top(kBench + "/top_chao/Set_21_234/p2.3.a.txt", 1).num_agents(), 1);
+  EXPECT_THROW(import_top(kBench + "/top_chao/Set_21_234/p2.2.a.txt", -1), InputError);
+}
+
 TEST(ImportTop, P22aPointsReturnAndBudget) {
   const Problem p = import_top(kBench + "/top_chao/Set_21_234/p2.2.a.txt", 2);
   EXPECT_EQ(p.name(), "p2.2.a-m2");
@@ -185,8 +193,9 @@ TEST(Import, MissingFileIsAnInputError) {
 }
 
 TEST(Import, NeedsAtLeastOneVehicle) {
+  // (import_top takes kVehiclesFromFile = 0 as "the file's number of paths".)
   EXPECT_THROW(import_toptw(kBench + "/optw_toptw/c_r_rc_100_100/c101.txt", 0), InputError);
-  EXPECT_THROW(import_top(kBench + "/top_chao/Set_21_234/p2.2.a.txt", 0), InputError);
+  EXPECT_THROW(import_top(kBench + "/top_chao/Set_21_234/p2.2.a.txt", -1), InputError);
 }
 
 }  // namespace
