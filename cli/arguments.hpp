@@ -8,6 +8,7 @@
 #include <string>
 
 #include "instances/generate.hpp"
+#include "model/error.hpp"
 
 namespace teamtask::cli {
 
@@ -28,6 +29,12 @@ CLI::Validator integer_in(long long lo, long long hi);
 CLI::Validator unsigned_in(std::uint64_t hi);
 /// Most worker threads (--threads) and concurrent jobs (campaign --jobs).
 inline constexpr int kMaxThreads = 256;
+
+/// A method's or the checker's refusal of an instance as a reading error of
+/// `file`: "<file>: <JSON path>: <reason>" (docs/formats.md, exit 2).
+inline InputError refusal(const std::string& file, const UnsupportedError& e) {
+  return InputError(file + ": " + (e.path().empty() ? "" : e.path() + ": ") + e.what());
+}
 
 /// Shortest text that reads back as exactly `v` (CSV cells).
 inline std::string shortest_number(double v) {

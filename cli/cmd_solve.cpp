@@ -5,6 +5,7 @@
 #include <sstream>
 #include <memory>
 
+#include "cli/arguments.hpp"
 #include "cli/commands.hpp"
 #include "cli/method_flags.hpp"
 #include "cli/methods.hpp"
@@ -35,8 +36,7 @@ void run_solve(const SolveArgs& args) {
   try {
     solution = method->run(problem, args.options);
   } catch (const UnsupportedError& e) {
-    // Name the file and the refused value like a reading error (docs/formats.md).
-    throw InputError(args.instance + ": " + (e.path().empty() ? "" : e.path() + ": ") + e.what());
+    throw refusal(args.instance, e);
   }
   if (!std::isfinite(solution.objective)) {
     // JSON has no infinities: never write a null objective.

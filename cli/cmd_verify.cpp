@@ -68,8 +68,7 @@ void run_verify(const VerifyArgs& args) {
   try {
     report = verify::check(problem, record);
   } catch (const UnsupportedError& e) {
-    // Name the file and the refused value like a reading error (docs/formats.md).
-    throw InputError(args.instance + ": " + (e.path().empty() ? "" : e.path() + ": ") + e.what());
+    throw refusal(args.instance, e);
   }
   if (!report.ok()) {
     std::cout << "FAIL " << args.solution << ": " << verify::to_string(report.violation->kind)
