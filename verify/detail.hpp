@@ -20,6 +20,11 @@ namespace teamtask::verify::detail {
 /// Structural checks (instance_mismatch .. incompatible), in ViolationKind order.
 std::optional<Violation> check_structure(const Problem& problem, const SolutionRecord& solution);
 
+/// Travel time of `agent` from `from` to `to`: d / v (docs/scoring.md).
+inline double travel(const Problem& problem, const Agent& agent, const Point& from, const Point& to) {
+  return problem.distance(from, to) / agent.velocity;
+}
+
 /// Time checks (arrival, window, return_deadline), in ViolationKind order.
 /// Requires check_structure() to have passed.
 std::optional<Violation> check_schedule(const Problem& problem, const SolutionRecord& solution);

@@ -17,10 +17,7 @@
 
 namespace teamtask::verify {
 namespace {
-
-double travel(const Problem& problem, const Agent& agent, const Point& from, const Point& to) {
-  return problem.distance(from, to) / agent.velocity;
-}
+using detail::travel;
 
 /// The feasible range [lo_k, hi_k] of every position of an order, in exact
 /// arithmetic (no tolerance), and the separations gap_k = duration_k +

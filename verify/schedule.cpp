@@ -18,10 +18,6 @@ Violation make(ViolationKind kind, std::string message) {
   return Violation{.kind = kind, .message = std::move(message)};
 }
 
-double travel(const Problem& problem, const Agent& agent, const Point& from, const Point& to) {
-  return problem.distance(from, to) / agent.velocity;
-}
-
 // t1 >= avail + d(agent, j1)/v; t(k+1) >= t(k) + duration(jk) + d(jk, jk+1)/v.
 Result arrival(const Problem& problem, const SolutionRecord& s) {
   for (const AgentRecord& a : s.agents) {
