@@ -1,4 +1,4 @@
-// CBBA against SGA (issue 3): 100 agents x 2000 tasks x L_t 10 on the full
+// CBBA against SGA: 100 agents x 2000 tasks x L_t 10 on the full
 // network with 1 and 2 threads, and the 40 x 80 size of the MIT/Python
 // reference codes. Instances are generated once, outside the timing loops.
 

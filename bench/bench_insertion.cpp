@@ -1,4 +1,4 @@
-// The insertion query (SPEC 3): cost of one best_insertion() call on a path
+// The insertion query (docs/spec.md §3): cost of one best_insertion() call on a path
 // of length L, for both fuel models. CBBA and SGA call it millions of times.
 
 #include <benchmark/benchmark.h>

@@ -1,4 +1,4 @@
-// SGA on 100 agents x 2000 tasks x L_t 10 (issue 2), and smaller sizes.
+// SGA on 100 agents x 2000 tasks x L_t 10, and smaller sizes.
 
 #include <benchmark/benchmark.h>
 

@@ -1,4 +1,4 @@
-// Issue 6 figures: the cost of eq. 2.2's 1-D timing solvers per score kind
+// Figures of docs/timing.md: the cost of eq. 2.2's 1-D timing solvers per score kind
 // (closed form vs NLopt's global method), of a whole insertion query on a
 // path of 10 tasks per score mode, and of re-timing one path per method.
 // Windows and paths are drawn once, outside the timing loops.

@@ -1,4 +1,4 @@
-# cli: the `teamtask` executable (SPEC 6). On top of every other module.
+# cli: the `teamtask` executable (docs/spec.md §6). On top of every other module.
 add_library(teamtask_cli_lib methods.cpp cmd_generate.cpp cmd_import.cpp cmd_solve.cpp
   cmd_verify.cpp cmd_gap.cpp cmd_methods.cpp method_flags.cpp cmd_campaign.cpp
   campaign/config.cpp campaign/presets.cpp campaign/jobs.cpp campaign/runner.cpp

@@ -64,7 +64,7 @@ void add_method_flags(CLI::App& cmd, MethodOptions& options) {
       ->default_val("nearest");
   cmd.add_option("--timing", options.timing,
                  "SGA/CNP: start time of an insertion: optimal (eq. 2.2, the best time in the "
-                 "window) or earliest (SPEC 3's t = lo); equal when rewards never increase")
+                 "window) or earliest (docs/spec.md §3's t = lo); equal when rewards never increase")
       ->default_val("optimal");
   cmd.add_flag("--record-insertions", options.record_insertions,
                "SGA/CBBA/CNP: write every insertion (window, time, reward) to the solution as "

@@ -89,14 +89,14 @@ const std::vector<MethodInfo>& methods() {
   static const std::vector<MethodInfo> registry = [] {
     std::vector<MethodInfo> m;
     m.push_back({.name = "sga",
-                 .summary = "sequential greedy assignment (centralized reference, SPEC 3)",
+                 .summary = "sequential greedy assignment (centralized reference, docs/spec.md §3)",
                  .run = [](const Problem& p, const MethodOptions& o) {
                    return sga::solve(p, {.timing = insertion_timing(o),
                                          .record_insertions = o.record_insertions});
                  }});
 #ifdef TEAMTASK_HAVE_cbba
     m.push_back({.name = "cbba",
-                 .summary = "consensus-based bundle algorithm (decentralized, SPEC 3)",
+                 .summary = "consensus-based bundle algorithm (decentralized, docs/spec.md §3)",
                  .run = [](const Problem& p, const MethodOptions& o) {
                    cbba::Options c{.threads = o.threads,
                                    .max_rounds = o.max_rounds,

@@ -24,7 +24,7 @@ struct MethodOptions {
   int max_nodes = 0;
   long long max_columns = 0;
   int max_cg_rounds = 0;
-  bool bid_warping = false;    ///< CBBA bid warping (SPEC 3)
+  bool bid_warping = false;    ///< CBBA bid warping (docs/spec.md §3)
   bool no_stale_release = false;  ///< CBBA: the seed's release rule alone (--no-stale-release)
   std::uint64_t seed = 1;      ///< random seed of stochastic methods (message loss...)
   bool subcontract = false;    ///< CNP: sub-contracting passes (--subcontract)

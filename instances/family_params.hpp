@@ -101,12 +101,12 @@ std::vector<Agent> make_agents(const FamilyParams& p, int n, Rng& rng);
 /// clustered (sampling.cpp).
 std::vector<Task> make_tasks(const FamilyParams& p, int m, Rng& rng);
 
-/// The compatibility map restricted to task types that some task uses (SPEC 1
+/// The compatibility map restricted to task types that some task uses (docs/spec.md §1
 /// rejects unknown types), or nullopt when the family has none.
 std::optional<std::map<std::string, std::vector<std::string>>> used_compatibility(
     const FamilyParams& p, const std::vector<Task>& tasks);
 
-/// The SPEC `network` object for the requested shape over agent ids 0..n-1
+/// The `network` (docs/spec.md §1) object for the requested shape over agent ids 0..n-1
 /// (networks.cpp). `rng` is used by the random tree only.
 Network make_network(NetworkShape shape, int n, double range, Rng& rng);
 

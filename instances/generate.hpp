@@ -1,5 +1,5 @@
 #pragma once
-// Seeded instance families (issue 2): the same options give a byte-identical
+// Seeded instance families: the same options give a byte-identical
 // instance on every run and machine (own generator, see instances/rng.hpp).
 
 #include <cstdint>
@@ -19,7 +19,7 @@ std::optional<Family> parse_family(const std::string& name);
 std::vector<std::string> family_names();
 
 /// Communication graph requested on the command line; range and the named
-/// shapes become SPEC `network` objects ("range" or explicit "edges").
+/// shapes become `network` (docs/spec.md §1) objects ("range" or explicit "edges").
 enum class NetworkShape { full, range, line, ring, star, tree };
 const char* to_string(NetworkShape s);
 std::optional<NetworkShape> parse_network_shape(const std::string& name);
@@ -39,7 +39,7 @@ struct GeneratorOptions {
   Profile profile = Profile::teamtask;
   FuelModel fuel_model = FuelModel::constant;
   ScoreMode score = ScoreMode::exponential;  ///< task score functions (scores.hpp)
-  /// The instance's `distance` convention (SPEC 1); rounding changes no drawn
+  /// The instance's `distance` convention (docs/spec.md §1); rounding changes no drawn
   /// value, only how legs are measured. decimals 0..9.
   DistanceRule distance;
   /// Every problem in the options; returns one message per problem (empty: valid).

@@ -50,7 +50,7 @@ std::string instance_name(const std::string& file, int vehicles) {
   return name;
 }
 
-// `vehicles` identical agents of type "vehicle" at the depot (SPEC 6 import).
+// `vehicles` identical agents of type "vehicle" at the depot (docs/spec.md §6 import).
 std::vector<Agent> vehicles_at(const Point& depot, double avail, double tmax, int vehicles) {
   std::vector<Agent> agents;
   for (int k = 0; k < vehicles; ++k) {

@@ -1,5 +1,5 @@
 #pragma once
-// Importers for the public orienteering benchmarks (SPEC 6 `import`): the
+// Importers for the public orienteering benchmarks (docs/spec.md §6 `import`): the
 // depot is every agent's start and return position, Tmax is `return_by`,
 // velocity 1, fuel 0, discount 0, max_bundle = number of customers, and the
 // benchmark's distance convention.

@@ -1,4 +1,4 @@
-// Communication graphs requested on the command line, as SPEC `network`
+// Communication graphs requested on the command line, as `network` (docs/spec.md §1)
 // objects over agent ids 0..n-1.
 #include <algorithm>
 #include <numeric>

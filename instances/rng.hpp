@@ -1,5 +1,5 @@
 #pragma once
-// The generators' own seeded random number generator (issue 2): xoshiro256**
+// The generators' own seeded random number generator: xoshiro256**
 // (Blackman & Vigna 2018, "Scrambled linear pseudorandom number generators")
 // seeded through SplitMix64 (Steele, Lea & Flood 2014), as recommended by the
 // xoshiro authors. Every draw is integer arithmetic or one exact IEEE

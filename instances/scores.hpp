@@ -1,6 +1,6 @@
 #pragma once
 // Score functions for generated tasks (`teamtask generate --score MODE`,
-// issue 6): the same agents and tasks as without the option (the scores are
+// docs/timing.md): the same agents and tasks as without the option (the scores are
 // drawn from their own random stream), each task given a score of the mode's
 // kind shaped by its own window. docs/instances.md gives the ranges.
 
@@ -15,7 +15,7 @@ namespace teamtask::instances {
 class Rng;
 
 enum class ScoreMode {
-  exponential,         ///< the default: SPEC 2's discounted reward (no "score" member)
+  exponential,         ///< the default: docs/spec.md §2's discounted reward (no "score" member)
   linear,              ///< value - slope (t - start): zero within 0.5-2 window widths; 1 in 4 rising
   revisit_gaussian,    ///< one gaussian peak inside the window, width 5-25% of the window
   revisit_triangular,  ///< one or two triangular peaks inside the window, half-width 10-40%

@@ -1,4 +1,4 @@
-// Whole-file reading and atomic writing (SPEC 1: "nothing is half-written").
+// Whole-file reading and atomic writing (docs/spec.md §1: "nothing is half-written").
 
 #include <fcntl.h>
 #include <sys/stat.h>

@@ -1,5 +1,5 @@
 #pragma once
-// JSON at the edge (SPEC 1 and 5): reading and writing instance and solution
+// JSON at the edge (docs/spec.md §1 and §5): reading and writing instance and solution
 // files. Core headers stay JSON-free; only io/ includes nlohmann_json.
 //
 // Every read error is an InputError whose message has the form

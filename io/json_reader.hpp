@@ -30,7 +30,7 @@ inline constexpr std::size_t kMaxJsonDepth = 64;
 Json parse_document(const std::string& text, const std::string& origin);
 
 /// `value` as a JSON number: integral doubles within +-2^53 are written as
-/// integers (so files read like the SPEC examples), the rest as shortest
+/// integers (so files read like the examples of docs/spec.md), the rest as shortest
 /// round-trip doubles. Parsing the output gives back exactly `value`.
 Json number(double value);
 

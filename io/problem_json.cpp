@@ -1,4 +1,4 @@
-// teamtask-instance/1 (SPEC 1): structural parsing into Problem::Data (the
+// teamtask-instance/1 (docs/spec.md §1): structural parsing into Problem::Data (the
 // Problem constructor checks the semantic rules) and deterministic writing.
 
 #include <string>
@@ -42,7 +42,7 @@ Agent read_agent(const Node& n) {
   return a;
 }
 
-/// The optional "score" object of a task (docs/formats.md, issue 6).
+/// The optional "score" object of a task (docs/formats.md).
 ScoreFunction read_score(const Node& n) {
   n.expect_object(
       "a score object {\"kind\": \"exponential\" | \"linear\" | \"revisit\" | \"piecewise\", ...}");
@@ -114,7 +114,7 @@ Task read_task(const Node& n) {
   const Node vz = n["vz"];
   const char* given = vx.present() ? "vx" : vy.present() ? "vy" : vz.present() ? "vz" : nullptr;
   if (given != nullptr) {
-    // A moving target needs all three components (SPEC 4).
+    // A moving target needs all three components (docs/spec.md §4).
     for (const Node* c : {&vx, &vy, &vz}) {
       if (!c->present()) c->fail(std::string("a number, since ") + given + " is given");
     }

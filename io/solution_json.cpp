@@ -1,4 +1,4 @@
-// teamtask-solution/1 (SPEC 5): structure and types only; whether the paths
+// teamtask-solution/1 (docs/spec.md §5): structure and types only; whether the paths
 // and times make sense for the instance is the checker's business (verify/).
 
 #include <string>

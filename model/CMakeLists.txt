@@ -1,4 +1,4 @@
-# model: the problem and solution values (SPEC sections 1, 2 and 5). The bottom
+# model: the problem and solution values (docs/spec.md §1, §2 and §5). The bottom
 # layer: depends on the standard library only, no JSON.
 add_library(teamtask_model problem.cpp geometry.cpp solution.cpp score_function.cpp
   message_text.cpp)

@@ -6,7 +6,7 @@
 
 namespace teamtask {
 
-/// A value of the problem breaks a rule of SPEC 1. `path` is the JSON path of
+/// A value of the problem breaks a rule of docs/spec.md §1. `path` is the JSON path of
 /// the offending value as the user wrote it (e.g. "tasks[2].end").
 class ModelError : public std::runtime_error {
  public:

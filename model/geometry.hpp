@@ -1,6 +1,6 @@
 #pragma once
 // Points, Euclidean distance and the benchmark distance-rounding convention
-// (SPEC 1, optional `distance` object).
+// (docs/spec.md §1, optional `distance` object).
 
 #include <cmath>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The problem model (SPEC 1-2): agents (the seed's UAV fields, section 1.3),
+// The problem model (docs/spec.md §1-§2): agents (the seed's UAV fields, section 1.3),
 // tasks (the seed's target fields), type compatibility, the communication
 // network, L_t, the fuel model and the distance convention.
 //
@@ -9,7 +9,7 @@
 //
 // Index convention: agents and tasks are stored sorted by ascending id, and
 // every solver works with indices into these arrays (AgentIndex, TaskIndex).
-// Because the order is by id, "lowest id" tie rules (SPEC 3) are "lowest
+// Because the order is by id, "lowest id" tie rules (docs/spec.md §3) are "lowest
 // index" rules. Ids appear only at the I/O edge.
 
 #include <cstdint>
@@ -30,7 +30,7 @@ using AgentIndex = int;  ///< position of an agent in Problem::agents() (id orde
 using TaskIndex = int;   ///< position of a task in Problem::tasks() (id order)
 inline constexpr int kNone = -1;  ///< "no agent" / "no task"
 
-/// Feasibility tolerance on every time inequality (SPEC 2), in seconds.
+/// Feasibility tolerance on every time inequality (docs/spec.md §2), in seconds.
 inline constexpr double kTimeTolerance = 1e-6;
 
 /// Magnitude limits of instance numbers, checked by the Problem constructor
@@ -76,15 +76,15 @@ struct Task {
   double duration = 0.0;    ///< execution time (s), >= 0
   Point pos;                ///< position (m) at time 0
   double discount = 0.0;    ///< lambda >= 0 of the time-discounted reward
-  std::optional<Point> vel;  ///< velocity (m/s) of a moving target (SPEC 4), if any
-  ScoreFunction score;       ///< reward as a function of the start time (default: SPEC 2's discount)
+  std::optional<Point> vel;  ///< velocity (m/s) of a moving target (docs/spec.md §4), if any
+  ScoreFunction score;       ///< reward as a function of the start time (default: docs/spec.md §2's discount)
 };
 
-/// c_j(t): reward of task j started at time t (SPEC 2 for the default
+/// c_j(t): reward of task j started at time t (docs/spec.md §2 for the default
 /// exponential kind; docs/timing.md for the others).
 double reward_at(const Task& task, double t);
 /// Does the reward never increase with t on [start, end]? Then, for a fixed
-/// order, the earliest feasible times are optimal (SPEC 2).
+/// order, the earliest feasible times are optimal (docs/spec.md §2).
 bool reward_non_increasing(const Task& task);
 /// Is the reward piecewise linear on [start, end] (linear, piecewise,
 /// triangular revisit, undiscounted exponential)?
@@ -123,7 +123,7 @@ class Problem {
     std::map<std::string, std::string> extensions;
   };
 
-  /// Validates `data` (SPEC 1) and derives compatibility and adjacency.
+  /// Validates `data` (docs/spec.md §1) and derives compatibility and adjacency.
   /// Throws ModelError naming the JSON path of the first offending value,
   /// counted in the order the data was given (before sorting by id).
   explicit Problem(Data data);
@@ -155,15 +155,15 @@ class Problem {
                              task_type_[j]] != 0;
   }
 
-  /// Leg length after the distance convention (SPEC 1 `distance`).
+  /// Leg length after the distance convention (docs/spec.md §1 `distance`).
   double distance(const Point& a, const Point& b) const {
     return data_.distance.apply(euclidean(a, b));
   }
 
-  /// True when some task has a velocity (SPEC 4).
+  /// True when some task has a velocity (docs/spec.md §4).
   bool has_moving_tasks() const { return has_moving_tasks_; }
   /// True when every task's reward is non-increasing on its window, so that
-  /// earliest times are optimal for any fixed order (SPEC 2).
+  /// earliest times are optimal for any fixed order (docs/spec.md §2).
   bool rewards_non_increasing() const { return rewards_non_increasing_; }
   /// reward_non_increasing(task(j)), precomputed.
   bool reward_non_increasing(TaskIndex j) const { return task_non_increasing_[j] != 0; }

@@ -1,6 +1,6 @@
 #pragma once
 // Task score functions c_j(t): the reward of starting task j at time t
-// (seed eq. 2.1-2.2; issue 6). The default is SPEC 2's time-discounted reward
+// (seed eq. 2.1-2.2). The default is docs/spec.md §2's time-discounted reward
 // value * exp(-discount * (t - start)); an instance may give a task any of
 // the kinds below in an optional "score" object (docs/formats.md, docs/timing.md).
 //
@@ -31,7 +31,7 @@ struct ScorePoint {
 
 struct ScoreFunction {
   enum class Kind {
-    exponential,  ///< value * exp(-discount * (t - start)) (SPEC 2; the default)
+    exponential,  ///< value * exp(-discount * (t - start)) (docs/spec.md §2; the default)
     linear,       ///< max(0, value - slope * (t - start)); slope may be negative (reward grows)
     revisit,      ///< value * sum_k weight_k * shape((t - time_k) / width_k): the seed's re-visit tasks
     piecewise,    ///< linear interpolation through `points`, constant beyond the first and last

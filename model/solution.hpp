@@ -1,5 +1,5 @@
 #pragma once
-// The result of a method (SPEC 5): one path with execution times per agent,
+// The result of a method (docs/spec.md §5): one path with execution times per agent,
 // the model objective, a status, an optional proved bound and statistics.
 // A small comparable value; solver-internal state lives in the solvers.
 
@@ -12,7 +12,7 @@
 
 namespace teamtask {
 
-/// What the solve found (SPEC 5 `status`).
+/// What the solve found (docs/spec.md §5 `status`).
 enum class Status { converged, not_converged, optimal, feasible, infeasible, bound_only };
 
 const char* to_string(Status s);
@@ -51,7 +51,7 @@ struct InsertionRecord {
 struct Solution {
   std::string instance;            ///< Problem::name()
   std::string method;              ///< e.g. "sga", "cbba"
-  double objective = 0.0;          ///< model objective of `plans` (SPEC 2)
+  double objective = 0.0;          ///< model objective of `plans` (docs/spec.md §2)
   std::vector<AgentPlan> plans;    ///< one per agent, by agent index
   Status status = Status::converged;
   std::optional<double> bound;     ///< proved upper bound on the optimum, if any

@@ -32,7 +32,7 @@ std::optional<Table> score_table(const std::vector<ResultRow>& rows) {
   if (acc.empty()) return std::nullopt;
   Table t{.title = "Score functions: objective relative to SGA",
           .note = "Per task score mode (generate --score) and method: the verified objective divided by "
-                  "plain SGA's on the same instance. sga[timing=earliest] uses SPEC 3's t = lo instead of "
+                  "plain SGA's on the same instance. sga[timing=earliest] uses docs/spec.md §3's t = lo instead of "
                   "eq. 2.2's best time; retime=true re-times the final paths optimally (docs/timing.md).",
           .header = {"Score mode", "Method", "Instances", "Mean ratio", "Min ratio", "Max ratio"},
           .numeric = {false, false, true, true, true, true}};

@@ -1,7 +1,7 @@
 #pragma once
-// The score-function view of a campaign (issue 6): per task score mode and
+// The score-function view of a campaign: per task score mode and
 // method, the objective relative to SGA's on the same instance, e.g. how much
-// eq. 2.2's optimal timing gains over SPEC 3's earliest timing
+// eq. 2.2's optimal timing gains over docs/spec.md §3's earliest timing
 // (sga[timing=earliest]) and over it --retime.
 
 #include <optional>

@@ -39,7 +39,7 @@ void PathState::rebuild_gaps() {
   next_pos_[m] = a.home();
   for (std::size_t n = 0; n <= m; ++n) {
     // The last gap replaces the return leg only when a return is flown and
-    // the path is non-empty (an idle agent flies nothing, SPEC 2).
+    // the path is non-empty (an idle agent flies nothing, docs/spec.md §2).
     const bool has_leg = n < m || (a.return_by.has_value() && m > 0);
     replaced_leg_[n] = (path_fuel && has_leg) ? problem_->distance(prev_pos_[n], next_pos_[n]) : 0.0;
   }

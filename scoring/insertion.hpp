@@ -1,5 +1,5 @@
 #pragma once
-// The insertion query of SPEC 3 (seed eq. 2.2-2.3): the best position at
+// The insertion query of docs/spec.md §3 (seed eq. 2.2-2.3): the best position at
 // which to insert a task into an agent's path whose times never move, its
 // start time and its marginal score.
 //
@@ -20,7 +20,7 @@ namespace teamtask::scoring {
 /// How an insertion picks the start time in its window [lo, hi].
 enum class InsertionTiming {
   optimal,   ///< eq. 2.2: the time maximising c_j over [lo, hi] (timing/best_time.hpp)
-  earliest,  ///< t = lo, SPEC 3's rule (the same when rewards never increase)
+  earliest,  ///< t = lo, docs/spec.md §3's rule (the same when rewards never increase)
 };
 
 /// Result of an insertion query.
@@ -51,14 +51,14 @@ class PathState {
   int size() const { return static_cast<int>(tasks_.size()); }
   bool contains(TaskIndex j) const;
 
-  /// Best position for task j (SPEC 3): for each gap the window [lo, hi],
+  /// Best position for task j (docs/spec.md §3): for each gap the window [lo, hi],
   /// feasible if lo <= hi + kTimeTolerance, t = the best time in [lo, hi]
   /// (lo when the reward never increases); marginal = reward(j, t) minus the
   /// marginal fuel; ties to the smallest position. Does not check
   /// compatibility, L_t or whether j is already in the path: callers do.
   Insertion best_insertion(TaskIndex j) const;
 
-  /// The SPEC 3 window and marginal score of task j at gap n alone
+  /// The docs/spec.md §3 window and marginal score of task j at gap n alone
   /// (infeasible Insertion when the gap cannot take it).
   Insertion gap_insertion(TaskIndex j, int n) const;
 
@@ -87,7 +87,7 @@ class PathState {
   AgentIndex agent_;
   InsertionTiming timing_;
   std::vector<InsertionRecord>* log_ = nullptr;
-  double velocity_;  ///< travel time = distance / velocity, exactly as SPEC 2 writes it
+  double velocity_;  ///< travel time = distance / velocity, exactly as docs/spec.md §2 writes it
   std::vector<TaskIndex> tasks_;  ///< path order
   std::vector<double> times_;     ///< start time per path entry
   // Per gap n (size |p| + 1): what precedes and follows an insertion there.

@@ -1,5 +1,5 @@
 #pragma once
-// The scoring model of SPEC 2, shared by every solver and the CLI: rewards,
+// The scoring model of docs/spec.md §2, shared by every solver and the CLI: rewards,
 // fuel, path scores and earliest feasible times for a fixed order.
 // (The checker in verify/ re-derives all of this independently.)
 
@@ -14,7 +14,7 @@
 namespace teamtask::scoring {
 
 /// Reward of task j started at time t: value * exp(-discount * (t - start))
-/// by default (SPEC 2), the task's score function otherwise (reward_at).
+/// by default (docs/spec.md §2), the task's score function otherwise (reward_at).
 inline double reward(const Task& task, double t) {
   if (task.score.kind != ScoreFunction::Kind::exponential) return reward_at(task, t);
   return task.discount == 0.0 ? task.value
@@ -33,11 +33,11 @@ struct PathValue {
   double score() const { return reward - fuel; }
 };
 
-/// Value of `path` executed at `times` by agent i (SPEC 2); feasibility is not checked.
+/// Value of `path` executed at `times` by agent i (docs/spec.md §2); feasibility is not checked.
 PathValue evaluate_path(const Problem& problem, AgentIndex i, std::span<const TaskIndex> path,
                         std::span<const double> times);
 
-/// Earliest feasible start times of `path` in this order (SPEC 2: waiting
+/// Earliest feasible start times of `path` in this order (docs/spec.md §2: waiting
 /// allowed, windows, return deadline, tolerance kTimeTolerance); nullopt when
 /// the order is infeasible. For non-increasing rewards these times are optimal.
 std::optional<std::vector<double>> earliest_times(const Problem& problem, AgentIndex i,

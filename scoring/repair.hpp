@@ -12,7 +12,7 @@
 
 namespace teamtask::scoring {
 
-/// Do `plan`'s times satisfy SPEC 2 for agent i (travel, windows, return)?
+/// Do `plan`'s times satisfy docs/spec.md §2 for agent i (travel, windows, return)?
 bool times_feasible(const Problem& problem, AgentIndex i, const AgentPlan& plan);
 
 /// `plan` if its times are feasible; otherwise the same order at its earliest

@@ -1,4 +1,4 @@
-# timing: eq. 2.2's continuous-time choice of execution time (issue 6) — the
+# timing: eq. 2.2's continuous-time choice of execution time — the
 # 1-D best-time solvers (closed forms, NLopt) and path re-timing (dynamic
 # programme, Clp LP, Ipopt, coordinate ascent). Depends on the model only.
 find_package(PkgConfig REQUIRED)

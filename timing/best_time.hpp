@@ -36,7 +36,7 @@ bool has_closed_form(const Task& task);
 TimingSolver preferred_solver(const Task& task);
 
 /// max c_j(t) over [lo, hi] (hi < lo is read as the single point lo, as
-/// SPEC 3's tolerance allows lo <= hi + 1e-6).
+/// docs/spec.md §3's tolerance allows lo <= hi + 1e-6).
 TimedReward best_time(const Task& task, double lo, double hi,
                       TimingSolver solver = TimingSolver::automatic);
 

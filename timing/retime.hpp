@@ -1,6 +1,6 @@
 #pragma once
 // Path re-timing: for a fixed order of one agent's tasks, the start times that
-// maximise sum_k c_k(tau_k) subject to SPEC 2's constraints
+// maximise sum_k c_k(tau_k) subject to docs/spec.md §2's constraints
 //   tau_1 >= avail + travel(start, j_1),
 //   tau_{k+1} >= tau_k + duration_k + travel(j_k, j_{k+1}),
 //   start_k <= tau_k <= end_k,  tau_m + duration_m + travel(j_m, home) <= return_by.

@@ -1,5 +1,5 @@
 #pragma once
-// The independent checker (SPEC 2 and 5). It depends only on the model: it
+// The independent checker (docs/spec.md §2 and §5). It depends only on the model: it
 // shares no code with the scoring engine or any solver, so that a bug there
 // cannot hide itself here.
 
@@ -50,7 +50,7 @@ struct CheckReport {
 /// kObjectiveTolerance * max(1, |recomputed|).
 inline constexpr double kObjectiveTolerance = 1e-6;
 
-/// Checks feasibility (SPEC 2, tolerance kTimeTolerance on every time
+/// Checks feasibility (docs/spec.md §2, tolerance kTimeTolerance on every time
 /// inequality) and recomputes the objective. Never throws on a bad solution;
 /// throws UnsupportedError for instances with moving targets.
 ///
@@ -62,7 +62,7 @@ inline constexpr double kObjectiveTolerance = 1e-6;
 /// compatibility); it stays 0 when a structural check fails.
 CheckReport check(const Problem& problem, const SolutionRecord& solution);
 
-/// The objective (SPEC 2) of the paths and times of `solution` as given, with
+/// The objective (docs/spec.md §2) of the paths and times of `solution` as given, with
 /// no feasibility check: the sum over agents of value_j * exp(-discount_j *
 /// (t - start_j)) minus the fuel cost of the instance's fuel model; an empty
 /// path scores 0. Throws std::invalid_argument when an agent or task id is not

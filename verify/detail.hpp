@@ -1,8 +1,8 @@
 #pragma once
 // Internal parts of the checker, one pass group per file:
 //   structure.cpp  ids, agents, lengths, conflicts, bundle size, compatibility
-//   schedule.cpp   the feasibility walk of SPEC 2 (arrival, window, return)
-//   objective.cpp  the objective of SPEC 2, recomputed from scratch
+//   schedule.cpp   the feasibility walk of docs/spec.md §2 (arrival, window, return)
+//   objective.cpp  the objective of docs/spec.md §2, recomputed from scratch
 //   reward.cpp     c_j(t) for every score kind
 //   timing.cpp     the eq. 2.2 audit of recorded insertions (verify --timing)
 //   format.cpp     numbers and message prefixes
@@ -32,7 +32,7 @@ std::optional<Violation> check_schedule(const Problem& problem, const SolutionRe
 /// c_j(t): reward of task j started at t, for every score kind (reward.cpp).
 double reward(const Task& task, double t);
 
-/// Path score S_i (SPEC 2) of agent `i` following `record` at its times.
+/// Path score S_i (docs/spec.md §2) of agent `i` following `record` at its times.
 /// Requires known task ids and matching lengths.
 double path_score(const Problem& problem, AgentIndex i, const AgentRecord& record);
 

@@ -1,4 +1,4 @@
-// The objective of SPEC 2, written from the SPEC alone (no shared code with
+// The objective of docs/spec.md §2, written from docs/spec.md alone (no shared code with
 // scoring/): S_i = sum of the rewards c_j(t_j) (reward.cpp; by default
 // value_j * exp(-discount_j * (t_j - start_j))) minus the fuel cost;
 // objective = sum over agents of S_i.

@@ -1,9 +1,9 @@
 // The path audit of `verify --timing` (docs/timing.md, "The audit"): for
 // every path, the reward at its times as given against the best times of the
-// same order, computed here from SPEC 2 alone (no code shared with timing/
+// same order, computed here from docs/spec.md §2 alone (no code shared with timing/
 // or scoring/). The best times are
 //  - the earliest times, proved optimal, when every reward of the order is
-//    non-increasing on its window (SPEC 2);
+//    non-increasing on its window (docs/spec.md §2);
 //  - otherwise the best grid point of a dynamic programme over `samples`
 //    evenly spaced times per position (a feasible schedule, so a lower bound
 //    of the optimum; never below the given times, which are kept when better).

@@ -1,4 +1,4 @@
-// The feasibility walk of SPEC 2 over the times as given. Three passes, each
+// The feasibility walk of docs/spec.md §2 over the times as given. Three passes, each
 // over the whole solution: arrival, window, return deadline. A non-finite time
 // is reported by the window pass (the arrival pass skips inequalities that
 // involve one, so that NaN, which compares false, cannot slip through and

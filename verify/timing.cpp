@@ -118,7 +118,7 @@ InsertionAudit audit_insertions(const Problem& problem, const SolutionRecord& so
     }
     const Task& task = problem.task(j);
     ++audit.checked;
-    // A window is feasible when lo <= hi + kTimeTolerance (SPEC 2's
+    // A window is feasible when lo <= hi + kTimeTolerance (docs/spec.md §2's
     // tolerance; the insertion then starts at lo). Anything more inverted,
     // or not a number, is a recorded window no insertion can have had.
     if (!(e.lo <= e.hi + kTimeTolerance)) {

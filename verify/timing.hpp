@@ -31,7 +31,7 @@ struct InsertionAudit {
 };
 
 /// The path audit: every non-empty path's reward at its times as given
-/// against the best times of the same order (path_audit.cpp, from SPEC 2
+/// against the best times of the same order (path_audit.cpp, from docs/spec.md §2
 /// alone). Requires check() to have passed (ids known, lengths equal).
 struct PathAudit {
   int paths = 0;        ///< non-empty paths examined

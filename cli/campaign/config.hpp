@@ -1,5 +1,5 @@
 #pragma once
-// A campaign: instance families x sizes x seeds x methods (issue 7), read
+// A campaign: instance families x sizes x seeds x methods, read
 // from a `teamtask-campaign/1` JSON file or taken from a built-in preset.
 // docs/campaign.md documents the format.
 

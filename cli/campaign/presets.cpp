@@ -92,7 +92,7 @@ constexpr const char* kScaling = R"({
   ]
 })";
 
-// Issue 6: general score functions. Optimal (eq. 2.2) vs earliest (SPEC 3)
+// General score functions (docs/timing.md). Optimal (eq. 2.2) vs earliest (docs/spec.md §3)
 // insertion timing, optimal re-timing of the final paths, and exact optima
 // where exact accepts the kind (piecewise-linear scores). A few minutes.
 constexpr const char* kTiming = R"({

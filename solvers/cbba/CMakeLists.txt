@@ -1,4 +1,4 @@
-# cbba: the Consensus-Based Bundle Algorithm (seed ch. 2, SPEC 3), decentralized
+# cbba: the Consensus-Based Bundle Algorithm (seed ch. 2, docs/spec.md §3), decentralized
 # agents in synchronous rounds over the instance's network. See docs/cbba.md.
 add_library(teamtask_cbba
   agent_state.cpp

@@ -27,7 +27,7 @@ struct Candidate {
   TaskIndex task;  ///< the task
   int position;    ///< gap of its best insertion into the prefix (ties: smallest)
   double score;    ///< its best marginal score c_ij (feasible insertion)
-  /// The second feasible gap in the SPEC order (marginal desc, position asc),
+  /// The second feasible gap in the order of docs/spec.md §3 (marginal desc, position asc),
   /// kNone when it is not known or does not exist (see `complete`).
   int second_position = kNone;
   double second_score = 0.0;

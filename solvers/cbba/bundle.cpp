@@ -17,7 +17,7 @@ struct Gap {
   double score;
 };
 
-/// SPEC 3 order of insertions: higher marginal first, smallest position on ties.
+/// docs/spec.md §3 order of insertions: higher marginal first, smallest position on ties.
 bool ahead(const Gap& a, const Gap& b) {
   return a.score > b.score || (a.score == b.score && a.position < b.position);
 }

@@ -1,5 +1,5 @@
 #pragma once
-// Bundle building (seed 2.4, eq. 2.2-2.5; SPEC 3).
+// Bundle building (seed 2.4, eq. 2.2-2.5; docs/spec.md §3).
 
 #include "model/problem.hpp"
 #include "solvers/cbba/agent_state.hpp"
@@ -11,7 +11,7 @@ namespace teamtask::cbba {
 /// score with the path's times fixed (eq. 2.2-2.3, scoring::PathState); the
 /// bid is c_ij, or min(c_ij, previous bid in the bundle) with `bid_warping`;
 /// j is winnable (h_ij = 1) when the bid is > 0 and beats (y_ij, z_ij) under
-/// the SPEC tie rule. The winnable task with the highest c_ij (lowest task on
+/// the tie rule of docs/spec.md §3. The winnable task with the highest c_ij (lowest task on
 /// ties) is added at its best position with z_ij = i, y_ij = bid (eq. 2.4-2.5).
 /// With warping the ranking uses c_ij while the shared bid is warped
 /// (Johnson, Choi, Ponda & How 2012). Returns the number of tasks added.
@@ -30,7 +30,7 @@ int build_bundle(const Problem& problem, AgentState& agent, bool bid_warping);
 /// Do the leg lengths obey the triangle inequality, so that a task's
 /// insertion windows only shrink as tasks are inserted (an infeasible task
 /// stays infeasible) and, under `constant` fuel, c_ij never grows? Euclidean
-/// legs do; rounded ones (SPEC 1 `distance`, floor or nearest) may not: a
+/// legs do; rounded ones (docs/spec.md §1 `distance`, floor or nearest) may not: a
 /// detour through an inserted task can then be shorter than the direct leg
 /// (docs/cbba.md, "Rounded distances"). False whenever rounding is on.
 bool legs_obey_triangle_inequality(const Problem& problem);

@@ -1,6 +1,6 @@
 #pragma once
 // CBBA, the Consensus-Based Bundle Algorithm (seed ch. 2, sections 2.3-2.6;
-// Choi, Brunet & How 2009) with the reproducibility rules of SPEC 3.
+// Choi, Brunet & How 2009) with the reproducibility rules of docs/spec.md §3.
 // docs/cbba.md describes the algorithm as implemented.
 
 #include <functional>
@@ -22,10 +22,10 @@ enum class ConsensusScan {
 struct Options {
   int threads = 1;           ///< worker threads of the build and consensus phases; results never depend on it
   long long max_rounds = 0;  ///< round limit; 0 = default_max_rounds(problem)
-  bool bid_warping = false;  ///< bid min(c_ij, previous bid in the bundle) (SPEC 3)
+  bool bid_warping = false;  ///< bid min(c_ij, previous bid in the bundle) (docs/spec.md §3)
   ConsensusScan scan = ConsensusScan::sparse;  ///< consensus implementation (same result)
   /// Also release bundle choices that a changed belief made stale
-  /// (release_stale, docs/cbba.md). Needed for the SPEC 3 fact CBBA == SGA;
+  /// (release_stale, docs/cbba.md). Needed for the docs/spec.md §3 fact CBBA == SGA;
   /// false runs the seed's release rule alone.
   bool release_stale = true;
   /// Fill Solution::insertions with every insertion any agent made (verify --timing).
@@ -42,7 +42,7 @@ struct Options {
 /// min(N_t, L_t * N_a) * D rounds).
 long long default_max_rounds(const Problem& problem);
 
-/// Runs CBBA in synchronous rounds (SPEC 3) until the first round in which no
+/// Runs CBBA in synchronous rounds (docs/spec.md §3) until the first round in which no
 /// agent's bundle, z or y changes (status `converged`) or the round limit
 /// (status `not_converged`; the plans are then the agents' current paths and
 /// may conflict). Stats: rounds (last round that changed something),

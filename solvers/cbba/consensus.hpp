@@ -31,7 +31,7 @@ const char* to_string(Row row);
 Row classify(AgentIndex k, AgentIndex z_kj, AgentIndex i, AgentIndex z_ij);
 
 /// Seed 2.5.1 for task j of a message from sender k to receiver i. "y_kj >
-/// y_ij" is "(y_kj, z_kj) beats (y_ij, z_ij)" (SPEC 3, bid_rule.hpp);
+/// y_ij" is "(y_kj, z_kj) beats (y_ij, z_ij)" (docs/spec.md §3, bid_rule.hpp);
 /// "s_km > s_im" compares sender.s[m] with receiver.s[m]. Pure: reads only
 /// its arguments. Rows:
 ///   k/i: beats -> update        k/k: update

@@ -45,7 +45,7 @@ class LazyBids {
   struct Record {
     double score;      ///< c_ij, when alive
     TaskIndex task;
-    int position;      ///< best gap (SPEC 3); kNone: infeasible or c_ij <= 0 (dead at depth >= this)
+    int position;      ///< best gap (docs/spec.md §3); kNone: infeasible or c_ij <= 0 (dead at depth >= this)
     int depth;         ///< prefix length it was computed for
     int prev;          ///< older record of the same task in the arena, -1: the depth-0 one
     bool alive() const { return position != kNone; }
@@ -73,7 +73,7 @@ class LazyBids {
   void start(const scoring::PathState& path);
 
   /// eq. 2.4 at depth path.size(): the winnable task (bid > 0 beating
-  /// (y_ij, z_ij), SPEC 3) with the highest exact c_ij, lowest task on ties.
+  /// (y_ij, z_ij), docs/spec.md §3) with the highest exact c_ij, lowest task on ties.
   /// Candidates found not winnable are parked (out of the heap) until
   /// something that decides their winnability changes: their belief
   /// (belief_changed), their bound or, with a bid cap, the cap (truncate).

@@ -1,5 +1,5 @@
 #pragma once
-// Release of outbid tasks (seed eq. 2.7-2.8, SPEC 3).
+// Release of outbid tasks (seed eq. 2.7-2.8, docs/spec.md §3).
 
 #include "solvers/cbba/agent_state.hpp"
 

@@ -1,4 +1,4 @@
-// The synchronous round loop of SPEC 3: build (all agents), publish, deliver
+// The synchronous round loop of docs/spec.md §3: build (all agents), publish, deliver
 // each neighbour's message in ascending sender id, release; until a round
 // changes nothing or the round limit is hit.
 
@@ -84,7 +84,7 @@ Solution solve(const Problem& problem, const Options& options) {
   require_static_targets(problem, "cbba");
   if (!problem.network_connected()) {
     throw UnsupportedError("network", "cbba: the communication network of instance '" + problem.name() +
-                           "' is disconnected; CBBA needs a connected network (SPEC 3)");
+                           "' is disconnected; CBBA needs a connected network (docs/spec.md §3)");
   }
   const auto started = std::chrono::steady_clock::now();
   const int na = problem.num_agents();
@@ -153,7 +153,7 @@ Solution solve(const Problem& problem, const Options& options) {
     stale_released += agents[static_cast<std::size_t>(i)].stale_released;
   }
   // Stopped at the round limit: agents may still disagree. Each contested
-  // task stays with the agent whose own bid beats the others' (SPEC 3), and
+  // task stays with the agent whose own bid beats the others' (docs/spec.md §3), and
   // every plan is made feasible, so even a not_converged result is a valid
   // solution (its status says it is not CBBA's fixed point).
   // Plans are built by fixed-time insertions and cut only at their tail

@@ -59,7 +59,7 @@ struct Options {
   std::uint64_t seed = 1;      ///< seed of the loss draws
   std::vector<FailSpec> failures;  ///< crash failures, by agent id
   long long max_rounds = 0;    ///< protocol time step limit; 0 = default_max_rounds(problem)
-  /// eq. 2.2's best time in each window (default) or SPEC 3's t = lo.
+  /// eq. 2.2's best time in each window (default) or docs/spec.md §3's t = lo.
   scoring::InsertionTiming timing = scoring::InsertionTiming::optimal;
   bool record_insertions = false;  ///< fill Solution::insertions (verify --timing)
   /// Re-announcements of a task whose deadline passed with no acceptable bid

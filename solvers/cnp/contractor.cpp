@@ -28,7 +28,7 @@ void ProtocolAgent::on_cfp(const Message& m, Env& env) {
   if (m.sender == self_) return;
   RefuseReason why{};
   const scoring::Insertion ins = bid_for(m.task, env, &why);
-  // Allocation: a task is taken only for a positive marginal (SPEC 3).
+  // Allocation: a task is taken only for a positive marginal (docs/spec.md §3).
   // Sub-contract: only a bid that beats the holder's removal loss improves.
   const double threshold = m.kind == AuctionKind::allocation
                                ? 0.0

@@ -1,6 +1,6 @@
 // Manager role (seed 1.2.2 announcement, 1.2.4 awarding, 1.5): announce a
 // task with a bid deadline, compare every proposal including the manager's
-// own (the comparison tables of seed 1.6), award by the SPEC 3 tie rule,
+// own (the comparison tables of seed 1.6), award by the docs/spec.md §3 tie rule,
 // inform the losers, and hold the award open until the winner answers.
 
 #include "solvers/cnp/agent.hpp"
@@ -8,7 +8,7 @@
 namespace teamtask::cnp {
 namespace {
 
-/// SPEC 3: a bid (c, i) beats the current winner (y, z) iff z is none and
+/// docs/spec.md §3: a bid (c, i) beats the current winner (y, z) iff z is none and
 /// c > 0, or c > y, or c == y and i < z (exact comparison).
 bool beats(double c, AgentIndex i, double y, AgentIndex z) {
   if (z == kNone) return c > 0.0;

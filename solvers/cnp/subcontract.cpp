@@ -11,7 +11,7 @@
 namespace teamtask::cnp {
 namespace {
 
-/// Do the fixed times of `path` respect SPEC 2 for agent i (tolerance kTimeTolerance)?
+/// Do the fixed times of `path` respect docs/spec.md §2 for agent i (tolerance kTimeTolerance)?
 bool times_feasible(const Problem& problem, AgentIndex i, const std::vector<TaskIndex>& path,
                     const std::vector<double>& times) {
   const teamtask::Agent& a = problem.agent(i);

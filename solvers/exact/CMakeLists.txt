@@ -1,4 +1,4 @@
-# exact: proved optima and bounds (issue 4) — column enumeration / labeling
+# exact: proved optima and bounds — column enumeration / labeling
 # pricing, the set-packing master with CBC over Clp, the LP bound, and the
 # L_t = 1 assignment by min-cost flow (LEMON) and by CBC.
 find_package(PkgConfig REQUIRED)

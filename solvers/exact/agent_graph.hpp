@@ -92,7 +92,7 @@ struct AgentGraph {
   double reward(TaskIndex k, double t) const;
 };
 
-/// SPEC 2's feasibility test of a time against its limit (window end,
+/// docs/spec.md §2's feasibility test of a time against its limit (window end,
 /// return deadline): late when t > limit + kTimeTolerance. The only place
 /// the time tolerance enters the exact solver; every pruning rule applies it
 /// to a proved lower bound on the actual time (docs/exact.md, "Tolerances").

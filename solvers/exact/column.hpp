@@ -18,7 +18,7 @@ struct Column {
   AgentIndex agent = kNone;
   std::vector<TaskIndex> order;  ///< best execution order of the set
   std::vector<double> times;     ///< start times of `order`: earliest, or re-timed (dp)
-  double score = 0.0;            ///< path score S_i of `order` at `times` (SPEC 2)
+  double score = 0.0;            ///< path score S_i of `order` at `times` (docs/spec.md §2)
   double optimistic = 0.0;       ///< >= score: the labeling's (envelope) score of the set
 };
 

@@ -1,10 +1,10 @@
 #pragma once
-// Proved optima and upper bounds of SPEC 2 (issue 4), see docs/exact.md.
+// Proved optima and upper bounds of docs/spec.md §2, see docs/exact.md.
 //
 // Formulation: set packing over columns, a column being one agent's task set
 // (<= L_t compatible tasks) executed in its best order at its best times
 // (earliest for non-increasing rewards, else re-timed exactly), scored exactly.
-// Score kinds (issue 6): see require_exact_scores (agent_graph.hpp) and
+// Score kinds: see require_exact_scores (agent_graph.hpp) and
 // docs/exact.md "Score kinds". Columns come from a full enumeration when it is small, else
 // from column generation with labeling pricing followed by an enumeration of
 // the columns whose reduced cost leaves them a chance to beat the incumbent;

@@ -52,7 +52,7 @@ case "$scenario" in
       done
     done ;;
   timing_audit)
-    # Issue 6: eq. 2.2 insertions pass verify --timing; t = lo on revisit
+    # General score functions: eq. 2.2 insertions pass verify --timing; t = lo on revisit
     # tasks is caught; --retime never lowers the objective; bad --score is 2.
     expect 2 "$TEAMTASK" generate --agents 3 --tasks 9 --score cubic --out "$work/x.json"
     grep -q -- "--score" "$work/out" || fail "bad --score not named"

@@ -27,7 +27,7 @@ std::optional<double> direct_start(const Problem& p, int i, int j, bool with_ret
   return s;
 }
 
-// Score of the one-task path (i: j), or nullopt when infeasible (SPEC 2).
+// Score of the one-task path (i: j), or nullopt when infeasible (docs/spec.md §2).
 std::optional<double> direct_score(const Problem& p, int i, int j) {
   if (!p.compatible(i, j)) return std::nullopt;
   const auto s = direct_start(p, i, j, true);
@@ -105,7 +105,7 @@ class EveryFamily : public ::testing::TestWithParam<Case> {
 
 TEST_P(EveryFamily, GeneratesAValidProblemWithDenseIds) {
   const GeneratorOptions o = options();
-  const Problem p = generate(o);  // the constructor validates (SPEC 1)
+  const Problem p = generate(o);  // the constructor validates (docs/spec.md §1)
   EXPECT_EQ(p.num_agents(), o.agents);
   EXPECT_EQ(p.num_tasks(), o.tasks);
   for (int i = 0; i < p.num_agents(); ++i) EXPECT_EQ(p.agent(i).id, i);

@@ -1,4 +1,4 @@
-// Every network shape gives a SPEC network with the expected edge count,
+// Every network shape gives a `network` object (docs/spec.md §1) with the expected edge count,
 // connectivity and diameter.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// teamtask-instance/1 reading and writing (SPEC 1): parsed values, exact
+// teamtask-instance/1 reading and writing (docs/spec.md §1): parsed values, exact
 // message forms, sorting by id, and exact round trips.
 
 #include <gtest/gtest.h>

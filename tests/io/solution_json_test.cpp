@@ -1,4 +1,4 @@
-// teamtask-solution/1 reading and writing (SPEC 5): structure and types are
+// teamtask-solution/1 reading and writing (docs/spec.md §5): structure and types are
 // checked, contents are left to the checker; round trips are exact.
 
 #include <gtest/gtest.h>

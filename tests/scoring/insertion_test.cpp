@@ -1,4 +1,4 @@
-// The insertion query against a literal transcription of SPEC 3 that
+// The insertion query against a literal transcription of docs/spec.md §3 that
 // recomputes every window from the path's times (no caches).
 
 #include "scoring/insertion.hpp"

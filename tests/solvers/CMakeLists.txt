@@ -3,7 +3,7 @@ foreach(m IN LISTS TEAMTASK_SOLVERS)
     add_subdirectory(${m})
   endif()
 endforeach()
-# Cross-solver properties under general score functions (issue 6).
+# Cross-solver properties under general score functions.
 if("cbba" IN_LIST TEAMTASK_SOLVERS AND "cnp" IN_LIST TEAMTASK_SOLVERS)
   add_subdirectory(scores)
 endif()

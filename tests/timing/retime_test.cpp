@@ -47,7 +47,7 @@ std::vector<TaskIndex> all_in_order(const Problem& p) {
   return order;
 }
 
-/// SPEC 2's constraints, checked from scratch with the 1e-6 tolerance.
+/// docs/spec.md §2's constraints, checked from scratch with the 1e-6 tolerance.
 bool feasible(const Problem& p, const std::vector<TaskIndex>& order, const std::vector<double>& times) {
   const Agent& a = p.agent(0);
   double ready = a.avail;

@@ -186,7 +186,7 @@ TEST(ToleranceEdge, Bound) {
   EXPECT_EQ(kind_of(check(p, s)), "bound_below_objective");
 }
 
-// ---- the distance convention (SPEC 1 `distance`) ----------------------------
+// ---- the distance convention (docs/spec.md §1 `distance`) ----------------------------
 
 // Agent at the origin, v = 1 m/s, fuel 1 /m; tasks at (1, 1, 0) and (2, 2, 0):
 // both legs are sqrt(2) = 1.41421... m, 1.4 m when truncated to 1 decimal.

@@ -1,4 +1,4 @@
-// Choi, Brunet & How 2009, Theorem 1 as SPEC 3 states it: with the `constant`
+// Choi, Brunet & How 2009, Theorem 1 as docs/spec.md §3 states it: with the `constant`
 // fuel model CBBA converges to exactly the SGA assignment (tasks, order and
 // times per agent) on any connected network, within min(N_t, L_t N_a) * D
 // rounds. Every family x network shape, several seeds and sizes; both
@@ -73,7 +73,7 @@ std::string family_name(const ::testing::TestParamInfo<Family>& param_info) {
   return n;
 }
 
-// Rounded legs (SPEC 1 `distance`): the triangle inequality may fail, so
+// Rounded legs (docs/spec.md §1 `distance`): the triangle inequality may fail, so
 // CBBA keeps every task at every depth (docs/cbba.md, "Rounded distances").
 // Every family, three roundings, full and ring networks.
 class CbbaEqualsSgaRounded : public ::testing::TestWithParam<Family> {};

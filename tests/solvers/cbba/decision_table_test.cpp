@@ -59,7 +59,7 @@ TEST(DecisionTable, SenderK_ReceiverI_UpdatesWhenSenderBidBeats) {
   EXPECT_EQ(higher.decide(), Action::update);
   const Case lower{.sender = {.z = K, .y = 7}, .receiver = {.z = I, .y = 8}};
   EXPECT_EQ(lower.decide(), Action::leave);
-  // Equal bids: the lower agent index wins (SPEC 3).
+  // Equal bids: the lower agent index wins (docs/spec.md §3).
   const Case tie_receiver_lower{.sender = {.z = K, .y = 8}, .receiver = {.z = I, .y = 8}};
   EXPECT_EQ(tie_receiver_lower.decide(), Action::leave);
   const Case tie_sender_lower{.sender = {.z = M, .y = 8}, .receiver = {.z = I, .y = 8}, .k = M};

@@ -1,4 +1,4 @@
-// Release (eq. 2.7-2.8, SPEC 3) on agent 0 of line_problem() with the full
+// Release (eq. 2.7-2.8, docs/spec.md §3) on agent 0 of line_problem() with the full
 // bundle [0, 1, 2, 3] at times 10, 20, 30, 40.
 
 #include <gtest/gtest.h>

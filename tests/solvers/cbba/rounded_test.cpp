@@ -1,4 +1,4 @@
-// Rounded legs (SPEC 1 `distance`) can break the triangle inequality: a task
+// Rounded legs (docs/spec.md §1 `distance`) can break the triangle inequality: a task
 // out of reach on the direct leg can be reached through another task. CBBA
 // must then keep every task at every bundle depth, as SGA does
 // (docs/cbba.md, "Rounded distances").

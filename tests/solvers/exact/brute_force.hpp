@@ -12,7 +12,7 @@
 namespace teamtask::testing {
 
 struct BruteForce {
-  double objective = 0.0;                   ///< the optimum of SPEC 2
+  double objective = 0.0;                   ///< the optimum of docs/spec.md §2
   std::vector<std::vector<TaskIndex>> paths;  ///< an optimal path per agent
 };
 

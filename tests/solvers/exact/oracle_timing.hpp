@@ -1,7 +1,7 @@
 #pragma once
 // The test oracles' own scoring of one agent's fixed order (docs/scoring.md
 // "Paths and times", "Score"): rewards from the formulas of docs/formats.md,
-// earliest start times from the SPEC 2 recurrences, fuel of both models, and
+// earliest start times from the docs/spec.md §2 recurrences, fuel of both models, and
 // the best start times of the order. Written from the documents alone: it
 // shares no code with timing/, scoring/ or solvers/ (only model/ types and
 // Problem::distance, which is the instance's distance rule).
@@ -16,7 +16,7 @@
 //
 // Best times of an order:
 // - every reward never increases on its window: the earliest times
-//   (docs/scoring.md, SPEC 2);
+//   (docs/scoring.md, docs/spec.md §2);
 // - every reward is piecewise linear: some optimal schedule is a vertex of a
 //   linear piece, where each start time is an "anchor" (window bound, the
 //   first arrival, the latest return, a breakpoint) of some task of its tight

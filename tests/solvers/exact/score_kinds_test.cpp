@@ -1,4 +1,4 @@
-// Per-task score functions (issue 6) in exact, lp-bound and assignment:
+// Per-task score functions in exact, lp-bound and assignment:
 // exact == brute force (which re-times every order with its own oracle_timing)
 // for every accepted kind, on random tiny instances and every family, with
 // both column sources; lp-bound never below the optimum; no heuristic above

@@ -1,6 +1,6 @@
 #pragma once
 // Random tiny instances for the oracle tests: hand-built Problem::Data with
-// every feature of SPEC 2 (windows, durations, discounts, both fuel models,
+// every feature of docs/spec.md §2 (windows, durations, discounts, both fuel models,
 // types, return deadlines with a separate end depot, distance rounding).
 
 #include <cstdint>
@@ -26,7 +26,7 @@ Problem tiny_problem(std::uint64_t seed, const TinyOptions& options);
 Problem family_problem(instances::Family family, int agents, int tasks, std::uint64_t seed,
                        FuelModel fuel, int max_bundle = 0);
 
-/// Score functions for the tasks of an instance (issue 6).
+/// Score functions for the tasks of an instance.
 enum class ScoreMix {
   linear_rising,       ///< linear, negative slope: the reward grows over the window
   linear_falling,      ///< linear, positive slope (non-increasing, may reach 0)

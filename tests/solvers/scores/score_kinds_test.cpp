@@ -1,4 +1,4 @@
-// Issue 6 across the decentralized methods: on generated instances of every
+// General score functions (docs/timing.md) across the decentralized methods: on generated instances of every
 // score mode (instances/scores.hpp) and several families,
 //  - the checker accepts every solution, and every insertion SGA, CBBA and
 //    CNP recorded scores within 1e-6 of the independent re-solve of eq. 2.2
@@ -104,7 +104,7 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 TEST(ScoreModesTiming, EarliestTimingIsAuditedAsShortOnRevisitTasks) {
-  // The audit can fail: SPEC 3's t = lo leaves reward on the table when the
+  // The audit can fail: docs/spec.md §3's t = lo leaves reward on the table when the
   // peak lies inside the window.
   const Problem p = make(Family::uniform, ScoreMode::revisit_gaussian, 2, FuelModel::constant);
   const Solution s = sga::solve(p, {.timing = scoring::InsertionTiming::earliest, .record_insertions = true});

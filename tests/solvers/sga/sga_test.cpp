@@ -1,4 +1,4 @@
-// SGA against a naive transcription of SPEC 3 (recompute every pair every
+// SGA against a naive transcription of docs/spec.md §3 (recompute every pair every
 // step), on hand-made tie cases, and through the independent checker.
 
 #include "solvers/sga/sga.hpp"
