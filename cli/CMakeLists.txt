@@ -68,7 +68,7 @@ else()
   target_sources(teamtask_cli_lib PRIVATE campaign/transport_local.cpp)
 endif()
 
-foreach(method cbba exact cnp)
+foreach(method cbba exact cnp external)
   if(TARGET teamtask_${method})
     target_link_libraries(teamtask_cli_lib PRIVATE teamtask_${method})
     target_compile_definitions(teamtask_cli_lib PRIVATE TEAMTASK_HAVE_${method})

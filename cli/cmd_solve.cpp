@@ -32,9 +32,11 @@ void run_solve(const SolveArgs& args) {
     throw InputError(problems.front());
   }
   const Problem problem = io::read_problem(args.instance);
+  MethodOptions options = args.options;
+  options.instance_file = args.instance;  // the external method's {instance}
   Solution solution;
   try {
-    solution = method->run(problem, args.options);
+    solution = method->run(problem, options);
   } catch (const UnsupportedError& e) {
     throw refusal(args.instance, e);
   }

@@ -1,6 +1,6 @@
 #pragma once
 // The exit status and message of an error that reaches main (README
-// "Exit status"): 2 for bad input, usage or an instance a method refuses,
+// "Exit status"): 1 for a method that ran but failed (MethodFailed), 2 for bad input, usage or an instance a method refuses,
 // 3 for an internal error (InternalError, e.g. a proved bound below a verified
 // objective, and anything unexpected).
 
@@ -9,6 +9,9 @@
 
 namespace teamtask::cli {
 
+/// A method ran but gave no usable solution (MethodFailed: an external
+/// program that crashed, timed out or wrote an invalid file; docs/external.md).
+inline constexpr int kExitMethodFailed = 1;
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitInternalError = 3;
 

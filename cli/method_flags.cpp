@@ -12,7 +12,8 @@ namespace teamtask::cli {
 
 void add_method_flags(CLI::App& cmd, MethodOptions& options) {
   cmd.add_option("--time-limit", options.time_limit_s,
-                 "Wall-clock limit of exact methods in seconds")
+                 "Wall-clock limit of exact methods and of the external program ({time_limit}) in "
+                 "seconds")
       ->default_val(60.0);
   cmd.add_option("--threads", options.threads,
                  "Worker threads (1..256); results are identical for any value")
@@ -72,6 +73,12 @@ void add_method_flags(CLI::App& cmd, MethodOptions& options) {
   cmd.add_flag("--progress", options.progress,
                "CBBA: report the round and the number of agents still changing on stderr, "
                "at most once a second (long runs)");
+  cmd.add_option("--command", options.command,
+                 "external: the program to run under /bin/sh, with {instance}, {out}, {time_limit} "
+                 "and {seed} replaced by shell-quoted values (docs/external.md)");
+  cmd.add_option("--grace", options.grace_s,
+                 "external: seconds after --time-limit before the program is killed")
+      ->default_val(5.0);
   cmd.add_flag("--retime", options.retime,
                "Re-time every final path to its best times for the same order "
                "(docs/timing.md); the solution keeps the better times");

@@ -13,6 +13,9 @@
 #ifdef TEAMTASK_HAVE_exact
 #include "solvers/exact/exact.hpp"
 #endif
+#ifdef TEAMTASK_HAVE_external
+#include "solvers/external/external.hpp"
+#endif
 #ifdef TEAMTASK_HAVE_cnp
 #include <stdexcept>
 
@@ -81,6 +84,15 @@ std::vector<std::string> MethodOptions::validate() const {
   }
   if (!(message_loss >= 0.0 && message_loss < 1.0)) {
     problems.emplace_back("--message-loss must be in [0, 1)");
+  }
+  if (!(grace_s >= 0.0 && grace_s <= kMaxTimeLimit)) {
+    problems.emplace_back("--grace must be >= 0 and at most 1e9 s");
+  }
+  for (const char* needed : {"{instance}", "{out}"}) {
+    if (!command.empty() && command.find(needed) == std::string::npos) {
+      problems.push_back(std::string("--command must contain ") + needed + " (docs/external.md), got '" +
+                         command + "'");
+    }
   }
   return problems;
 }
@@ -153,6 +165,21 @@ const std::vector<MethodInfo>& methods() {
                      }
                    }
                    return cnp::solve(p, c);
+                 }});
+#endif
+#ifdef TEAMTASK_HAVE_external
+    m.push_back({.name = "external",
+                 .summary = "your own program: --command 'prog {instance} {out} {time_limit} {seed}' "
+                            "reads the instance, writes a solution; killed at --time-limit + --grace "
+                            "(docs/external.md)",
+                 .run = [](const Problem& p, const MethodOptions& o) {
+                   return external::solve(p, {.command = o.command,
+                                              .time_limit_s = o.time_limit_s,
+                                              .grace_s = o.grace_s,
+                                              .seed = o.seed,
+                                              .work_dir = "",
+                                              .instance_file = o.instance_file,
+                                              .method_name = "external"});
                  }});
 #endif
     for (MethodInfo& info : m) info.run = with_retime(std::move(info.run));

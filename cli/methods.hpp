@@ -35,6 +35,11 @@ struct MethodOptions {
   bool record_insertions = false;  ///< SGA/CBBA/CNP: keep every insertion for verify --timing
   bool retime = false;             ///< re-time every final path optimally (timing/retime.hpp)
   bool progress = false;           ///< CBBA: a progress line on stderr at most once a second
+  std::string command;             ///< external: the program's command template (--command)
+  double grace_s = 5.0;            ///< external: killed at --time-limit + --grace (s)
+  /// external: the file the problem was read from (`solve`), given to the
+  /// program as {instance}; empty (campaigns): a temporary copy is written.
+  std::string instance_file;
   /// Problems with the options (empty: valid).
   std::vector<std::string> validate() const;
 };

@@ -42,6 +42,16 @@ class UnsupportedError : public std::runtime_error {
   std::string path_;
 };
 
+/// A method ran but gave no usable solution: an external program that
+/// crashed, exited non-zero, was killed at its time limit or wrote a missing
+/// or invalid solution file (docs/external.md). The message names the
+/// command and the reason. The CLI maps it to exit status 1; a campaign
+/// records it as a row with status `error` and goes on.
+class MethodFailed : public std::runtime_error {
+ public:
+  explicit MethodFailed(const std::string& what) : std::runtime_error(what) {}
+};
+
 /// A broken internal invariant that the program detected instead of hiding,
 /// e.g. a proved upper bound below a verified objective. The message names
 /// the numbers involved. The CLI maps it to exit status 3 ("internal error").
