@@ -68,9 +68,14 @@ Audit audit_results(const std::vector<ResultRow>& rows) {
     if (!row.verified) {
       Finding f = base;
       f.kind = FindingKind::unverified;
-      f.message = where + ": solution not verified (objective " +
-                  (row.objective ? number(*row.objective) : std::string("none")) +
-                  "); left out of every statistic";
+      if (row.status == "error") {
+        f.message = where + ": the job failed" + (row.reason.empty() ? "" : " (" + row.reason + ")") +
+                    "; left out of every statistic";
+      } else {
+        f.message = where + ": solution not verified (objective " +
+                    (row.objective ? number(*row.objective) : std::string("none")) + ")" +
+                    (row.reason.empty() ? "" : ": " + row.reason) + "; left out of every statistic";
+      }
       audit.findings.push_back(std::move(f));
       continue;
     }

@@ -57,6 +57,7 @@ struct ResultRow {
   std::optional<double> labels;     ///< labels of the pricing labeling
   std::optional<double> repairs;    ///< plans the repair step changed (CBBA)
   std::string stats;                ///< other statistics, "key=value;..." as written
+  std::string reason;               ///< why not verified / why the job failed (format 3)
   std::size_t line = 0;             ///< line in results.csv, for messages
 };
 
@@ -77,14 +78,16 @@ struct ScalingRow {
 };
 
 /// The statuses results.csv may contain.
+/// `error` (format 3): the job failed, the row's `reason` says why.
 inline const std::vector<std::string_view> kStatuses = {"converged", "not_converged", "optimal",
-                                                        "feasible",  "infeasible",    "bound_only"};
+                                                        "feasible",  "infeasible",    "bound_only",
+                                                        "error"};
 
 /// The results.csv formats this build reads (docs/report.md, "Inputs"):
 /// teamtask-results/1 (no campaign.json; `score` and the statistics columns
-/// optional) and teamtask-results/2 (named by DIR/campaign.json; every column
-/// required).
-enum class ResultsFormat { v1 = 1, v2 = 2 };
+/// optional), teamtask-results/2 (named by DIR/campaign.json; every column
+/// required) and teamtask-results/3 (format 2 plus `reason`).
+enum class ResultsFormat { v1 = 1, v2 = 2, v3 = 3 };
 
 /// The format a campaign.json text names. Throws InputError naming `origin`
 /// and the JSON path for anything but a known format.

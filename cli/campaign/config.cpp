@@ -1,6 +1,7 @@
 #include "cli/campaign/config.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <nlohmann/json.hpp>
 
 #include "io/json_io.hpp"
@@ -112,6 +113,19 @@ class Reader {
     const json& name = member(m, path, "method");
     if (!name.is_string()) fail(path + ".method", "a method name");
     out.method = name.get<std::string>();
+    if (m.contains("name")) {
+      const json& label = m.at("name");
+      const auto good = [](const std::string& s) {
+        return !s.empty() && s.size() <= 64 && std::all_of(s.begin(), s.end(), [](char c) {
+                 return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
+               });
+      };
+      if (!label.is_string() || !good(label.get<std::string>())) {
+        fail(path + ".name", "a label of 1 to 64 letters, digits, '-', '_' or '.'" +
+                                 (label.is_string() ? ", got '" + label.get<std::string>() + "'" : std::string()));
+      }
+      out.name = label.get<std::string>();
+    }
     if (m.contains("options")) {
       const json& o = m.at("options");
       if (!o.is_object()) fail(path + ".options", "an object of solve options");
@@ -158,6 +172,7 @@ class Reader {
 }  // namespace
 
 std::string MethodSpec::label() const {
+  if (!name.empty()) return name;
   if (options.empty()) return method;
   std::string text = method + "[";
   bool first = true;
@@ -192,6 +207,15 @@ Config parse_config(const std::string& text, const std::string& file) {
   if (!methods.is_array() || methods.empty()) r.fail("methods", "a non-empty list");
   for (std::size_t k = 0; k < methods.size(); ++k) {
     config.methods.push_back(r.method(methods[k], "methods[" + std::to_string(k) + "]"));
+    const MethodSpec& added = config.methods.back();
+    for (std::size_t e = 0; e + 1 < config.methods.size(); ++e) {
+      const MethodSpec& earlier = config.methods[e];
+      if ((!added.name.empty() || !earlier.name.empty()) && earlier.label() == added.label()) {
+        r.fail("methods[" + std::to_string(k) + "].name",
+               "a label no other method has, got '" + added.label() + "' (as methods[" +
+                   std::to_string(e) + "])");
+      }
+    }
   }
   return config;
 }

@@ -38,7 +38,9 @@ struct MethodSpec {
   std::string method;                          ///< registry name (sga, cbba, ...)
   std::map<std::string, std::string> options;  ///< solve flags without dashes -> value
   MethodFilter when;
-  /// "method" or "method[key=value;...]": the method column plus options.
+  /// The entry's own label (config "name"), e.g. "my-greedy"; empty: none.
+  std::string name;
+  /// `name` when set, else "method" or "method[key=value;...]".
   std::string label() const;
 };
 

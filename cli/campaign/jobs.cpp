@@ -111,6 +111,10 @@ std::vector<MethodEntry> resolve_methods(const Config& config, bool skip_unknown
         .spec = spec,
         .info = info,
         .options = parse_method_options(spec.options, "campaign: methods[" + std::to_string(k) + "].options")});
+    if (spec.method == "external" && out.back().options.command.empty()) {
+      throw InputError("campaign: methods[" + std::to_string(k) + "].options.command: expected the "
+                       "program's command line with {instance} and {out} (docs/external.md)");
+    }
   }
   return out;
 }
@@ -130,22 +134,51 @@ std::vector<Job> expand_jobs(const std::vector<InstanceEntry>& instances,
   return jobs;
 }
 
-Row make_row(const Job& /*job*/, std::size_t index, const InstanceEntry& instance,
-             const MethodEntry& method, const SolutionRecord& record) {
-  const Problem& p = instance.problem;
-  const verify::CheckReport check = verify::check(p, record);
+std::pair<std::string, std::string> method_columns(const MethodSpec& spec) {
+  if (!spec.name.empty()) return {spec.name, ""};  // its options are in the solution and campaign.json
   std::string options;
-  for (const auto& [key, value] : method.spec.options) {
+  for (const auto& [key, value] : spec.options) {
     options += (options.empty() ? "" : ";") + key + "=" + value;
   }
+  return {spec.method, options};
+}
+
+Row make_failure_row(std::size_t index, const InstanceEntry& instance, const MethodEntry& method,
+                     const std::string& reason, double runtime_s) {
+  const Problem& p = instance.problem;
+  auto [method_name, options] = method_columns(method.spec);
   return Row{.job = index,
              .instance = instance.name,
              .family = instance.family,
              .score = instance.score,
              .fuel_model = instance.fuel_model,
              .network = instance.network,
-             .method = method.spec.method,
-             .options = options,
+             .method = std::move(method_name),
+             .options = std::move(options),
+             .status = kErrorStatus,
+             .agents = p.num_agents(),
+             .tasks = p.num_tasks(),
+             .max_bundle = p.max_bundle(),
+             .diameter = instance.diameter,
+             .seed = instance.seed,
+             .runtime_s = runtime_s,
+             .verified = false,
+             .reason = reason};
+}
+
+Row make_row(const Job& /*job*/, std::size_t index, const InstanceEntry& instance,
+             const MethodEntry& method, const SolutionRecord& record) {
+  const Problem& p = instance.problem;
+  const verify::CheckReport check = verify::check(p, record);
+  auto [method_name, options] = method_columns(method.spec);
+  return Row{.job = index,
+             .instance = instance.name,
+             .family = instance.family,
+             .score = instance.score,
+             .fuel_model = instance.fuel_model,
+             .network = instance.network,
+             .method = std::move(method_name),
+             .options = std::move(options),
              .status = to_string(record.status),
              .agents = p.num_agents(),
              .tasks = p.num_tasks(),
@@ -160,7 +193,7 @@ Row make_row(const Job& /*job*/, std::size_t index, const InstanceEntry& instanc
              .bytes = record.stats.bytes,
              .extra = record.stats.extra,
              .verified = check.ok(),
-             .violation = check.ok() ? std::string()
+             .reason = check.ok() ? std::string()
                                      : std::string(verify::to_string(check.violation->kind)) +
                                            ": " + check.violation->message};
 }

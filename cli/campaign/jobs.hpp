@@ -55,4 +55,13 @@ std::vector<Job> expand_jobs(const std::vector<InstanceEntry>& instances,
 Row make_row(const Job& job, std::size_t index, const InstanceEntry& instance,
              const MethodEntry& method, const SolutionRecord& record);
 
+/// The row of a job that failed (threw): status `error`, not verified, the
+/// failure's message as its reason.
+Row make_failure_row(std::size_t index, const InstanceEntry& instance, const MethodEntry& method,
+                     const std::string& reason, double runtime_s);
+
+/// The results.csv `method` and `options` of a method entry: its name and no
+/// options when the config names it, else the method and its options.
+std::pair<std::string, std::string> method_columns(const MethodSpec& spec);
+
 }  // namespace teamtask::cli::campaign

@@ -51,6 +51,24 @@ std::string other_stats(const Row& r) {
   return out;
 }
 
+/// Free text (options, reasons) as one CSV field: results.csv has no
+/// quoting, so ',' becomes ';' and line breaks become ' | '.
+std::string field_text(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    if (c == ',') {
+      out += ';';
+    } else if (c == '\n') {
+      out += " | ";
+    } else if (c == '\r' || c == '\t') {
+      out += ' ';
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string results_header() {
@@ -59,7 +77,7 @@ std::string results_header() {
       "status,objective,bound,reference,reference_kind,gap,runtime_s,rounds,messages,bytes,"
       "verified,score";
   for (const std::string& key : kStatColumns) header += "," + key;
-  return header + ",stats";
+  return header + ",stats,reason";
 }
 
 std::string results_csv(std::vector<Row> rows) {
@@ -83,16 +101,17 @@ std::string results_csv(std::vector<Row> rows) {
     const char* kind = ref.optimum ? "optimum" : (ref.bound ? "bound" : "none");
     std::optional<double> gap;
     if (r.verified && reference && *reference > 0.0) gap = (*reference - r.objective) / *reference;
+    const bool failed = r.status == kErrorStatus;
     csv += r.instance + "," + r.family + "," + std::to_string(r.agents) + "," +
            std::to_string(r.tasks) + "," + std::to_string(r.max_bundle) + "," +
            std::to_string(r.seed) + "," + r.fuel_model + "," + r.network + "," +
-           std::to_string(r.diameter) + "," + r.method + "," + r.options + "," + r.status + "," +
-           shortest_number(r.objective) + "," + optional_text(r.bound) + "," + optional_text(reference) +
+           std::to_string(r.diameter) + "," + r.method + "," + field_text(r.options) + "," + r.status + "," +
+           (failed ? std::string() : shortest_number(r.objective)) + "," + optional_text(r.bound) + "," + optional_text(reference) +
            "," + kind + "," + optional_text(gap) + "," + shortest_number(r.runtime_s) + "," +
            optional_text(r.rounds) + "," + optional_text(r.messages) + "," +
            optional_text(r.bytes) + "," + (r.verified ? "yes" : "no") + "," + r.score;
     for (const std::string& key : kStatColumns) csv += "," + optional_text(stat(r, key));
-    csv += "," + other_stats(r) + "\n";
+    csv += "," + other_stats(r) + "," + field_text(r.reason) + "\n";
   }
   return csv;
 }

@@ -1,8 +1,9 @@
 #pragma once
-// results.csv, format `teamtask-results/2` (docs/campaign.md, "results.csv"):
-// one row per finished job, in job order, with the per-instance reference and
-// gap, and the solver statistics (lp_bound, cg_rounds, labels, repairs and
-// every other deterministic stats entry).
+// results.csv, format `teamtask-results/3` (docs/campaign.md, "results.csv"):
+// one row per job, in job order, with the per-instance reference and gap, the
+// solver statistics (lp_bound, cg_rounds, labels, repairs and every other
+// deterministic stats entry) and, for a row that is not a verified solution,
+// the reason (a job that failed has status `error`).
 
 #include <map>
 #include <optional>
@@ -12,7 +13,9 @@
 namespace teamtask::cli::campaign {
 
 /// The format this build writes: results.csv's columns and campaign.json.
-inline constexpr const char* kResultsFormat = "teamtask-results/2";
+inline constexpr const char* kResultsFormat = "teamtask-results/3";
+/// The status of a job that failed (threw; e.g. an external program that crashed).
+inline constexpr const char* kErrorStatus = "error";
 
 /// One line of results.csv before the per-instance reference is known.
 struct Row {
@@ -26,7 +29,9 @@ struct Row {
   std::optional<long long> rounds, messages, bytes;
   std::map<std::string, double> extra;  ///< the solution's stats entries
   bool verified = false;
-  std::string violation;  ///< the checker's reason when not verified (not in results.csv)
+  /// Why the row is not a verified solution: the checker's violation, or
+  /// the failure of a job with status `error` (column `reason`).
+  std::string reason;
 };
 
 /// The header line of results.csv (without the newline).
@@ -34,7 +39,8 @@ std::string results_header();
 
 /// results.csv text: the rows in job order, with reference, reference_kind
 /// and gap computed per instance from its verified rows (proved optimum, else
-/// the best bound); an unverified row gets no gap.
+/// the best bound); an unverified row gets no gap, an `error` row no
+/// objective.
 std::string results_csv(std::vector<Row> rows);
 
 }  // namespace teamtask::cli::campaign

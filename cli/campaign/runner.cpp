@@ -14,7 +14,10 @@
 #include <iostream>
 #include <map>
 #include <mutex>
+#include <string_view>
 #include <thread>
+
+#include <nlohmann/json.hpp>
 
 #include "cli/campaign/jobs.hpp"
 #include "cli/campaign/metadata.hpp"
@@ -102,7 +105,34 @@ struct ResultQueue {
 std::string run_job(const InstanceEntry& instance, const MethodEntry& method) {
   Solution solution = method.info->run(instance.problem, method.options);
   for (const auto& [key, value] : method.spec.options) solution.options[key] = value;
+  if (!method.spec.name.empty()) solution.method = method.spec.name;
   return io::solution_to_json(to_record(instance.problem, solution));
+}
+
+/// A job that failed, as the text a worker hands on in place of its
+/// solution (also to rank 0 under MPI): {"format":"teamtask-failure/1",...}.
+/// Nothing is written to disk for it: a rerun runs the job again.
+constexpr std::string_view kFailurePrefix = R"({"format":"teamtask-failure/1")";
+
+std::string failure_text(const std::string& reason, double runtime_s) {
+  return nlohmann::json{{"format", "teamtask-failure/1"}, {"reason", reason}, {"runtime_s", runtime_s}}
+      .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+struct Failure {
+  std::string reason;
+  double runtime_s = 0.0;
+};
+
+std::optional<Failure> parse_failure(const std::string& text) {
+  if (text.compare(0, kFailurePrefix.size(), kFailurePrefix) != 0) return std::nullopt;
+  const nlohmann::json doc = nlohmann::json::parse(text, nullptr, false);
+  if (doc.is_discarded() || !doc.is_object() || !doc.contains("reason") || !doc.at("reason").is_string() ||
+      !doc.contains("runtime_s") || !doc.at("runtime_s").is_number()) {
+    return Failure{.reason = "a failed job whose report is unreadable", .runtime_s = 0.0};
+  }
+  return Failure{.reason = doc.at("reason").get<std::string>(),
+                 .runtime_s = doc.at("runtime_s").get<double>()};
 }
 
 /// The test hook of docs/campaign.md: TEAMTASK_TEST_RANK_EXIT=R:K makes rank
@@ -235,8 +265,12 @@ Outcome run_campaign(const Config& config, const RunOptions& options) {
   const ResultSink sink = [&](std::size_t k, const std::string& json) {
     const Job& job = jobs[k];
     const std::string label = instances[job.instance].name + " " + methods[job.method].spec.label();
-    if (json.empty()) {  // the job failed; its message was printed where it ran
+    if (const std::optional<Failure> failed_job = parse_failure(json)) {
+      // The job failed; its message was printed where it ran. Its row says why.
       ++failed;
+      rows[k] = make_failure_row(k, instances[job.instance], methods[job.method], failed_job->reason,
+                                 failed_job->runtime_s);
+      write_results();
       progress.job_done(label + "  FAILED");
       return;
     }
@@ -262,6 +296,7 @@ Outcome run_campaign(const Config& config, const RunOptions& options) {
         const std::size_t k = mine[slot];
         const Job& job = jobs[k];
         std::string json;
+        const auto started = Clock::now();
         try {
           json = run_job(instances[job.instance], methods[job.method]);
           // Each rank commits each finished job at once, so that a rank that
@@ -270,7 +305,7 @@ Outcome run_campaign(const Config& config, const RunOptions& options) {
         } catch (const std::exception& e) {
           std::cerr << "\ncampaign: " << instances[job.instance].name << " "
                     << methods[job.method].spec.label() << " failed: " << e.what() << "\n";
-          json.clear();
+          json = failure_text(e.what(), std::chrono::duration<double>(Clock::now() - started).count());
         }
         const std::lock_guard lock(queue.mutex);
         exit_hook.committed();
@@ -309,8 +344,11 @@ Outcome run_campaign(const Config& config, const RunOptions& options) {
 
   std::vector<Row> all;
   for (const auto& [k, row] : rows) {
-    if (!row.verified) {
-      std::cerr << "campaign: " << jobs[k].solution_file << ": not verified: " << row.violation << "\n";
+    if (row.status == kErrorStatus) {
+      std::cerr << "campaign: " << instances[jobs[k].instance].name << " " << methods[jobs[k].method].spec.label()
+                << ": failed (status error): " << row.reason << "\n";
+    } else if (!row.verified) {
+      std::cerr << "campaign: " << jobs[k].solution_file << ": not verified: " << row.reason << "\n";
     }
     all.push_back(row);
   }
