@@ -82,7 +82,7 @@ TEST(CampaignResults, StatisticsColumnsCarryTheSolversStats) {
   cbba.extra = {{"repairs", 2}, {"decisions", 17}};
   const std::string csv = results_csv({exact, cbba});
   EXPECT_EQ(lines(csv).at(0).substr(lines(csv).at(0).find(",score")),
-            ",score,lp_bound,cg_rounds,labels,repairs,stats");
+            ",score,lp_bound,cg_rounds,labels,repairs,stats,reason");
   EXPECT_EQ(field(csv, 1, "lp_bound"), "10.5");
   EXPECT_EQ(field(csv, 1, "cg_rounds"), "3");
   EXPECT_EQ(field(csv, 1, "labels"), "538");
@@ -114,7 +114,7 @@ TEST(CampaignSummary, WorstGapOfNegativeGapsIsTheLargestOfThem) {
   std::string csv = header + "\n";
   for (const char* gap : {"-0.2", "-0.1"}) {
     csv += std::string("a,uniform,2,4,2,1,constant,full,1,sga,,converged,11,,10,optimum,") + gap +
-           ",0.25,,,,yes,exponential,,,,,\n";
+           ",0.25,,,,yes,exponential,,,,,,\n";
   }
   const std::string table = summary_table(csv, "results.csv");
   EXPECT_THAT(table, HasSubstr("-15.00%    -10.00%"));
@@ -135,6 +135,36 @@ TEST(CampaignSummary, ObjectiveAboveTheOptimumIsAFinding) {
   EXPECT_EQ(findings[0].kind, report::FindingKind::above_optimum);
   EXPECT_THAT(findings[0].message, HasSubstr("1.000005"));
   EXPECT_THAT(findings[0].message, HasSubstr("optimum 1 proved by exact"));
+}
+
+}  // namespace
+}  // namespace teamtask::cli::campaign
+
+namespace teamtask::cli::campaign {
+namespace {
+
+TEST(CampaignResults, AFailedJobIsAnErrorRowWithItsReason) {
+  Row failed = make(1, "a", "my-method", 0.0, false);
+  failed.status = kErrorStatus;
+  failed.reason = "external command 'prog, v2': exited with status 3; its stderr ends: bad\nworse";
+  failed.options = "command=prog {instance},{out}";
+  const std::string csv = results_csv({make(0, "a", "exact", 10.0), failed});
+  EXPECT_EQ(field(csv, 2, "status"), "error");
+  EXPECT_EQ(field(csv, 2, "objective"), "");  // no solution, no objective
+  EXPECT_EQ(field(csv, 2, "gap"), "");
+  EXPECT_EQ(field(csv, 2, "verified"), "no");
+  // No quoting in results.csv: commas and line breaks cannot break the row.
+  EXPECT_EQ(field(csv, 2, "reason"),
+            "external command 'prog; v2': exited with status 3; its stderr ends: bad | worse");
+  EXPECT_EQ(field(csv, 2, "options"), "command=prog {instance};{out}");
+  EXPECT_EQ(field(csv, 1, "reason"), "");
+  // The audit reads it back: the failure, with its reason, left out of every statistic.
+  const std::vector<report::Finding> findings = audit_findings(csv, "results.csv");
+  ASSERT_EQ(findings.size(), 1u);
+  EXPECT_EQ(findings[0].kind, report::FindingKind::unverified);
+  EXPECT_THAT(findings[0].message, HasSubstr("a: my-method (line 3): the job failed (external command"));
+  const std::string table = summary_table(csv, "results.csv");
+  EXPECT_THAT(table, HasSubstr("my-method"));
 }
 
 }  // namespace

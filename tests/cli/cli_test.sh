@@ -135,12 +135,101 @@ PY
       inst="$work/c/instances/$(basename "$s" | sed 's/\.sga\.json$//').json"
       expect 0 "$TEAMTASK" verify "$inst" "$s"
     done
-    ! grep -q ",no$" "$work/c/results.csv" || fail "unverified row"
+    awk -F, 'NR > 1 && $22 != "yes" { exit 1 }' "$work/c/results.csv" || fail "unverified row"
     # A rerun skips every finished job and rewrites the same rows.
     cut -d, -f18 --complement "$work/c/results.csv" >"$work/first.csv"
     "$TEAMTASK" campaign "$TEST_DATA/campaign/tiny.json" --out "$work/c" >"$work/out" 2>&1 || fail "rerun"
     grep -q "9 already done, 0 to run" "$work/out" || { cat "$work/out"; fail "rerun did not skip"; }
     cut -d, -f18 --complement "$work/c/results.csv" | cmp -s - "$work/first.csv" || fail "rerun changed results" ;;
+  external_solve_verifies)
+    # --method external runs the user's program; its solution passes verify.
+    greedy="python3 $TEAMTASK_SOURCE/examples/external/random_greedy.py {instance} {out} {seed}"
+    mkdir "$work/a dir"
+    "$TEAMTASK" generate --family return --agents 4 --tasks 15 --seed 5 --fuel-model path --out "$work/a dir/i.json" >/dev/null || fail generate
+    expect 0 "$TEAMTASK" solve "$work/a dir/i.json" --method external --command "$greedy" --seed 3 --out "$work/s.json"
+    grep -q "method=external  status=converged" "$work/out" || fail "no summary line"
+    expect 0 "$TEAMTASK" verify "$work/a dir/i.json" "$work/s.json"
+    grep -q "^OK" "$work/out" || fail "verify printed no OK line"
+    grep -q '"command": "python3' "$work/s.json" || fail "the command is not recorded"
+    # The seed reaches the program: another seed, another random order.
+    expect 0 "$TEAMTASK" solve "$work/a dir/i.json" --method external --command "$greedy" --seed 4 --out "$work/t.json"
+    expect 0 "$TEAMTASK" verify "$work/a dir/i.json" "$work/t.json"
+    ! cmp -s <(grep -v runtime_s "$work/s.json") <(grep -v runtime_s "$work/t.json") || fail "seeds 3 and 4 gave the same plan"
+    # A failing program: exit 1 naming the command and the reason; nothing written.
+    expect 1 "$TEAMTASK" solve "$work/a dir/i.json" --method external --command "echo no plan >&2; exit 3 # {instance} {out}" --out "$work/x.json"
+    grep -q "external command 'echo no plan >&2; exit 3 # {instance} {out}': exited with status 3; its stderr ends: no plan" "$work/out" || fail "reason not given"
+    [ ! -e "$work/x.json" ] || fail "output written despite the failure"
+    expect 1 "$TEAMTASK" solve "$work/a dir/i.json" --method external --time-limit 0.2 --grace 0.2 --command "sleep 20 # {instance} {out}"
+    grep -q "killed after the time limit of 0.2 s + grace 0.2 s" "$work/out" || fail "timeout not named"
+    # Bad options are usage errors (exit 2).
+    expect 2 "$TEAMTASK" solve "$work/a dir/i.json" --method external
+    grep -q -- "--command" "$work/out" || fail "missing --command not named"
+    expect 2 "$TEAMTASK" solve "$work/a dir/i.json" --method external --command "prog {instance}"
+    grep -q "{out}" "$work/out" || fail "missing {out} not named"
+    expect 2 "$TEAMTASK" solve "$work/a dir/i.json" --method external --command "$greedy" --grace -1
+    grep -q -- "--grace" "$work/out" || fail "bad --grace not named" ;;
+  campaign_external_mixed)
+    # Built-in and external methods in one campaign: verified rows for the good
+    # ones, an error row with the reason for the crashing and the sleeping
+    # program, and the campaign goes on (exit 1: some jobs failed).
+    cat >"$work/mixed.json" <<JSON
+{"format": "teamtask-campaign/1", "name": "mixed",
+ "instances": [{"family": "uniform", "agents": 3, "tasks": 8, "seeds": [1, 2]}],
+ "methods": [
+   {"method": "sga"},
+   {"method": "cbba"},
+   {"method": "external", "name": "random-greedy",
+    "options": {"command": "python3 $TEAMTASK_SOURCE/examples/external/random_greedy.py {instance} {out} {seed}"}},
+   {"method": "external", "name": "crasher",
+    "options": {"command": "echo 'segfault, sorry' >&2; exit 7 # {instance} {out}"}},
+   {"method": "external", "name": "sleeper",
+    "options": {"command": "sleep 30 # {instance} {out}", "time-limit": 0.3, "grace": 0.2}}
+ ]}
+JSON
+    expect 1 "$TEAMTASK" campaign "$work/mixed.json" --out "$work/c" --jobs 2
+    grep -q "4 job(s) failed" "$work/out" || fail "failed jobs not counted"
+    grep -q "crasher: failed (status error): external command" "$work/out" || fail "failure not listed"
+    python3 - "$work/c/results.csv" <<'PY' || fail "results.csv rows"
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+assert len(rows) == 10, len(rows)
+by = {}
+for r in rows:
+    by.setdefault(r["method"], []).append(r)
+assert sorted(by) == ["cbba", "crasher", "random-greedy", "sga", "sleeper"], sorted(by)
+for m in ("sga", "cbba", "random-greedy"):
+    for r in by[m]:
+        assert r["verified"] == "yes" and r["status"] == "converged" and r["reason"] == "", r
+        assert float(r["objective"]) > 0, r
+for r in by["random-greedy"]:
+    assert r["options"] == "", r  # a named entry: its options are in the solution and campaign.json
+for r in by["crasher"]:
+    assert r["status"] == "error" and r["verified"] == "no" and r["objective"] == "" and r["gap"] == "", r
+    assert "exited with status 7; its stderr ends: segfault; sorry" in r["reason"], r["reason"]
+for r in by["sleeper"]:
+    assert r["status"] == "error" and "killed after the time limit of 0.3 s + grace 0.2 s" in r["reason"], r
+    assert 0.5 <= float(r["runtime_s"]) < 1.5 + 0.5, r["runtime_s"]
+PY
+    for s in "$work"/c/solutions/*.random-greedy.json; do
+      inst="$work/c/instances/$(basename "$s" .random-greedy.json).json"
+      expect 0 "$TEAMTASK" verify "$inst" "$s"
+      grep -q '"method": "random-greedy"' "$s" || fail "the label is not the solution's method"
+    done
+    [ "$(ls "$work/c/solutions" | wc -l)" -eq 6 ] || fail "expected 6 solution files (none for failed jobs)"
+    expect 0 "$TEAMTASK" report "$work/c" --quiet
+    # A rerun keeps the finished jobs and runs the failed ones again.
+    expect 1 "$TEAMTASK" campaign "$work/mixed.json" --out "$work/c"
+    grep -q "6 already done, 4 to run" "$work/out" || fail "rerun did not retry the failed jobs"
+    # Method labels: safe characters, one per entry.
+    sed 's/"name": "crasher"/"name": "random-greedy"/' "$work/mixed.json" >"$work/dup.json"
+    expect 2 "$TEAMTASK" campaign "$work/dup.json" --out "$work/d"
+    grep -q "methods\[3\].name: expected a label no other method has" "$work/out" || fail "duplicate label"
+    sed 's/"name": "crasher"/"name": "a b"/' "$work/mixed.json" >"$work/bad.json"
+    expect 2 "$TEAMTASK" campaign "$work/bad.json" --out "$work/d"
+    grep -q "methods\[3\].name: expected a label" "$work/out" || fail "bad label"
+    printf '%s\n' '{"format": "teamtask-campaign/1", "instances": [{"family": "uniform", "agents": 2, "tasks": 3, "seeds": 1}], "methods": [{"method": "external"}]}' >"$work/nocmd.json"
+    expect 2 "$TEAMTASK" campaign "$work/nocmd.json" --out "$work/d"
+    grep -q "methods\[0\].options.command" "$work/out" || fail "missing command not named" ;;
   campaign_survives_kill)
     config="$TEST_DATA/campaign/interrupt.json"
     "$TEAMTASK" campaign "$config" --out "$work/full" --quiet || fail "uninterrupted run"
@@ -186,7 +275,7 @@ PY
     rows=$(($(wc -l <"$work/a.csv") - 1))
     [ "$rows" -ge 30 ] || fail "smoke campaign has only $rows rows"
     [ "$(ls "$work/two/solutions" | wc -l)" -eq "$rows" ] || fail "2-rank run wrote $(ls "$work/two/solutions" | wc -l) solutions for $rows rows"
-    ! grep -q ",no$" "$work/two/results.csv" || fail "unverified row" ;;
+    awk -F, 'NR > 1 && $22 != "yes" { exit 1 }' "$work/two/results.csv" || fail "unverified row" ;;
   campaign_unverified_exits_1)
     # A tampered solution is an unverified row: no gap, in no statistic, exit 1 naming it.
     config="$TEST_DATA/campaign/tiny.json"
@@ -281,7 +370,7 @@ PY
     python3 - "$work/c/campaign.json" "$version" <<'PY' || fail "campaign.json content"
 import json, re, sys
 d = json.load(open(sys.argv[1]))
-assert d["format"] == "teamtask-results/2", d["format"]
+assert d["format"] == "teamtask-results/3", d["format"]
 assert d["campaign"] == "tiny" and d["preset"] is None, d
 assert d["config"]["format"] == "teamtask-campaign/1", d["config"]
 assert len(d["runs"]) == 2, d["runs"]
@@ -292,10 +381,10 @@ for run in d["runs"]:
     assert run["ended"] and run["failed"] == 0 and run["findings"] == 0 and run["jobs"] == 9, run
 assert d["runs"][0]["pending"] == 9 and d["runs"][1]["pending"] == 0, d["runs"]
 PY
-    head -1 "$work/c/results.csv" | grep -q ",verified,score,lp_bound,cg_rounds,labels,repairs,stats$" || fail "header"
+    head -1 "$work/c/results.csv" | grep -q ",verified,score,lp_bound,cg_rounds,labels,repairs,stats,reason$" || fail "header"
     grep -q "assignments=" "$work/c/results.csv" || fail "sga's stats not carried"
     expect 0 "$TEAMTASK" report "$work/c" --quiet
-    grep -q "format teamtask-results/2).* Run by teamtask $version" "$work/c/report.md" || fail "report names no format or run"
+    grep -q "format teamtask-results/3).* Run by teamtask $version" "$work/c/report.md" || fail "report names no format or run"
     # Every committed baseline (format 1, some without the score column) still reads.
     for base in "$TEAMTASK_SOURCE"/reports/*/; do
       [ -e "$base/results.csv" ] || continue
@@ -307,7 +396,7 @@ PY
     cp "$work/c/campaign.json" "$work/old/"
     expect 2 "$TEAMTASK" report "$work/old"
     grep -q "expected a column" "$work/out" || fail "a format-1 file passed as format 2"
-    sed -i 's#teamtask-results/2#teamtask-results/9#' "$work/old/campaign.json"
+    sed -i 's#teamtask-results/3#teamtask-results/9#' "$work/old/campaign.json"
     expect 2 "$TEAMTASK" report "$work/old"
     grep -q "campaign.json: format: expected" "$work/out" || fail "unknown format not named"
     mkdir "$work/foreign"; echo '{"runs": 3}' >"$work/foreign/campaign.json"

@@ -1,5 +1,6 @@
 // The exit statuses of errors that reach main (cli/exit_status.hpp): bad
-// input 2, internal errors 3, each with its message on stderr.
+// input 2, internal errors 3, a method that ran but failed 1, each with its
+// message on stderr.
 
 #include <sstream>
 #include <stdexcept>
@@ -35,6 +36,13 @@ TEST(ExitStatus, BadInputIsTwo) {
       EXPECT_EQ(err.str().rfind("teamtask: error: ", 0), 0U) << err.str();
     }
   }
+}
+
+TEST(ExitStatus, AMethodThatRanButFailedIsOne) {
+  // MethodFailed derives from std::runtime_error, which alone would be 3.
+  std::ostringstream err;
+  EXPECT_EQ(report_error(MethodFailed("external command 'prog': exited with status 3"), err), 1);
+  EXPECT_EQ(err.str(), "teamtask: error: external command 'prog': exited with status 3\n");
 }
 
 TEST(ExitStatus, AnythingUnexpectedIsAnInternalError) {

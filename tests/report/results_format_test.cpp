@@ -44,7 +44,9 @@ TEST(ResultsFormat, CampaignJsonMustNameAKnownFormat) {
   EXPECT_EQ(parse_results_format(R"({"format": "teamtask-results/1"})", "c.json"), ResultsFormat::v1);
   EXPECT_EQ(parse_results_format(R"({"format": "teamtask-results/2", "runs": []})", "c.json"),
             ResultsFormat::v2);
-  for (const char* bad : {R"({"format": "teamtask-results/3"})", "{}", "[1]", "not json"}) {
+  EXPECT_EQ(parse_results_format(R"({"format": "teamtask-results/3", "runs": []})", "c.json"),
+            ResultsFormat::v3);
+  for (const char* bad : {R"({"format": "teamtask-results/4"})", "{}", "[1]", "not json"}) {
     try {
       parse_results_format(bad, "c.json");
       ADD_FAILURE() << "accepted " << bad;
