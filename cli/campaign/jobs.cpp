@@ -111,6 +111,14 @@ std::vector<MethodEntry> resolve_methods(const Config& config, bool skip_unknown
         .spec = spec,
         .info = info,
         .options = parse_method_options(spec.options, "campaign: methods[" + std::to_string(k) + "].options")});
+    for (std::size_t e = 0; e + 1 < out.size(); ++e) {
+      if (sanitize(out[e].spec.label()) == sanitize(spec.label())) {
+        throw InputError("campaign: methods[" + std::to_string(k) +
+                         "]: its solution files would have the names of methods[" + std::to_string(e) +
+                         "]'s (labels '" + spec.label() + "' and '" + out[e].spec.label() +
+                         "'); give one a \"name\"");
+      }
+    }
     if (spec.method == "external" && out.back().options.command.empty()) {
       throw InputError("campaign: methods[" + std::to_string(k) + "].options.command: expected the "
                        "program's command line with {instance} and {out} (docs/external.md)");

@@ -162,7 +162,7 @@ TEST(CampaignResults, AFailedJobIsAnErrorRowWithItsReason) {
   const std::vector<report::Finding> findings = audit_findings(csv, "results.csv");
   ASSERT_EQ(findings.size(), 1u);
   EXPECT_EQ(findings[0].kind, report::FindingKind::unverified);
-  EXPECT_THAT(findings[0].message, HasSubstr("a: my-method (line 3): the job failed (external command"));
+  EXPECT_THAT(findings[0].message, HasSubstr("a: my-method[command=prog {instance};{out}] (line 3): the job failed (external command 'prog; v2'"));
   const std::string table = summary_table(csv, "results.csv");
   EXPECT_THAT(table, HasSubstr("my-method"));
 }

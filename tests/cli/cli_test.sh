@@ -210,8 +210,9 @@ for r in by["sleeper"]:
     assert r["status"] == "error" and "killed after the time limit of 0.3 s + grace 0.2 s" in r["reason"], r
     assert 0.5 <= float(r["runtime_s"]) < 1.5 + 0.5, r["runtime_s"]
 PY
-    for s in "$work"/c/solutions/*.random-greedy.json; do
-      inst="$work/c/instances/$(basename "$s" .random-greedy.json).json"
+    [ "$(ls "$work"/c/solutions/*.random_greedy.json | wc -l)" -eq 2 ] || fail "random-greedy's solution files"
+    for s in "$work"/c/solutions/*.random_greedy.json; do
+      inst="$work/c/instances/$(basename "$s" .random_greedy.json).json"
       expect 0 "$TEAMTASK" verify "$inst" "$s"
       grep -q '"method": "random-greedy"' "$s" || fail "the label is not the solution's method"
     done
@@ -227,6 +228,9 @@ PY
     sed 's/"name": "crasher"/"name": "a b"/' "$work/mixed.json" >"$work/bad.json"
     expect 2 "$TEAMTASK" campaign "$work/bad.json" --out "$work/d"
     grep -q "methods\[3\].name: expected a label" "$work/out" || fail "bad label"
+    sed 's/"name": "crasher"/"name": "random_greedy"/' "$work/mixed.json" >"$work/clash.json"
+    expect 2 "$TEAMTASK" campaign "$work/clash.json" --out "$work/d"
+    grep -q "methods\[3\]: its solution files would have the names of methods\[2\]" "$work/out" || fail "file name clash"
     printf '%s\n' '{"format": "teamtask-campaign/1", "instances": [{"family": "uniform", "agents": 2, "tasks": 3, "seeds": 1}], "methods": [{"method": "external"}]}' >"$work/nocmd.json"
     expect 2 "$TEAMTASK" campaign "$work/nocmd.json" --out "$work/d"
     grep -q "methods\[0\].options.command" "$work/out" || fail "missing command not named" ;;
