@@ -5,7 +5,10 @@
 // process that ran it), so a rerun skips it, and an interrupted run loses
 // only the jobs in flight. Under MPI rank 0 decides which jobs are pending,
 // deals them to the ranks, and writes results.csv from the solutions every
-// rank sends it (docs/campaign.md, "Several machines").
+// rank sends it (docs/campaign.md, "Several machines"). A job that throws
+// (an external program that crashed, a method that refused the instance) is
+// a results.csv row with status `error` and the reason, has no solution file
+// (a rerun runs it again), and the campaign goes on.
 
 #include <string>
 #include <vector>
@@ -26,7 +29,7 @@ struct RunOptions {
 
 /// What a run leaves to report (on rank 0; other ranks report nothing).
 struct Outcome {
-  int failed = 0;                         ///< jobs that threw
+  int failed = 0;                         ///< jobs that threw (their rows: status `error`)
   std::vector<report::Finding> findings;  ///< rows of results.csv that are errors
 };
 
