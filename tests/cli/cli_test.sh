@@ -172,6 +172,14 @@ PY
     # Built-in and external methods in one campaign: verified rows for the good
     # ones, an error row with the reason for the crashing and the sleeping
     # program, and the campaign goes on (exit 1: some jobs failed).
+    cat >"$work/giveup.py" <<'PY'
+import json, sys
+inst = json.load(open(sys.argv[1]))
+json.dump({"format": "teamtask-solution/1", "instance": inst["name"], "method": "giveup",
+           "objective": 0, "status": "infeasible",
+           "agents": [{"id": a["id"], "path": [], "times": []} for a in inst["agents"]]},
+          open(sys.argv[2], "w"))
+PY
     cat >"$work/mixed.json" <<JSON
 {"format": "teamtask-campaign/1", "name": "mixed",
  "instances": [{"family": "uniform", "agents": 3, "tasks": 8, "seeds": [1, 2]}],
@@ -183,7 +191,8 @@ PY
    {"method": "external", "name": "crasher",
     "options": {"command": "echo 'segfault, sorry' >&2; exit 7 # {instance} {out}"}},
    {"method": "external", "name": "sleeper",
-    "options": {"command": "sleep 30 # {instance} {out}", "time-limit": 0.3, "grace": 0.2}}
+    "options": {"command": "sleep 30 # {instance} {out}", "time-limit": 0.3, "grace": 0.2}},
+   {"method": "external", "name": "giveup", "options": {"command": "python3 $work/giveup.py {instance} {out}"}}
  ]}
 JSON
     expect 1 "$TEAMTASK" campaign "$work/mixed.json" --out "$work/c" --jobs 2
@@ -192,11 +201,13 @@ JSON
     python3 - "$work/c/results.csv" <<'PY' || fail "results.csv rows"
 import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
-assert len(rows) == 10, len(rows)
+assert len(rows) == 12, len(rows)
 by = {}
 for r in rows:
     by.setdefault(r["method"], []).append(r)
-assert sorted(by) == ["cbba", "crasher", "random-greedy", "sga", "sleeper"], sorted(by)
+assert sorted(by) == ["cbba", "crasher", "giveup", "random-greedy", "sga", "sleeper"], sorted(by)
+for r in by["giveup"]:  # the program says infeasible: its (empty) plan is still checked
+    assert r["status"] == "infeasible" and r["verified"] == "yes" and r["objective"] == "0", r
 for m in ("sga", "cbba", "random-greedy"):
     for r in by[m]:
         assert r["verified"] == "yes" and r["status"] == "converged" and r["reason"] == "", r
@@ -216,11 +227,11 @@ PY
       expect 0 "$TEAMTASK" verify "$inst" "$s"
       grep -q '"method": "random-greedy"' "$s" || fail "the label is not the solution's method"
     done
-    [ "$(ls "$work/c/solutions" | wc -l)" -eq 6 ] || fail "expected 6 solution files (none for failed jobs)"
+    [ "$(ls "$work/c/solutions" | wc -l)" -eq 8 ] || fail "expected 8 solution files (none for failed jobs)"
     expect 0 "$TEAMTASK" report "$work/c" --quiet
     # A rerun keeps the finished jobs and runs the failed ones again.
     expect 1 "$TEAMTASK" campaign "$work/mixed.json" --out "$work/c"
-    grep -q "6 already done, 4 to run" "$work/out" || fail "rerun did not retry the failed jobs"
+    grep -q "8 already done, 4 to run" "$work/out" || fail "rerun did not retry the failed jobs"
     # Method labels: safe characters, one per entry.
     sed 's/"name": "crasher"/"name": "random-greedy"/' "$work/mixed.json" >"$work/dup.json"
     expect 2 "$TEAMTASK" campaign "$work/dup.json" --out "$work/d"
