@@ -1,6 +1,6 @@
 # cli: the `teamtask` executable (docs/spec.md §6). On top of every other module.
 add_library(teamtask_cli_lib methods.cpp cmd_generate.cpp cmd_import.cpp cmd_solve.cpp
-  cmd_verify.cpp cmd_gap.cpp cmd_methods.cpp method_flags.cpp cmd_campaign.cpp
+  cmd_verify.cpp cmd_gap.cpp instance_file.cpp cmd_methods.cpp method_flags.cpp cmd_campaign.cpp
   campaign/config.cpp campaign/presets.cpp campaign/jobs.cpp campaign/runner.cpp
   campaign/results.cpp campaign/summary.cpp campaign/metadata.cpp cmd_bench.cpp bench/scaling.cpp arguments.cpp
   exit_status.cpp)

@@ -26,6 +26,7 @@
 
 #include "cli/arguments.hpp"
 #include "cli/commands.hpp"
+#include "cli/instance_file.hpp"
 #include "io/json_io.hpp"
 #include "model/error.hpp"
 #include "verify/check.hpp"
@@ -84,7 +85,7 @@ bool exceeds(double value, double limit) {
 }
 
 void run_gap(const GapArgs& args) {
-  const Problem problem = io::read_problem(args.instance);
+  const Problem problem = read_instance(args.instance);
   std::vector<Checked> solutions;
   for (const std::string& file : args.solutions) solutions.push_back(check_file(problem, file));
 

@@ -40,6 +40,10 @@ std::string pad_right(const std::string& text, std::size_t width) {
 void print_summary(const report::ReportFiles& files, bool quiet) {
   std::cout << "report: " << files.html << "\n        " << files.markdown << "\n";
   if (quiet) return;
+  if (!files.has_results) {
+    std::cout << "scaling only: no results.csv in this folder\n";
+    return;
+  }
   std::size_t width = 6;
   for (const report::MethodSummary& m : files.summary.methods) {
     width = std::max(width, display_width(m.key.label()));
@@ -74,8 +78,9 @@ void run_report(const ReportArgs& args) {
 void add_report(CLI::App& app) {
   auto args = std::make_shared<ReportArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "report", "Write DIR/report.md and a self-contained DIR/report.html from DIR/results.csv");
-  cmd->add_option("dir", args->dir, "Campaign folder holding results.csv (and scaling.csv)")
+      "report", "Write DIR/report.md and a self-contained DIR/report.html from DIR/results.csv "
+      "and/or DIR/scaling.csv");
+  cmd->add_option("dir", args->dir, "Folder holding results.csv (a campaign) and/or scaling.csv (bench scaling)")
       ->required();
   cmd->add_option("--title", args->title, "Report title (default: 'teamtask report: <dir>')");
   cmd->add_flag("--quiet", args->quiet, "Print only the report's file names (the campaign printed the summary)");

@@ -7,6 +7,7 @@
 
 #include "cli/arguments.hpp"
 #include "cli/commands.hpp"
+#include "cli/instance_file.hpp"
 #include "cli/method_flags.hpp"
 #include "cli/methods.hpp"
 #include "io/json_io.hpp"
@@ -31,7 +32,7 @@ void run_solve(const SolveArgs& args) {
   if (const auto problems = args.options.validate(); !problems.empty()) {
     throw InputError(problems.front());
   }
-  const Problem problem = io::read_problem(args.instance);
+  const Problem problem = read_instance(args.instance);
   Solution solution;
   try {
     solution = method->run(problem, args.options);

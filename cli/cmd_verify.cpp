@@ -10,6 +10,7 @@
 
 #include "cli/arguments.hpp"
 #include "cli/commands.hpp"
+#include "cli/instance_file.hpp"
 #include "io/json_io.hpp"
 #include "model/error.hpp"
 #include "verify/check.hpp"
@@ -62,7 +63,7 @@ bool report_insertions(const Problem& problem, const SolutionRecord& record,
 }
 
 void run_verify(const VerifyArgs& args) {
-  const Problem problem = io::read_problem(args.instance);
+  const Problem problem = read_instance(args.instance);
   const SolutionRecord record = io::read_solution(args.solution);
   verify::CheckReport report;
   try {

@@ -105,21 +105,6 @@ void validate_tasks(const std::vector<Task>& tasks) {
   }
 }
 
-void validate_compatibility(const Problem::Data& d) {
-  if (!d.compatibility) return;
-  std::set<std::string> task_types;
-  for (const Task& t : d.tasks) task_types.insert(t.type);
-  for (const auto& [agent_type, allowed] : *d.compatibility) {
-    for (std::size_t k = 0; k < allowed.size(); ++k) {
-      if (!task_types.contains(allowed[k])) {
-        throw ModelError(member_path("compatibility", agent_type) + "[" + std::to_string(k) + "]",
-                         "expected a task type used by some task, got unknown type " +
-                             quoted_for_message(allowed[k]));
-      }
-    }
-  }
-}
-
 void validate_network(const Problem::Data& d) {
   const Network& n = d.network;
   if (n.kind == Network::Kind::range) {
@@ -149,7 +134,6 @@ void validate(const Problem::Data& d) {
   }
   validate_agents(d.agents);
   validate_tasks(d.tasks);
-  validate_compatibility(d);
   validate_network(d);
 }
 
@@ -206,9 +190,11 @@ Problem::Problem(Data data) : data_(std::move(data)) {
       const auto it = data_.compatibility->find(agent_type);
       if (it == data_.compatibility->end()) continue;
       for (const std::string& task_type : it->second) {
-        // validate_compatibility made sure every listed type is some task's.
+        // A listed type no task has is allowed (docs/spec.md §1): it enables nothing.
+        const auto used = task_types.find(task_type);
+        if (used == task_types.end()) continue;
         compatible_types_[static_cast<std::size_t>(row) * num_task_types_ +
-                          static_cast<std::size_t>(task_types.at(task_type))] = 1;
+                          static_cast<std::size_t>(used->second)] = 1;
       }
     }
   }

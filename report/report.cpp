@@ -88,11 +88,12 @@ Section scaling_section(const std::vector<ScalingRow>& rows) {
 
 }  // namespace
 
-ReportContent build_report(const std::string& title, const std::vector<ResultRow>& results,
+ReportContent build_report(const std::string& title,
+                           const std::optional<std::vector<ResultRow>>& results,
                            const std::optional<std::vector<ScalingRow>>& scaling,
                            const std::string& source) {
   ReportContent content{.title = title, .source = source};
-  content.sections.push_back(results_section(results));
+  if (results) content.sections.push_back(results_section(*results));
   if (scaling) content.sections.push_back(scaling_section(*scaling));
   return content;
 }
@@ -100,29 +101,42 @@ ReportContent build_report(const std::string& title, const std::vector<ResultRow
 ReportFiles write_report(const ReportOptions& options) {
   const fs::path dir(options.dir);
   const fs::path results_file = dir / "results.csv";
-  if (!fs::is_regular_file(results_file)) {
-    throw InputError(results_file.string() + ": not found; run `teamtask campaign ... --out " +
-                     options.dir + "` first, or name the folder that holds results.csv");
-  }
-  // DIR/campaign.json (format 2 on) names the format and the runs.
-  const fs::path metadata_file = dir / "campaign.json";
-  ResultsFormat format = ResultsFormat::v1;
-  std::string provenance;
-  if (fs::is_regular_file(metadata_file)) {
-    const std::string text = io::read_file(metadata_file.string());
-    format = parse_results_format(text, metadata_file.string());
-    provenance = describe_runs(text);
-  }
-  const std::vector<ResultRow> results = read_results(results_file.string(), format);
-  std::string source =
-      "Computed from " + results_file.string() + " (" + std::to_string(results.size()) +
-      " rows, format teamtask-results/" + std::to_string(static_cast<int>(format)) + ")";
-  std::optional<std::vector<ScalingRow>> scaling;
   const fs::path scaling_file = dir / "scaling.csv";
-  if (fs::is_regular_file(scaling_file)) {
-    scaling = read_scaling(scaling_file.string());
-    source += " and " + scaling_file.string() + " (" + std::to_string(scaling->size()) + " rows)";
+  const bool have_results = fs::is_regular_file(results_file);
+  const bool have_scaling = fs::is_regular_file(scaling_file);
+  if (!have_results && !have_scaling) {
+    throw InputError(results_file.string() + ": not found, nor " + scaling_file.string() +
+                     "; run `teamtask campaign ... --out " + options.dir +
+                     "` or `teamtask bench scaling --out " + options.dir +
+                     "` first, or name the folder that holds results.csv or scaling.csv");
   }
+  // A campaign folder has results.csv (and scaling.csv when the campaign ran
+  // the scaling benchmark too); `teamtask bench scaling --out DIR` writes
+  // scaling.csv alone, which gives the scaling section alone.
+  std::optional<std::vector<ResultRow>> results;
+  std::vector<std::string> sources;
+  std::string provenance;
+  if (have_results) {
+    // DIR/campaign.json (format 2 on) names the format and the runs.
+    const fs::path metadata_file = dir / "campaign.json";
+    ResultsFormat format = ResultsFormat::v1;
+    if (fs::is_regular_file(metadata_file)) {
+      const std::string text = io::read_file(metadata_file.string());
+      format = parse_results_format(text, metadata_file.string());
+      provenance = describe_runs(text);
+    }
+    results = read_results(results_file.string(), format);
+    sources.push_back(results_file.string() + " (" + std::to_string(results->size()) +
+                      " rows, format teamtask-results/" + std::to_string(static_cast<int>(format)) +
+                      ")");
+  }
+  std::optional<std::vector<ScalingRow>> scaling;
+  if (have_scaling) {
+    scaling = read_scaling(scaling_file.string());
+    sources.push_back(scaling_file.string() + " (" + std::to_string(scaling->size()) + " rows)");
+  }
+  std::string source = "Computed from " + sources.front();
+  if (sources.size() > 1) source += " and " + sources.back();
   source += "." + provenance;
   const std::string title =
       options.title.empty() ? "teamtask report: " + dir.filename().string() : options.title;
@@ -130,7 +144,8 @@ ReportFiles write_report(const ReportOptions& options) {
 
   ReportFiles files{.markdown = (dir / "report.md").string(),
                     .html = (dir / "report.html").string(),
-                    .summary = summarise(results)};
+                    .summary = results ? summarise(*results) : ResultsSummary{},
+                    .has_results = results.has_value()};
   const std::string plot_dir = "report_plots";
   std::error_code error;
   fs::create_directories(dir / plot_dir, error);

@@ -40,7 +40,7 @@ struct ReportContent {
 };
 
 struct ReportOptions {
-  std::string dir;    ///< the campaign folder holding results.csv
+  std::string dir;    ///< the folder holding results.csv and/or scaling.csv
   std::string title;  ///< report title; empty for "teamtask report: <dir>"
 };
 
@@ -48,13 +48,16 @@ struct ReportFiles {
   std::string markdown;           ///< path of report.md
   std::string html;               ///< path of report.html
   std::vector<std::string> svgs;  ///< paths of the standalone SVG files
-  ResultsSummary summary;         ///< what the tables show
+  ResultsSummary summary;         ///< what the tables show (empty without results.csv)
+  bool has_results = false;       ///< false: a scaling-only folder (scaling.csv alone)
   std::size_t plots = 0;          ///< number of plots (one <svg> each in the HTML)
 };
 
 /// Builds the content from parsed rows (renders every plot with gnuplot).
 /// Throws PlotError when gnuplot is missing or fails.
-ReportContent build_report(const std::string& title, const std::vector<ResultRow>& results,
+/// No `results`: a scaling-only report (the folder of `teamtask bench scaling`).
+ReportContent build_report(const std::string& title,
+                           const std::optional<std::vector<ResultRow>>& results,
                            const std::optional<std::vector<ScalingRow>>& scaling,
                            const std::string& source);
 
@@ -63,9 +66,10 @@ std::string render_markdown(const ReportContent& content, const std::string& plo
 /// The self-contained HTML text: inline CSS and SVG, no external reference.
 std::string render_html(const ReportContent& content);
 
-/// Reads the CSV files of `options.dir` and writes the report files.
-/// Throws InputError when results.csv is missing or malformed (or scaling.csv
-/// is malformed) or a file cannot be written, PlotError when gnuplot fails.
+/// Reads the CSV files of `options.dir` and writes the report files: the
+/// results section from results.csv, the scaling section from scaling.csv,
+/// whichever exist. Throws InputError when neither exists, one is malformed
+/// or a file cannot be written, PlotError when gnuplot fails.
 ReportFiles write_report(const ReportOptions& options);
 
 }  // namespace teamtask::report

@@ -324,7 +324,23 @@ PY
   bench_scaling_quick)
     expect 0 "$TEAMTASK" bench scaling --quick --out "$work/s"
     [ "$(($(wc -l <"$work/s/scaling.csv") - 1))" -ge 10 ] || fail "too few scaling points"
-    awk -F, 'NR > 1 && ($8 == "" || $9 <= 0) { exit 1 }' "$work/s/scaling.csv" || fail "missing runtime or memory" ;;
+    awk -F, 'NR > 1 && ($8 == "" || $9 <= 0) { exit 1 }' "$work/s/scaling.csv" || fail "missing runtime or memory"
+    # The folder holds scaling.csv alone: `report` gives the scaling section and its plots.
+    expect 0 "$TEAMTASK" report "$work/s"
+    [ "$(grep -c "<svg" "$work/s/report.html")" -ge 2 ] || fail "scaling report has too few plots"
+    grep -q "## Scaling" "$work/s/report.md" || fail "scaling section missing" ;;
+  compatibility_unused_types)
+    # A table may list task types no task has: accepted; only a likely
+    # misspelling draws a warning on stderr (one line, naming file and path).
+    expect 0 "$TEAMTASK" solve "$TEST_DATA/good/compat_unused_task_type.json" --method sga --out "$work/u.json"
+    ! grep -q "warning" "$work/out" || { cat "$work/out"; fail "warning for an unused, unlike type"; }
+    expect 0 "$TEAMTASK" verify "$TEST_DATA/good/compat_unused_task_type.json" "$work/u.json"
+    "$TEAMTASK" solve "$TEST_DATA/good/compat_misspelled_task_type.json" --method sga --out "$work/m.json" \
+      >"$work/stdout" 2>"$work/stderr" || fail "misspelled type refused"
+    [ "$(grep -c warning "$work/stderr")" -eq 1 ] || { cat "$work/stderr"; fail "expected one warning"; }
+    grep -q 'compat_misspelled_task_type.json: warning: compatibility.car\[1\]: task type "rescu" is used by no task; did you mean "rescue"?' "$work/stderr" \
+      || { cat "$work/stderr"; fail "warning text"; }
+    ! grep -q warning "$work/stdout" || fail "warning on stdout" ;;
   campaign_bad_config_exits_2)
     expect 2 "$TEAMTASK" campaign "$TEST_DATA/campaign/bad_method.json" --out "$work/x"
     grep -q "methods\[1\].method" "$work/out" || { cat "$work/out"; fail "path not named"; }

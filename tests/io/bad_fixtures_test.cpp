@@ -34,7 +34,6 @@ const std::vector<BadFixture>& fixtures() {
       {"zero_velocity", "agents[0].velocity"},
       {"start_after_end", "tasks[1].end"},
       {"max_bundle_zero", "max_bundle"},
-      {"unknown_compat_task_type", "compatibility.car[1]"},
       {"edge_unknown_agent", "network.edges[1][1]"},
       {"unknown_top_level_key", "colour"},
       {"negative_value", "tasks[5].value"},

@@ -25,6 +25,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 bool have_gnuplot() { return std::system("gnuplot --version > /dev/null 2>&1") == 0; }
 
@@ -209,12 +210,27 @@ TEST_F(ReportTest, TablesStateWhichGapsAreAgainstOptimaAndWhichAgainstBounds) {
   EXPECT_THAT(md, HasSubstr(" | 8 / 8 | "));
 }
 
-TEST_F(ReportTest, MissingResultsIsAnInputErrorNamingTheFile) {
+TEST_F(ReportTest, ScalingOnlyFolderGivesTheScalingSectionAndItsPlots) {
+  // The folder `teamtask bench scaling --out DIR` writes: scaling.csv alone.
+  write_scaling();
+  const ReportFiles files = write_report({.dir = dir_.string(), .title = ""});
+  EXPECT_FALSE(files.has_results);
+  EXPECT_EQ(files.plots, 3u);
+  const std::string html = slurp(files.html);
+  EXPECT_EQ(occurrences(html, "<svg"), 3u);
+  const std::string md = slurp(files.markdown);
+  EXPECT_THAT(md, HasSubstr("## Scaling"));
+  EXPECT_THAT(md, Not(HasSubstr("## Results")));
+  EXPECT_THAT(md, HasSubstr((dir_ / "scaling.csv").string()));
+}
+
+TEST_F(ReportTest, MissingResultsAndScalingIsAnInputErrorNamingBothFiles) {
   try {
     write_report({.dir = dir_.string(), .title = ""});
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), HasSubstr((dir_ / "results.csv").string()));
+    EXPECT_THAT(e.what(), HasSubstr((dir_ / "scaling.csv").string()));
     EXPECT_THAT(e.what(), HasSubstr("not found"));
   }
   EXPECT_FALSE(fs::exists(dir_ / "report.html"));
