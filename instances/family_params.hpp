@@ -101,8 +101,10 @@ std::vector<Agent> make_agents(const FamilyParams& p, int n, Rng& rng);
 /// clustered (sampling.cpp).
 std::vector<Task> make_tasks(const FamilyParams& p, int m, Rng& rng);
 
-/// The compatibility map restricted to task types that some task uses (docs/spec.md §1
-/// rejects unknown types), or nullopt when the family has none.
+/// The compatibility map restricted to task types that some task uses, or
+/// nullopt when the family has none. Unused types would be accepted
+/// (docs/spec.md §1); leaving them out keeps generated files minimal and
+/// byte-identical to those of earlier versions.
 std::optional<std::map<std::string, std::vector<std::string>>> used_compatibility(
     const FamilyParams& p, const std::vector<Task>& tasks);
 
