@@ -1,5 +1,5 @@
 # cli: the `teamtask` executable (docs/spec.md §6). On top of every other module.
-add_library(teamtask_cli_lib methods.cpp cmd_generate.cpp cmd_import.cpp cmd_solve.cpp
+add_library(teamtask_cli_lib cmd_generate.cpp cmd_import.cpp cmd_solve.cpp
   cmd_verify.cpp cmd_gap.cpp cmd_methods.cpp method_flags.cpp cmd_campaign.cpp
   campaign/config.cpp campaign/presets.cpp campaign/jobs.cpp campaign/runner.cpp
   campaign/results.cpp campaign/summary.cpp campaign/metadata.cpp cmd_bench.cpp bench/scaling.cpp arguments.cpp
@@ -52,7 +52,7 @@ endif()
 configure_file(build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/cli/build_info.hpp @ONLY)
 target_include_directories(teamtask_cli_lib PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(teamtask_cli_lib PUBLIC teamtask_model CLI11::CLI11
-  PRIVATE teamtask_io teamtask_instances teamtask_verify teamtask_scoring teamtask_timing teamtask_sga)
+  PRIVATE teamtask_io teamtask_instances teamtask_verify teamtask_scoring teamtask_timing)
 target_link_libraries(teamtask_cli_lib PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
 
 # Campaigns shard across MPI ranks when MPI is available (mpirun -np K teamtask campaign ...).
@@ -68,12 +68,10 @@ else()
   target_sources(teamtask_cli_lib PRIVATE campaign/transport_local.cpp)
 endif()
 
-foreach(method cbba exact cnp)
-  if(TARGET teamtask_${method})
-    target_link_libraries(teamtask_cli_lib PRIVATE teamtask_${method})
-    target_compile_definitions(teamtask_cli_lib PRIVATE TEAMTASK_HAVE_${method})
-  endif()
-endforeach()
+# The method registry, linked after MPI: the exact methods' CBC pulls in the
+# sequential MUMPS, whose stand-in MPI functions must not come before libmpi
+# on the link line (MPI_Init would resolve to the stand-in).
+target_link_libraries(teamtask_cli_lib PRIVATE teamtask_methods)
 
 # `teamtask report DIR` (report/ reads CSV files only).
 target_sources(teamtask_cli_lib PRIVATE cmd_report.cpp)

@@ -4,7 +4,7 @@
 
 #include "cli/bench/scaling.hpp"
 #include "cli/commands.hpp"
-#include "cli/methods.hpp"
+#include "solvers/method.hpp"
 #include "model/error.hpp"
 
 namespace teamtask::cli {
@@ -22,7 +22,7 @@ void add_bench(CLI::App& app) {
   scaling->add_option("--time-limit", options->time_limit_s, "Limit of exact points (s)")
       ->default_val(60.0);
   scaling->callback([options] {
-    if (!(options->time_limit_s > 0.0 && options->time_limit_s <= kMaxTimeLimit)) {
+    if (!(options->time_limit_s > 0.0 && options->time_limit_s <= methods::kMaxTimeLimit)) {
       throw InputError("--time-limit must be > 0 and at most 1e9 s");
     }
     if (bench::run_scaling(*options) > 0) throw VerificationFailed{.exit_code = 1};

@@ -4,13 +4,14 @@
 #include <iostream>
 #include <sstream>
 #include <memory>
+#include <optional>
 
 #include "cli/arguments.hpp"
 #include "cli/commands.hpp"
 #include "cli/method_flags.hpp"
-#include "cli/methods.hpp"
 #include "io/json_io.hpp"
 #include "model/error.hpp"
+#include "solvers/registry.hpp"
 
 namespace teamtask::cli {
 namespace {
@@ -19,24 +20,31 @@ struct SolveArgs {
   std::string instance;
   std::string method;
   std::string out;
-  MethodOptions options;
+  MethodFlags flags;
 };
 
+/// The default of `method`'s option `name`; nullopt when it does not take it.
+std::optional<std::string> default_of(const std::string& method, const std::string& name) {
+  for (const methods::MethodInfo& m : methods::list()) {
+    if (m.name != method) continue;
+    for (const methods::OptionInfo& o : m.options) {
+      if (o.name == name) return o.default_text;
+    }
+  }
+  return std::nullopt;
+}
+
 void run_solve(const SolveArgs& args) {
-  const MethodInfo* method = find_method(args.method);
-  if (method == nullptr) {
-    throw InputError("--method: expected one of " + method_names() + ", got '" + args.method +
-                     "'");
-  }
-  if (const auto problems = args.options.validate(); !problems.empty()) {
-    throw InputError(problems.front());
-  }
+  const std::map<std::string, std::string> options = given_options(args.flags);
+  // Before the instance is read: an unknown method, an option the method
+  // does not take or a bad value is a usage error (docs/methods.md).
+  methods::check_options(args.method, options);
   const Problem problem = io::read_problem(args.instance);
   Solution solution;
   try {
-    solution = method->run(problem, args.options);
+    solution = methods::solve(problem, args.method, options, {.instance_file = args.instance});
   } catch (const UnsupportedError& e) {
-    throw refusal(args.instance, e);
+    throw InputError(e.what());  // "<file>: <JSON path>: <reason>" (docs/formats.md, exit 2)
   }
   if (!std::isfinite(solution.objective)) {
     // JSON has no infinities: never write a null objective.
@@ -46,7 +54,10 @@ void run_solve(const SolveArgs& args) {
                      value.str() + ", not a finite number (a sum of the instance's values " +
                      "overflows a double); nothing written");
   }
-  solution.options["threads"] = std::to_string(args.options.threads);
+  if (const auto threads = default_of(args.method, "threads")) {
+    const auto given = options.find("threads");
+    solution.options["threads"] = std::to_string(std::stoi(given == options.end() ? *threads : given->second));
+  }
   const std::string json = io::solution_to_json(to_record(problem, solution));
   if (args.out.empty()) {
     std::cout << json;
@@ -65,10 +76,12 @@ void add_solve(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("solve", "Solve an instance with one method");
   cmd->add_option("instance", args->instance, "Instance file (teamtask-instance/1 JSON)")
       ->required();
-  cmd->add_option("--method,-m", args->method, "Method: " + method_names())->required();
+  cmd->add_option("--method,-m", args->method,
+                  "Method: " + methods::names() + " (`teamtask methods --options` lists each one's options)")
+      ->required();
   cmd->add_option("--out,-o", args->out,
                   "Solution file to write (teamtask-solution/1); default: print to stdout");
-  add_method_flags(*cmd, args->options);
+  add_method_flags(*cmd, args->flags);
   cmd->callback([args] { run_solve(*args); });
 }
 

@@ -1,112 +1,79 @@
 #include "cli/method_flags.hpp"
 
-#include <algorithm>
-#include <cstdint>
-#include <limits>
-#include <vector>
-
-#include "cli/arguments.hpp"
-#include "model/error.hpp"
+#include "solvers/registry.hpp"
 
 namespace teamtask::cli {
+namespace {
 
-void add_method_flags(CLI::App& cmd, MethodOptions& options) {
-  cmd.add_option("--time-limit", options.time_limit_s,
-                 "Wall-clock limit of exact methods in seconds")
-      ->default_val(60.0);
-  cmd.add_option("--threads", options.threads,
-                 "Worker threads (1..256); results are identical for any value")
-      ->transform(integer_in(1, kMaxThreads))
-      ->default_val(1);
-  cmd.add_option("--max-rounds", options.max_rounds,
-                 "Round limit of CBBA/CNP (0: the method's default)")
-      ->transform(integer_in(0, std::numeric_limits<int>::max()))
-      ->default_val(0);
-  cmd.add_option("--max-labels", options.max_labels,
-                 "exact/lp-bound: labels of all labeling phases together, a deterministic work "
-                 "limit (0: none; docs/exact.md)")
-      ->transform(integer_in(0, std::numeric_limits<long long>::max()))
-      ->default_val(0);
-  cmd.add_option("--max-nodes", options.max_nodes,
-                 "exact/lp-bound: CBC branch-and-bound nodes per master MIP (0: none)")
-      ->transform(integer_in(0, std::numeric_limits<int>::max()))
-      ->default_val(0);
-  cmd.add_option("--max-columns", options.max_columns,
-                 "exact/lp-bound: columns of the restricted master LP and of each master MIP "
-                 "(0: none)")
-      ->transform(integer_in(0, std::numeric_limits<long long>::max()))
-      ->default_val(0);
-  cmd.add_option("--max-cg-rounds", options.max_cg_rounds,
-                 "exact/lp-bound: column-generation rounds (0: none)")
-      ->transform(integer_in(0, std::numeric_limits<int>::max()))
-      ->default_val(0);
-  cmd.add_flag("--bid-warping", options.bid_warping,
-               "CBBA: bid min(c_ij, previous bid) so that the 'path' fuel model converges");
-  cmd.add_flag("--no-stale-release", options.no_stale_release,
-               "CBBA: the seed's release rule alone, without the release of stale choices "
-               "(docs/cbba.md); CBBA may then settle below SGA under constant fuel");
-  cmd.add_option("--seed", options.seed, "Random seed of stochastic methods (0..2^64-1)")
-      ->transform(unsigned_in(std::numeric_limits<std::uint64_t>::max()))
-      ->default_val(1);
-  cmd.add_flag("--subcontract", options.subcontract,
-               "CNP: holders re-announce tasks another agent would do better, until no "
-               "re-award improves the objective");
-  cmd.add_option("--message-loss", options.message_loss,
-                 "CNP: probability in [0, 1) that one hop transmission is lost (seeded by --seed)")
-      ->default_val(0.0);
-  cmd.add_option("--fail", options.fail,
-                 "CNP: agent ID crashes after the initial allocation, or at protocol time T "
-                 "(ID@T); repeatable")
-      ->expected(1)
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  cmd.add_option("--announce-order", options.announce_order,
-                 "CNP recognition rule: nearest (default), round-robin, lowest-id")
-      ->default_val("nearest");
-  cmd.add_option("--timing", options.timing,
-                 "SGA/CNP: start time of an insertion: optimal (eq. 2.2, the best time in the "
-                 "window) or earliest (docs/spec.md §3's t = lo); equal when rewards never increase")
-      ->default_val("optimal");
-  cmd.add_flag("--record-insertions", options.record_insertions,
-               "SGA/CBBA/CNP: write every insertion (window, time, reward) to the solution as "
-               "x-insertions, for verify --timing");
-  cmd.add_flag("--progress", options.progress,
-               "CBBA: report the round and the number of agents still changing on stderr, "
-               "at most once a second (long runs)");
-  cmd.add_flag("--retime", options.retime,
-               "Re-time every final path to its best times for the same order "
-               "(docs/timing.md); the solution keeps the better times");
+/// One option name over every method that takes it.
+struct Declared {
+  methods::OptionInfo first;
+  std::vector<std::string> methods;
+  std::vector<std::string> helps;     ///< "method: help" per method
+  std::vector<std::string> defaults;  ///< "value (method)" per method
+  bool same_help = true;
+  bool same_default = true;
+};
+
+std::string joined(const std::vector<std::string>& items, const std::string& separator) {
+  std::string out;
+  for (const std::string& item : items) out += (out.empty() ? "" : separator) + item;
+  return out;
 }
 
-MethodOptions parse_method_options(const std::map<std::string, std::string>& flags,
-                                   const std::string& context) {
-  MethodOptions options;
-  CLI::App parser{"method options"};
-  add_method_flags(parser, options);
-  std::vector<std::string> args;
-  for (const auto& [key, value] : flags) {
-    const CLI::Option* opt = parser.get_option_no_throw("--" + key);
-    if (opt == nullptr) throw InputError(context + ": unknown method option '" + key + "'");
-    args.push_back("--" + key);
-    if (opt->get_expected_min() > 0) {
-      args.push_back(value);
-    } else if (value != "true" && value != "1") {
-      if (value == "false" || value == "0") {
-        args.pop_back();
-      } else {
-        throw InputError(context + ": option '" + key + "' is a flag: expected true or false");
-      }
+}  // namespace
+
+void add_method_flags(CLI::App& cmd, MethodFlags& flags) {
+  std::vector<std::string> order;
+  std::map<std::string, Declared> declared;
+  for (const methods::MethodInfo& m : methods::list()) {
+    for (const methods::OptionInfo& o : m.options) {
+      auto [it, fresh] = declared.try_emplace(o.name, Declared{.first = o});
+      Declared& d = it->second;
+      if (fresh) order.push_back(o.name);
+      d.same_help = d.same_help && o.help == d.first.help;
+      d.same_default = d.same_default && o.default_text == d.first.default_text;
+      d.methods.push_back(m.name);
+      d.helps.push_back(m.name + ": " + o.help);
+      d.defaults.push_back(o.default_text + " (" + m.name + ")");
     }
   }
-  std::reverse(args.begin(), args.end());  // CLI11 parses a reversed vector
-  try {
-    parser.parse(args);
-  } catch (const CLI::ParseError& e) {
-    throw InputError(context + ": " + e.what());
+  for (const std::string& name : order) {
+    const Declared& d = declared.at(name);
+    std::string help = d.same_help ? d.first.help + " [" + joined(d.methods, ", ") + "]"
+                                   : joined(d.helps, "; ");
+    if (!d.same_default && d.first.kind != "flag") help += " (default: " + joined(d.defaults, ", ") + ")";
+    CLI::Option* option = nullptr;
+    if (d.first.kind == "flag") {
+      option = cmd.add_flag("--" + name, flags.flags[name], help);
+    } else if (d.first.kind == "list") {
+      option = cmd.add_option("--" + name, flags.lists[name], help)
+                   ->type_name("TEXT")
+                   ->expected(1)
+                   ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+    } else {
+      option = cmd.add_option("--" + name, flags.text[name], help);
+      option->type_name(d.first.kind == "integer" ? "INT" : d.first.kind == "number" ? "NUMBER" : "TEXT");
+      if (d.same_default) option->default_str(d.first.default_text);
+    }
+    option->group("Method options (docs/methods.md)");
+    flags.options[name] = option;
   }
-  if (const auto problems = options.validate(); !problems.empty()) {
-    throw InputError(context + ": " + problems.front());
+}
+
+std::map<std::string, std::string> given_options(const MethodFlags& flags) {
+  std::map<std::string, std::string> out;
+  for (const auto& [name, option] : flags.options) {
+    if (option->count() == 0) continue;
+    if (const auto f = flags.flags.find(name); f != flags.flags.end()) {
+      out[name] = f->second ? "true" : "false";
+    } else if (const auto l = flags.lists.find(name); l != flags.lists.end()) {
+      out[name] = joined(l->second, ",");
+    } else {
+      out[name] = flags.text.at(name);
+    }
   }
-  return options;
+  return out;
 }
 
 }  // namespace teamtask::cli

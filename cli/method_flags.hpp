@@ -1,23 +1,30 @@
 #pragma once
-// The command-line flags of MethodOptions, shared by `solve` and the
-// campaign's per-method "options" (which are parsed as these same flags, so
-// every solve option works in a campaign config too).
+// The method options of `teamtask solve` as command-line flags, from the
+// registry (solvers/registry.hpp): every option of every registered method,
+// annotated with the methods that take it. Values are kept as text; the
+// registry validates them for the chosen method.
 
 #include <CLI/CLI.hpp>
 #include <map>
 #include <string>
-
-#include "cli/methods.hpp"
+#include <vector>
 
 namespace teamtask::cli {
 
-/// Registers every MethodOptions flag on `cmd`, bound to `options`.
-void add_method_flags(CLI::App& cmd, MethodOptions& options);
+/// What the flags captured.
+struct MethodFlags {
+  std::map<std::string, std::string> text;               ///< integer, number and text options
+  std::map<std::string, bool> flags;                     ///< flag options
+  std::map<std::string, std::vector<std::string>> lists;  ///< list options
+  std::map<std::string, const CLI::Option*> options;      ///< every registered flag, by option name
+};
 
-/// MethodOptions from {"time-limit": "20", "bid-warping": "true", ...}: each
-/// key is a flag name without dashes. Throws InputError naming `context` on
-/// an unknown flag or a bad value.
-MethodOptions parse_method_options(const std::map<std::string, std::string>& flags,
-                                   const std::string& context);
+/// Registers every registered method's options on `cmd`, bound to `flags`
+/// (which must outlive the parse).
+void add_method_flags(CLI::App& cmd, MethodFlags& flags);
+
+/// The options given on the command line, as methods::solve() takes them
+/// (list items joined with ',').
+std::map<std::string, std::string> given_options(const MethodFlags& flags);
 
 }  // namespace teamtask::cli

@@ -50,4 +50,11 @@ class InternalError : public std::logic_error {
   explicit InternalError(const std::string& what) : std::logic_error(what) {}
 };
 
+/// A solve ended early because its caller set the stop flag
+/// (methods::SolveContext::stop, e.g. Ctrl-C in Python). No result.
+class Interrupted : public std::runtime_error {
+ public:
+  explicit Interrupted(const std::string& what) : std::runtime_error(what) {}
+};
+
 }  // namespace teamtask

@@ -9,10 +9,11 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <map>
 #include <vector>
 
 #include "cli/arguments.hpp"
-#include "cli/methods.hpp"
+#include "solvers/registry.hpp"
 #include "instances/generate.hpp"
 #include "io/json_io.hpp"
 
@@ -62,8 +63,8 @@ std::vector<Point> grid(bool quick) {
 }
 
 // Solves in a child; the child reports "runtime objective status rounds" on a pipe.
-std::optional<Measured> measure(const MethodInfo& method, const Problem& problem,
-                                const MethodOptions& options) {
+std::optional<Measured> measure(const std::string& method, const Problem& problem,
+                                const std::map<std::string, std::string>& options) {
   int fds[2];
   if (pipe(fds) != 0) return std::nullopt;
   const pid_t pid = fork();
@@ -72,13 +73,13 @@ std::optional<Measured> measure(const MethodInfo& method, const Problem& problem
     close(fds[0]);
     int code = 0;
     try {
-      const Solution s = method.run(problem, options);
+      const Solution s = methods::solve(problem, method, options);
       const std::string line = shortest_number(s.stats.runtime_s) + " " + shortest_number(s.objective) + " " +
                                to_string(s.status) + " " +
                                (s.stats.rounds ? std::to_string(*s.stats.rounds) : "-") + "\n";
       if (write(fds[1], line.data(), line.size()) < 0) code = 1;
     } catch (const std::exception& e) {
-      std::cerr << "bench: " << method.name << " failed: " << e.what() << "\n";
+      std::cerr << "bench: " << method << " failed: " << e.what() << "\n";
       code = 1;
     }
     close(fds[1]);
@@ -123,18 +124,23 @@ int run_scaling(const ScalingOptions& options) {
   std::size_t k = 0;
   for (const Point& point : points) {
     ++k;
-    const MethodInfo* method = find_method(point.method);
-    if (method == nullptr) continue;  // not in this build
+    if (!methods::has(point.method)) continue;  // not in this build
     const std::uint64_t seed = 1;
     const Problem problem = instances::generate({.family = instances::Family::uniform,
                                                  .agents = point.agents,
                                                  .tasks = point.tasks,
                                                  .seed = seed,
                                                  .max_bundle = point.max_bundle});
-    MethodOptions mo;
-    mo.threads = point.threads;
-    mo.time_limit_s = options.time_limit_s;
-    const auto m = measure(*method, problem, mo);
+    // --threads and --time-limit for the methods that take them.
+    std::map<std::string, std::string> mo;
+    for (const methods::MethodInfo& info : methods::list()) {
+      if (info.name != point.method) continue;
+      for (const methods::OptionInfo& o : info.options) {
+        if (o.name == "threads") mo["threads"] = std::to_string(point.threads);
+        if (o.name == "time-limit") mo["time-limit"] = shortest_number(options.time_limit_s);
+      }
+    }
+    const auto m = measure(point.method, problem, mo);
     std::fprintf(stderr, "[%zu/%zu] %-9s Na=%-4d Nt=%-5d Lt=%-3d T=%d  ", k, points.size(),
                  point.method.c_str(), point.agents, point.tasks, point.max_bundle, point.threads);
     if (!m) {

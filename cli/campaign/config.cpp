@@ -6,6 +6,7 @@
 #include "io/json_io.hpp"
 #include "io/json_reader.hpp"
 #include "model/error.hpp"
+#include "solvers/registry.hpp"
 
 namespace teamtask::cli::campaign {
 namespace {
@@ -121,8 +122,21 @@ class Reader {
           out.options[key] = value.get<bool>() ? "true" : "false";
         } else if (value.is_number() || value.is_string()) {
           out.options[key] = value.is_string() ? value.get<std::string>() : value.dump();
+        } else if (value.is_array() && !value.empty() &&
+                   std::all_of(value.begin(), value.end(), [](const json& v) { return v.is_string(); })) {
+          // A list option ("fail": ["1", "2@5"]): items joined as methods::solve takes them.
+          std::string items;
+          for (const json& v : value) items += (items.empty() ? "" : ",") + v.get<std::string>();
+          out.options[key] = items;
         } else {
-          fail(at, "a boolean, number or string");
+          fail(at, "a boolean, number, string or list of strings");
+        }
+      }
+      // The registry's checks for this method (a method not in this build is
+      // named by the campaign when it resolves the methods).
+      if (methods::has(out.method)) {
+        if (const auto problem = methods::option_problem(out.method, out.options)) {
+          throw InputError(origin_ + ": " + path + ".options." + problem->option + ": " + problem->message);
         }
       }
     }

@@ -6,9 +6,9 @@
 #include <map>
 
 #include "cli/arguments.hpp"
-#include "cli/method_flags.hpp"
 #include "io/json_io.hpp"
 #include "model/error.hpp"
+#include "solvers/registry.hpp"
 #include "verify/check.hpp"
 
 namespace teamtask::cli::campaign {
@@ -98,19 +98,20 @@ std::vector<MethodEntry> resolve_methods(const Config& config, bool skip_unknown
   std::vector<MethodEntry> out;
   for (std::size_t k = 0; k < config.methods.size(); ++k) {
     const MethodSpec& spec = config.methods[k];
-    const MethodInfo* info = find_method(spec.method);
-    if (info == nullptr) {
+    const std::string at = "campaign: methods[" + std::to_string(k) + "]";
+    if (!methods::has(spec.method)) {
       if (!skip_unknown) {
-        throw InputError("campaign: methods[" + std::to_string(k) + "].method: expected one of " +
-                         method_names() + ", got '" + spec.method + "'");
+        throw InputError(at + ".method: expected one of " + methods::names() + ", got '" + spec.method + "'");
       }
       skipped.push_back(spec.label());
       continue;
     }
-    out.push_back(MethodEntry{
-        .spec = spec,
-        .info = info,
-        .options = parse_method_options(spec.options, "campaign: methods[" + std::to_string(k) + "].options")});
+    // read_config checked them already (naming the file); a Config built in code is checked here.
+    if (const auto problem = methods::option_problem(spec.method, spec.options)) {
+      throw InputError(at + ".options" + (problem->option.empty() ? "" : "." + problem->option) + ": " +
+                       problem->message);
+    }
+    out.push_back(MethodEntry{.spec = spec});
   }
   return out;
 }

@@ -8,7 +8,6 @@
 
 #include "cli/campaign/config.hpp"
 #include "cli/campaign/results.hpp"
-#include "cli/methods.hpp"
 #include "model/problem.hpp"
 #include "model/solution.hpp"
 
@@ -26,10 +25,9 @@ struct InstanceEntry {
   std::string file;        ///< DIR/instances/<name>.json
 };
 
+/// A method of the config that this build's registry has (its options checked).
 struct MethodEntry {
   MethodSpec spec;
-  const MethodInfo* info = nullptr;
-  MethodOptions options;
 };
 
 struct Job {

@@ -22,6 +22,7 @@
 #include "cli/campaign/transport.hpp"
 #include "io/json_io.hpp"
 #include "model/error.hpp"
+#include "solvers/registry.hpp"
 
 namespace teamtask::cli::campaign {
 namespace {
@@ -100,7 +101,8 @@ struct ResultQueue {
 };
 
 std::string run_job(const InstanceEntry& instance, const MethodEntry& method) {
-  Solution solution = method.info->run(instance.problem, method.options);
+  Solution solution =
+      methods::solve(instance.problem, method.spec.method, method.spec.options, {.instance_file = instance.file});
   for (const auto& [key, value] : method.spec.options) solution.options[key] = value;
   return io::solution_to_json(to_record(instance.problem, solution));
 }

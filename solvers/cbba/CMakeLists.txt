@@ -12,3 +12,5 @@ add_library(teamtask_cbba
 teamtask_target(teamtask_cbba)
 target_link_libraries(teamtask_cbba PUBLIC teamtask_model
   PRIVATE teamtask_scoring Threads::Threads)
+
+teamtask_method(cbba LIBS teamtask_cbba)

@@ -3,6 +3,7 @@
 // Choi, Brunet & How 2009) with the reproducibility rules of docs/spec.md §3.
 // docs/cbba.md describes the algorithm as implemented.
 
+#include <atomic>
 #include <functional>
 #include <string>
 #include <vector>
@@ -33,6 +34,9 @@ struct Options {
   /// Called after every round with (round, agents whose state changed); for
   /// progress output on long runs. Never influences the result.
   std::function<void(long long round, int changed)> on_round;
+  /// When set (by another thread), the run ends before its next round and
+  /// throws teamtask::Interrupted (methods::SolveContext::stop).
+  const std::atomic<bool>* stop = nullptr;
   /// Every problem with the options, one sentence each (empty: valid).
   std::vector<std::string> validate() const;
 };

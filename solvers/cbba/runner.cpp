@@ -113,6 +113,9 @@ Solution solve(const Problem& problem, const Options& options) {
   long long executed = 0;
   bool converged = false;
   for (Stamp round = 1; round <= max_rounds; ++round) {
+    if (options.stop != nullptr && options.stop->load(std::memory_order_relaxed)) {
+      throw Interrupted("cbba: stopped by the caller at round " + std::to_string(round));
+    }
     executed = round;
     // Phase 1: bundle building and publication of (z, y, s), per agent.
     pool.parallel_for(na, [&](int i) {

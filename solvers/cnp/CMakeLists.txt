@@ -12,3 +12,5 @@ add_library(teamtask_cnp
   runner.cpp)
 teamtask_target(teamtask_cnp)
 target_link_libraries(teamtask_cnp PUBLIC teamtask_model teamtask_scoring)
+
+teamtask_method(cnp LIBS teamtask_cnp)

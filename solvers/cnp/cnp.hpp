@@ -5,6 +5,7 @@
 // deadlines, message loss, crash failures and sub-contracting.
 // docs/cnp.md describes the protocol as implemented.
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -75,6 +76,9 @@ struct Options {
   std::function<bool(const Message&, AgentIndex hop_from, AgentIndex hop_to)> drop;
   /// When set, every hop event is appended here.
   std::vector<TraceEvent>* trace = nullptr;
+  /// When set (by another thread), the run ends before its next time step
+  /// and throws teamtask::Interrupted (methods::SolveContext::stop).
+  const std::atomic<bool>* stop = nullptr;
   /// Every problem with the options, one sentence each (empty: valid).
   std::vector<std::string> validate() const;
 };

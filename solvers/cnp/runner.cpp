@@ -130,6 +130,9 @@ Solution solve(const Problem& problem, const Options& options) {
   bool converged = false;
 
   for (; now <= limit; ++now) {
+    if (options.stop != nullptr && options.stop->load(std::memory_order_relaxed)) {
+      throw Interrupted("cnp: stopped by the caller at time step " + std::to_string(now));
+    }
     Env env = env_at(now);
     // Crashes scheduled for this step take effect before any delivery.
     for (auto& [a, t] : crashes) {

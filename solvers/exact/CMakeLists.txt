@@ -25,3 +25,5 @@ if(LEMON_FOUND)
   target_link_libraries(teamtask_exact PRIVATE PkgConfig::LEMON)
   target_compile_definitions(teamtask_exact PUBLIC TEAMTASK_HAVE_LEMON)
 endif()
+
+teamtask_method(exact LIBS teamtask_exact)

@@ -89,7 +89,13 @@ void check(const Options& options) {
 Deadline make_deadline(const Options& options) {
   // Keep a margin for building the solution and writing it.
   const double margin = std::min(0.1, 0.05 * options.time_limit_s);
-  return Deadline(options.time_limit_s - margin);
+  return Deadline(options.time_limit_s - margin, options.stop);
+}
+
+void throw_if_stopped(const Deadline& deadline, const std::string& method) {
+  if (deadline.stopped()) {
+    throw Interrupted(method + ": stopped by the caller after " + std::to_string(deadline.elapsed()) + " s");
+  }
 }
 
 Context start(const Problem& problem, const Options& /*options*/) {
@@ -216,8 +222,10 @@ Solution solve(const Problem& problem, const Options& options) {
   const int na = problem.num_agents();
 
   detail::enumerate_pool(ctx, options, deadline);
+  detail::throw_if_stopped(deadline, "exact");
   const double t_pool = deadline.elapsed();
   const RootResult root = detail::root(problem, ctx, options, deadline.share(0.5));
+  detail::throw_if_stopped(deadline, "exact");
   const double t_root = deadline.elapsed();
   require_consistent(root.bound, ctx.incumbent.objective, "exact: the Lagrangian bound");
   if (deadline.remaining() > kMinMipSeconds) {
@@ -227,6 +235,7 @@ Solution solve(const Problem& problem, const Options& options) {
   } else {
     ctx.time_limited = true;
   }
+  detail::throw_if_stopped(deadline, "exact");
   const double t_mip = deadline.elapsed();
 
   // `bound`: the best proved upper bound on the optimum so far.
@@ -296,6 +305,7 @@ Solution solve(const Problem& problem, const Options& options) {
     }
   }
 
+  detail::throw_if_stopped(deadline, "exact");
   Solution out = ctx.incumbent;
   out.method = "exact";
   require_consistent(bound, out.objective, "exact: the proved bound");

@@ -10,6 +10,8 @@
 // the columns whose reduced cost leaves them a chance to beat the incumbent;
 // the master MIP is solved by CBC.
 
+#include <atomic>
+
 #include "model/problem.hpp"
 #include "model/solution.hpp"
 
@@ -31,6 +33,10 @@ struct Options {
   int max_nodes = 0;          ///< CBC branch-and-bound nodes per master MIP
   long long max_columns = 0;  ///< columns of the restricted master LP and of each master MIP
   int max_cg_rounds = 0;      ///< column-generation rounds
+  /// When set (by another thread), every deadline check sees an expired
+  /// deadline and the solve throws teamtask::Interrupted between phases
+  /// (methods::SolveContext::stop). A running CBC master MIP is not cut short.
+  const std::atomic<bool>* stop = nullptr;
   /// Problems with the options (empty: valid).
   std::vector<std::string> validate() const;
 };

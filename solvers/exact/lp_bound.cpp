@@ -17,7 +17,9 @@ Solution lp_bound(const Problem& problem, const Options& options) {
   const Deadline deadline = detail::make_deadline(options);
   detail::Context ctx = detail::start(problem, options);
   detail::enumerate_pool(ctx, options, deadline);
+  detail::throw_if_stopped(deadline, "lp-bound");
   const RootResult root = detail::root(problem, ctx, options, deadline.share(0.85));
+  detail::throw_if_stopped(deadline, "lp-bound");
   if (deadline.remaining() > 0.02) {
     std::vector<Column> columns = root.columns;
     detail::keep_best(columns, root.pi, detail::column_cap(options, columns.size()));
@@ -26,6 +28,7 @@ Solution lp_bound(const Problem& problem, const Options& options) {
     ctx.time_limited = true;
   }
 
+  detail::throw_if_stopped(deadline, "lp-bound");
   Solution out = ctx.incumbent;
   out.method = "lp-bound";
   out.status = Status::bound_only;

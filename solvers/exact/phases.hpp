@@ -42,6 +42,8 @@ void keep_best(std::vector<Column>& columns, const std::vector<double>& pi, std:
 void check(const Options& options);
 /// The solve's deadline (time limit minus a margin for output).
 Deadline make_deadline(const Options& options);
+/// Throws Interrupted when the caller's stop flag (Options::stop) is set.
+void throw_if_stopped(const Deadline& deadline, const std::string& method);
 /// SGA incumbent and per-agent graphs.
 Context start(const Problem& problem, const Options& options);
 /// Enumerates every column of every agent within options.enumeration_budget

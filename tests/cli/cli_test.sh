@@ -468,7 +468,7 @@ PY
     for limit in 1e308 inf nan 0 -1; do
       expect 2 "$TEAMTASK" solve "$work/i.json" --method exact --time-limit $limit
     done
-    grep -q -- "--time-limit must be > 0 and at most 1e9 s" "$work/out" || { cat "$work/out"; fail "--time-limit not refused"; }
+    grep -q -- "--time-limit: expected a number > 0 and <= 1e+09" "$work/out" || { cat "$work/out"; fail "--time-limit not refused"; }
     expect 2 "$TEAMTASK" solve "$work/i.json" --method sga --threads 0x2
     expect 2 "$TEAMTASK" solve "$work/i.json" --method sga --threads 100000
     expect 2 "$TEAMTASK" solve "$work/i.json" --method cbba --max-rounds 2147483648

@@ -1,0 +1,102 @@
+// Registration of `exact`, `lp-bound` and `assignment` (docs/methods.md).
+
+#include <limits>
+
+#include "solvers/exact/agent_graph.hpp"
+#include "solvers/exact/assignment.hpp"
+#include "solvers/exact/exact.hpp"
+#include "solvers/method.hpp"
+
+namespace teamtask::methods {
+namespace {
+
+/// exact and lp-bound: a wall-clock limit and the deterministic work limits
+/// (docs/exact.md "Work limits").
+struct ExactOptions {
+  double time_limit_s = 60.0;
+  int threads = 1;
+  long long max_labels = 0;
+  int max_nodes = 0;
+  long long max_columns = 0;
+  int max_cg_rounds = 0;
+};
+
+struct AssignmentOptions {
+  double time_limit_s = 60.0;
+  int threads = 1;
+};
+
+std::shared_ptr<const OptionSet<ExactOptions>> exact_option_set() {
+  auto set = std::make_shared<OptionSet<ExactOptions>>();
+  add_time_limit(*set);
+  add_threads(*set);
+  constexpr long long kIntMax = std::numeric_limits<int>::max();
+  constexpr long long kLongMax = std::numeric_limits<long long>::max();
+  set->integer("max-labels", &ExactOptions::max_labels, 0, kLongMax,
+               "Labels of all labeling phases together, a deterministic work limit (0: none; "
+               "docs/exact.md)");
+  set->integer("max-nodes", &ExactOptions::max_nodes, 0, kIntMax,
+               "CBC branch-and-bound nodes per master MIP (0: none)");
+  set->integer("max-columns", &ExactOptions::max_columns, 0, kLongMax,
+               "Columns of the restricted master LP and of each master MIP (0: none)");
+  set->integer("max-cg-rounds", &ExactOptions::max_cg_rounds, 0, kIntMax,
+               "Column-generation rounds (0: none)");
+  return set;
+}
+
+exact::Options to_exact(const ExactOptions& o, const RunContext& context) {
+  return {.time_limit_s = o.time_limit_s,
+          .threads = o.threads,
+          .max_labels = o.max_labels,
+          .max_nodes = o.max_nodes,
+          .max_columns = o.max_columns,
+          .max_cg_rounds = o.max_cg_rounds,
+          .stop = context.stop};
+}
+
+Accepts exact_accepts() {
+  return {.score_kinds =
+              "per agent, rewards that never increase in their windows (any kind) or piecewise "
+              "linear rewards (docs/exact.md \"Score kinds\")",
+          .check = exact::require_exact_scores};
+}
+
+}  // namespace
+
+std::vector<Method> register_exact() {
+  const auto exact_set = exact_option_set();
+  auto assignment_set = std::make_shared<OptionSet<AssignmentOptions>>();
+  add_time_limit(*assignment_set);
+  add_threads(*assignment_set);
+  Accepts assignment_accepts{
+      .score_kinds = "rewards non-increasing in their windows, piecewise linear, or gaussian "
+                     "revisit with one peak; max_bundle = 1 only",
+      .check = exact::detail::require_assignment};
+  return {
+      make_method<ExactOptions>(
+          "exact",
+          "proved optimum (column generation + CBC set packing); 'feasible' with a proved bound "
+          "at a work limit or the time limit (docs/exact.md)",
+          exact_accepts(), exact_set,
+          [](const Problem& p, const ExactOptions& o, const RunContext& context) {
+            return exact::solve(p, to_exact(o, context));
+          }),
+      make_method<ExactOptions>(
+          "lp-bound",
+          "upper bound from the LP relaxation of the column formulation (status bound_only) with "
+          "a feasible solution",
+          exact_accepts(), exact_set,
+          [](const Problem& p, const ExactOptions& o, const RunContext& context) {
+            return exact::lp_bound(p, to_exact(o, context));
+          }),
+      make_method<AssignmentOptions>(
+          "assignment", "optimal assignment for max_bundle = 1 by min-cost flow (LEMON)",
+          assignment_accepts, assignment_set,
+          [](const Problem& p, const AssignmentOptions& o, const RunContext& context) {
+            throw_if_stopped(context, "assignment");
+            return exact::assignment(p, {.time_limit_s = o.time_limit_s, .threads = o.threads});
+          }),
+  };
+}
+
+}  // namespace teamtask::methods
