@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/method_flags.hpp"
 #include "model/error.hpp"
 #include "report/format.hpp"
 #include "report/report.hpp"
@@ -62,7 +63,8 @@ void print_summary(const report::ReportFiles& files, bool quiet) {
 
 void run_report(const ReportArgs& args) {
   try {
-    print_summary(report::write_report({.dir = args.dir, .title = args.title}), args.quiet);
+    print_summary(report::write_report({.dir = args.dir, .title = args.title, .method_order = method_order()}),
+                  args.quiet);
   } catch (const report::PlotError& e) {
     // The environment lacks a working gnuplot: a usage problem, exit 2.
     throw UnsupportedError(std::string("report: ") + e.what());

@@ -1,6 +1,6 @@
 #include "cli/method_flags.hpp"
 
-#include "solvers/registry.hpp"
+#include "solvers/method.hpp"
 
 namespace teamtask::cli {
 namespace {
@@ -47,10 +47,11 @@ void add_method_flags(CLI::App& cmd, MethodFlags& flags) {
     if (d.first.kind == "flag") {
       option = cmd.add_flag("--" + name, flags.flags[name], help);
     } else if (d.first.kind == "list") {
-      option = cmd.add_option("--" + name, flags.lists[name], help)
+      // Repeated flags joined as methods::solve takes a list's items.
+      option = cmd.add_option("--" + name, flags.text[name], help)
                    ->type_name("TEXT")
-                   ->expected(1)
-                   ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+                   ->multi_option_policy(CLI::MultiOptionPolicy::Join)
+                   ->delimiter(methods::kListSeparator);
     } else {
       option = cmd.add_option("--" + name, flags.text[name], help);
       option->type_name(d.first.kind == "integer" ? "INT" : d.first.kind == "number" ? "NUMBER" : "TEXT");
@@ -67,12 +68,16 @@ std::map<std::string, std::string> given_options(const MethodFlags& flags) {
     if (option->count() == 0) continue;
     if (const auto f = flags.flags.find(name); f != flags.flags.end()) {
       out[name] = f->second ? "true" : "false";
-    } else if (const auto l = flags.lists.find(name); l != flags.lists.end()) {
-      out[name] = joined(l->second, ",");
     } else {
       out[name] = flags.text.at(name);
     }
   }
+  return out;
+}
+
+std::vector<std::string> method_order() {
+  std::vector<std::string> out;
+  for (const methods::MethodInfo& m : methods::list()) out.push_back(m.name);
   return out;
 }
 

@@ -24,8 +24,8 @@ void add_plot(Section& section, std::optional<PlotSpec> plot, const std::string&
   section.plots.push_back({.spec = std::move(*plot), .svg = std::move(svg)});
 }
 
-Section results_section(const std::vector<ResultRow>& all_rows) {
-  const ResultsSummary summary = summarise(all_rows);
+Section results_section(const std::vector<ResultRow>& all_rows, const MethodOrder& order) {
+  const ResultsSummary summary = summarise(all_rows, order);
   // Plots and the score table draw the rows the statistics use (audit.hpp).
   const std::vector<ResultRow> rows = counted_rows(all_rows, summary.audit);
   Section s{.title = "Results",
@@ -69,8 +69,8 @@ std::string describe_runs(const std::string& campaign_json) {
   return out;
 }
 
-Section scaling_section(const std::vector<ScalingRow>& rows) {
-  const std::vector<ScalingSummary> summary = summarise_scaling(rows);
+Section scaling_section(const std::vector<ScalingRow>& rows, const MethodOrder& order) {
+  const std::vector<ScalingSummary> summary = summarise_scaling(rows, order);
   Section s{.title = "Scaling",
             .intro =
                 "From scaling.csv (teamtask bench scaling): runtime and peak memory as "
@@ -90,10 +90,10 @@ Section scaling_section(const std::vector<ScalingRow>& rows) {
 
 ReportContent build_report(const std::string& title, const std::vector<ResultRow>& results,
                            const std::optional<std::vector<ScalingRow>>& scaling,
-                           const std::string& source) {
+                           const std::string& source, const MethodOrder& order) {
   ReportContent content{.title = title, .source = source};
-  content.sections.push_back(results_section(results));
-  if (scaling) content.sections.push_back(scaling_section(*scaling));
+  content.sections.push_back(results_section(results, order));
+  if (scaling) content.sections.push_back(scaling_section(*scaling, order));
   return content;
 }
 
@@ -126,11 +126,11 @@ ReportFiles write_report(const ReportOptions& options) {
   source += "." + provenance;
   const std::string title =
       options.title.empty() ? "teamtask report: " + dir.filename().string() : options.title;
-  const ReportContent content = build_report(title, results, scaling, source);
+  const ReportContent content = build_report(title, results, scaling, source, options.method_order);
 
   ReportFiles files{.markdown = (dir / "report.md").string(),
                     .html = (dir / "report.html").string(),
-                    .summary = summarise(results)};
+                    .summary = summarise(results, options.method_order)};
   const std::string plot_dir = "report_plots";
   std::error_code error;
   fs::create_directories(dir / plot_dir, error);

@@ -42,6 +42,7 @@ struct ReportContent {
 struct ReportOptions {
   std::string dir;    ///< the campaign folder holding results.csv
   std::string title;  ///< report title; empty for "teamtask report: <dir>"
+  MethodOrder method_order;  ///< display order of methods (the registry's; others follow alphabetically)
 };
 
 struct ReportFiles {
@@ -56,7 +57,7 @@ struct ReportFiles {
 /// Throws PlotError when gnuplot is missing or fails.
 ReportContent build_report(const std::string& title, const std::vector<ResultRow>& results,
                            const std::optional<std::vector<ScalingRow>>& scaling,
-                           const std::string& source);
+                           const std::string& source, const MethodOrder& order);
 
 /// The Markdown text; plots are linked as `<plot_dir>/<name>.svg`.
 std::string render_markdown(const ReportContent& content, const std::string& plot_dir);

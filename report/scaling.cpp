@@ -18,10 +18,10 @@ using RunKey = std::tuple<long long, long long, long long, std::string>;  // N_a
 RunKey run_key(const ScalingRow& row) { return {row.agents, row.tasks, row.max_bundle, row.seed}; }
 
 /// Method keys in the same order as the results tables.
-std::vector<MethodKey> scaling_methods(const std::vector<ScalingRow>& rows) {
+std::vector<MethodKey> scaling_methods(const std::vector<ScalingRow>& rows, const MethodOrder& order) {
   std::vector<ResultRow> keys;
   for (const ScalingRow& row : rows) keys.push_back(ResultRow{.key = row.key});
-  return ordered_methods(keys);
+  return ordered_methods(keys, order);
 }
 
 std::string thread_label(long long threads) {
@@ -50,9 +50,10 @@ long long size_bundle(const std::vector<ScalingRow>& rows, const MethodKey& key)
   return best;
 }
 
-std::vector<ScalingSummary> summarise_scaling(const std::vector<ScalingRow>& rows) {
+std::vector<ScalingSummary> summarise_scaling(const std::vector<ScalingRow>& rows,
+                                              const std::vector<std::string>& method_order) {
   std::vector<ScalingSummary> out;
-  for (const MethodKey& key : scaling_methods(rows)) {
+  for (const MethodKey& key : scaling_methods(rows, method_order)) {
     std::map<long long, std::vector<const ScalingRow*>> by_threads;
     for (const ScalingRow& row : rows) {
       if (row.key == key) by_threads[row.threads].push_back(&row);

@@ -36,7 +36,8 @@ double scaling_size(const ScalingRow& row);
 long long size_bundle(const std::vector<ScalingRow>& rows, const MethodKey& key);
 
 /// One entry per (method, options, threads), methods in display order.
-std::vector<ScalingSummary> summarise_scaling(const std::vector<ScalingRow>& rows);
+std::vector<ScalingSummary> summarise_scaling(const std::vector<ScalingRow>& rows,
+                                              const std::vector<std::string>& method_order);
 
 /// Runtime against size, one series per method and thread count; nullopt
 /// when no run has a positive runtime.

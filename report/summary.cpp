@@ -11,11 +11,8 @@
 namespace teamtask::report {
 namespace {
 
-int method_rank(const std::string& method) {
-  static constexpr std::array<std::string_view, 6> kOrder = {"exact", "lp-bound", "assignment",
-                                                             "sga",   "cbba",     "cnp"};
-  const auto* it = std::find(kOrder.begin(), kOrder.end(), method);
-  return static_cast<int>(it - kOrder.begin());
+std::size_t method_rank(const MethodOrder& order, const std::string& method) {
+  return static_cast<std::size_t>(std::find(order.begin(), order.end(), method) - order.begin());
 }
 
 MethodSummary summarise_method(const MethodKey& key, const std::vector<const ResultRow*>& rows,
@@ -64,12 +61,12 @@ MethodSummary summarise_method(const MethodKey& key, const std::vector<const Res
 
 }  // namespace
 
-std::vector<MethodKey> ordered_methods(const std::vector<ResultRow>& rows) {
+std::vector<MethodKey> ordered_methods(const std::vector<ResultRow>& rows, const MethodOrder& order) {
   std::set<MethodKey> keys;
   for (const ResultRow& row : rows) keys.insert(row.key);
   std::vector<MethodKey> ordered(keys.begin(), keys.end());
-  std::stable_sort(ordered.begin(), ordered.end(), [](const MethodKey& l, const MethodKey& r) {
-    return method_rank(l.method) < method_rank(r.method);
+  std::stable_sort(ordered.begin(), ordered.end(), [&](const MethodKey& l, const MethodKey& r) {
+    return method_rank(order, l.method) < method_rank(order, r.method);
   });
   return ordered;
 }
@@ -80,10 +77,10 @@ std::optional<double> cbba_round_bound(const ResultRow& row) {
   return static_cast<double>(n_min) * *row.diameter;
 }
 
-ResultsSummary summarise(const std::vector<ResultRow>& rows) {
+ResultsSummary summarise(const std::vector<ResultRow>& rows, const MethodOrder& order) {
   ResultsSummary out{.rows = rows.size(), .audit = audit_results(rows)};
   const Audit& audit = out.audit;
-  const std::vector<MethodKey> keys = ordered_methods(rows);
+  const std::vector<MethodKey> keys = ordered_methods(rows, order);
   std::map<MethodKey, std::vector<const ResultRow*>> by_method;
   std::map<std::string, std::map<MethodKey, std::vector<double>>> by_family;
   std::map<std::string, std::map<std::string, ReferenceKind>> instance_refs;  // family -> instance

@@ -67,10 +67,15 @@ struct ResultsSummary {
   Audit audit;                                       ///< rows left out, and why
 };
 
-/// Methods in display order: exact, lp-bound, assignment, sga, cbba, cnp,
-/// then any other alphabetically; within a method, options alphabetically
-/// with the plain method first.
-std::vector<MethodKey> ordered_methods(const std::vector<ResultRow>& rows);
+/// The display order of methods: the method registry's order, passed in by
+/// the caller (report/ does not depend on solvers/; the CLI passes
+/// methods::list()'s names, docs/methods.md).
+using MethodOrder = std::vector<std::string>;
+
+/// Methods in display order: those of `order` in its order, then any other
+/// alphabetically; within a method, options alphabetically with the plain
+/// method first.
+std::vector<MethodKey> ordered_methods(const std::vector<ResultRow>& rows, const MethodOrder& order);
 
 /// The CBBA convergence bound min(N_t, L_t N_a) * D (Choi, Brunet & How
 /// 2009, Thm. 1) of a row; nullopt without a diameter.
@@ -80,6 +85,6 @@ std::optional<double> cbba_round_bound(const ResultRow& row);
 /// messages, family means, references, CBBA rounds) is over the rows that
 /// Audit::counts admits; `rows`, `verified` and the status counts are over
 /// all rows. Never throws.
-ResultsSummary summarise(const std::vector<ResultRow>& rows);
+ResultsSummary summarise(const std::vector<ResultRow>& rows, const MethodOrder& order);
 
 }  // namespace teamtask::report

@@ -50,13 +50,18 @@ struct Method {
 
 /// Value parsers shared by every option set. Each throws InputError
 /// "--NAME: expected ..., got 'TEXT'".
+/// Separates the items of a list option's text ("1 2@5").
+inline constexpr char kListSeparator = ' ';
+
 namespace parse {
 bool flag(const std::string& name, const std::string& text);
 long long integer(const std::string& name, const std::string& text, long long lo, long long hi);
 std::uint64_t unsigned64(const std::string& name, const std::string& text);
 double number(const std::string& name, const std::string& text, double lo, double hi, bool lo_open,
               bool hi_open);
-/// "a, b" items of a list option (split at ',', empty items refused).
+/// The items of a list option's text: separated by one kListSeparator (a
+/// space: results.csv and solution options keep the text as it is, and
+/// ',', ';' and '=' have meanings there); empty items are refused.
 std::vector<std::string> items(const std::string& name, const std::string& text);
 std::string number_text(double value);
 }  // namespace parse

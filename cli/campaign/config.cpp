@@ -126,7 +126,7 @@ class Reader {
                    std::all_of(value.begin(), value.end(), [](const json& v) { return v.is_string(); })) {
           // A list option ("fail": ["1", "2@5"]): items joined as methods::solve takes them.
           std::string items;
-          for (const json& v : value) items += (items.empty() ? "" : ",") + v.get<std::string>();
+          for (const json& v : value) items += (items.empty() ? "" : " ") + v.get<std::string>();
           out.options[key] = items;
         } else {
           fail(at, "a boolean, number, string or list of strings");

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "cli/method_flags.hpp"
 #include "report/format.hpp"
 #include "report/results.hpp"
 #include "report/summary.hpp"
@@ -25,7 +26,7 @@ std::string percent(const std::optional<double>& gap) {
 
 std::string summary_table(const std::string& results_csv, const std::string& origin) {
   const report::ResultsSummary summary =
-      report::summarise(report::parse_results(results_csv, origin));
+      report::summarise(report::parse_results(results_csv, origin), method_order());
   std::string out;
   char row[320];
   std::snprintf(row, sizeof row, "%-34s %5s %10s %10s %8s %13s %9s %9s\n", "method", "rows",

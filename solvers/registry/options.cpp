@@ -104,12 +104,12 @@ std::vector<std::string> items(const std::string& name, const std::string& text)
   if (text.empty()) return out;
   std::size_t from = 0;
   while (true) {
-    const std::size_t comma = text.find(',', from);
-    std::string item = text.substr(from, comma == std::string::npos ? std::string::npos : comma - from);
-    if (item.empty()) bad(name, "items separated by ',' (an item is empty)", text);
+    const std::size_t space = text.find(kListSeparator, from);
+    std::string item = text.substr(from, space == std::string::npos ? std::string::npos : space - from);
+    if (item.empty()) bad(name, "items separated by one space (an item is empty)", text);
     out.push_back(std::move(item));
-    if (comma == std::string::npos) break;
-    from = comma + 1;
+    if (space == std::string::npos) break;
+    from = space + 1;
   }
   return out;
 }

@@ -12,6 +12,7 @@ foreach(scenario help_exits_0 usage_error_exits_2 unknown_method_exits_2 generat
     report_from_campaign bench_scaling_quick timing_audit generate_rounded_distances
     cbba_no_stale_release non_finite_objective_is_an_error
     deep_json_refused magnitude_limits integer_options_strict solver_refusals_name_path
+    method_flags_from_registry
     input_size_limit memory_linear_in_agents)
   add_test(NAME cli.${scenario} COMMAND bash ${CLI_TEST} ${scenario})
   set_tests_properties(cli.${scenario} PROPERTIES ENVIRONMENT "${CLI_ENV}" TIMEOUT 120)

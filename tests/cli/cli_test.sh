@@ -469,8 +469,8 @@ PY
       expect 2 "$TEAMTASK" solve "$work/i.json" --method exact --time-limit $limit
     done
     grep -q -- "--time-limit: expected a number > 0 and <= 1e+09" "$work/out" || { cat "$work/out"; fail "--time-limit not refused"; }
-    expect 2 "$TEAMTASK" solve "$work/i.json" --method sga --threads 0x2
-    expect 2 "$TEAMTASK" solve "$work/i.json" --method sga --threads 100000
+    expect 2 "$TEAMTASK" solve "$work/i.json" --method cbba --threads 0x2
+    expect 2 "$TEAMTASK" solve "$work/i.json" --method cbba --threads 100000
     expect 2 "$TEAMTASK" solve "$work/i.json" --method cbba --max-rounds 2147483648
     expect 2 "$TEAMTASK" generate --agents 4294967297 --tasks 6 --out "$work/x.json"
     expect 2 "$TEAMTASK" generate --agents 3 --tasks -1 --out "$work/x.json"
@@ -478,6 +478,41 @@ PY
     expect 2 "$TEAMTASK" generate --agents 3 --tasks 6 --count 0 --out "$work/x.json"
     expect 2 "$TEAMTASK" import --format top "$BENCHMARKS/top_chao/Set_21_234/p2.2.a.txt" --vehicles 4294967297 --out "$work/x.json"
     [ ! -e "$work/x.json" ] || fail "output written for a bad option" ;;
+  method_flags_from_registry)
+    # docs/methods.md: flags, `teamtask methods` and campaign options come from the registry.
+    "$TEAMTASK" generate --agents 3 --tasks 6 --out "$work/i.json" >/dev/null || fail generate
+    expect 2 "$TEAMTASK" solve "$work/i.json" --method sga --bid-warping --out "$work/s.json"
+    grep -q -- "--bid-warping: method 'sga' does not take this option (its options: --timing, --record-insertions, --retime)" "$work/out" || { cat "$work/out"; fail "not-taken flag not refused"; }
+    expect 2 "$TEAMTASK" solve "$work/i.json" --method exact --fail 1 --out "$work/s.json"
+    grep -q -- "--fail: method 'exact' does not take this option" "$work/out" || { cat "$work/out"; fail "--fail for exact not refused"; }
+    expect 2 "$TEAMTASK" solve "$work/i.json" --method cbba --threads 0 --out "$work/s.json"
+    grep -q -- "method 'cbba': --threads: expected an integer between 1 and 256" "$work/out" || { cat "$work/out"; fail "bad --threads not named"; }
+    [ ! -e "$work/s.json" ] || fail "output written for a refused option"
+    expect 0 "$TEAMTASK" solve "$work/i.json" --method cnp --fail 1 --fail 2@3 --seed 5 --out "$work/s.json"
+    grep -q '"fail": "1,2@3"' "$work/s.json" || { cat "$work/s.json"; fail "--fail items lost"; }
+    expect 0 "$TEAMTASK" methods --options
+    cp "$work/out" "$work/methods.txt"
+    for m in exact lp-bound assignment sga cbba cnp; do
+      grep -q "^$m " "$work/methods.txt" || fail "methods does not list $m"
+    done
+    expect 0 "$TEAMTASK" solve --help
+    grep -o '^  --[a-z-]*' "$work/methods.txt" | sort -u | while read -r flag; do
+      grep -q -- "$flag" "$work/out" || fail "solve --help lacks $flag"
+    done
+    expect 0 "$TEAMTASK" methods cnp
+    grep -q -- "--announce-order .*nearest" "$work/out" || { cat "$work/out"; fail "methods cnp lacks its options"; }
+    ! grep -q "^sga " "$work/out" || fail "methods cnp lists other methods"
+    expect 2 "$TEAMTASK" methods nonsense
+    printf '{"format": "teamtask-campaign/1", "instances": [{"family": "uniform", "agents": 3, "tasks": 6, "seeds": [1]}],\n "methods": [{"method": "cnp"}, {"method": "sga", "options": {"bid-warping": true}}]}\n' >"$work/c.json"
+    expect 2 "$TEAMTASK" campaign "$work/c.json" --out "$work/x"
+    grep -q "c.json: methods\[1\].options.bid-warping: --bid-warping: method 'sga' does not take this option" "$work/out" || { cat "$work/out"; fail "campaign option not refused"; }
+    printf '{"format": "teamtask-campaign/1", "instances": [{"family": "uniform", "agents": 3, "tasks": 6, "seeds": [1]}],\n "methods": [{"method": "cnp", "options": {"message-loss": 1.5}}]}\n' >"$work/c.json"
+    expect 2 "$TEAMTASK" campaign "$work/c.json" --out "$work/x"
+    grep -q "c.json: methods\[0\].options.message-loss: method 'cnp': --message-loss: expected a number >= 0 and < 1" "$work/out" || { cat "$work/out"; fail "campaign bad value not refused"; }
+    [ ! -e "$work/x" ] || fail "campaign output written for a bad config"
+    printf '{"format": "teamtask-campaign/1", "instances": [{"family": "uniform", "agents": 3, "tasks": 6, "seeds": [1]}],\n "methods": [{"method": "cnp", "options": {"fail": ["1", "2@3"]}}]}\n' >"$work/c.json"
+    expect 0 "$TEAMTASK" campaign "$work/c.json" --out "$work/y" --quiet
+    grep -q ",cnp,fail=1 2@3," "$work/y/results.csv" || { cat "$work/y/results.csv"; fail "campaign list option lost"; } ;;
   solver_refusals_name_path)
     python3 - "$work" <<'PY'
 import json, sys

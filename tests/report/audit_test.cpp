@@ -44,7 +44,7 @@ TEST(Audit, UnverifiedRowIsLeftOutOfEveryStatistic) {
   const std::vector<ResultRow> rows = {row("a", "exact", 10.0, 0.0), row("a", "sga", 9.0, 0.1),
                                        row("b", "exact", 10.0, 0.0),
                                        row("b", "sga", 5.0, 0.5, /*verified=*/false)};
-  const ResultsSummary s = summarise(rows);
+  const ResultsSummary s = summarise(rows, {});
   const MethodSummary& sga = method(s, "sga");
   EXPECT_EQ(sga.rows, 2u);
   EXPECT_EQ(sga.verified, 1u);
@@ -63,7 +63,7 @@ TEST(Audit, ObjectiveAboveAProvedOptimumIsAFindingNamingBothNumbers) {
   const std::vector<ResultRow> rows = {row("a", "exact", 1.0, 0.0),
                                        row("a", "sga", 1.000005, -0.000005),
                                        row("b", "exact", 10.0, 0.0), row("b", "sga", 9.0, 0.1)};
-  const ResultsSummary s = summarise(rows);
+  const ResultsSummary s = summarise(rows, {});
   ASSERT_EQ(s.audit.findings.size(), 1u);
   const Finding& f = s.audit.findings[0];
   EXPECT_EQ(f.kind, FindingKind::above_optimum);
@@ -115,8 +115,38 @@ TEST(Audit, AnUnverifiedRowProvesNothing) {
 TEST(Audit, NegativeWorstGapIsShown) {
   // The worst gap of a method whose every gap is negative is the largest of them.
   const std::vector<ResultRow> rows = {row("a", "sga", 9.0, -0.2), row("b", "sga", 9.0, -0.1)};
-  const ResultsSummary s = summarise(rows);
+  const ResultsSummary s = summarise(rows, {});
   EXPECT_DOUBLE_EQ(*method(s, "sga").worst_gap, -0.1);
+}
+
+}  // namespace
+}  // namespace teamtask::report
+
+namespace teamtask::report {
+namespace {
+
+// The display order is the one passed in (the CLI passes the method
+// registry's order): listed methods first in that order, others after them
+// alphabetically, the plain method before its variants.
+TEST(MethodOrder, ComesFromTheCaller) {
+  std::vector<ResultRow> rows = {row("a", "zeta", 1.0, 0.1), row("a", "cnp", 9.0, 0.1),
+                                 row("a", "sga", 9.0, 0.1), row("a", "alpha", 9.0, 0.1),
+                                 row("a", "exact", 10.0, 0.0)};
+  rows.push_back(rows[2]);
+  rows.back().key.options = "timing=earliest";
+  auto names = [](const std::vector<MethodKey>& keys) {
+    std::vector<std::string> out;
+    for (const MethodKey& k : keys) out.push_back(k.method + (k.options.empty() ? "" : "[" + k.options + "]"));
+    return out;
+  };
+  EXPECT_EQ(names(ordered_methods(rows, {"exact", "sga", "cnp"})),
+            (std::vector<std::string>{"exact", "sga", "sga[timing=earliest]", "cnp", "alpha", "zeta"}));
+  EXPECT_EQ(names(ordered_methods(rows, {"cnp", "sga", "exact"})),
+            (std::vector<std::string>{"cnp", "sga", "sga[timing=earliest]", "exact", "alpha", "zeta"}));
+  const ResultsSummary s = summarise(rows, {"sga", "exact"});
+  ASSERT_EQ(s.methods.size(), 6u);
+  EXPECT_EQ(s.methods[0].key.method, "sga");
+  EXPECT_EQ(s.methods[2].key.method, "exact");
 }
 
 }  // namespace

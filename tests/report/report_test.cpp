@@ -23,6 +23,9 @@
 namespace teamtask::report {
 namespace {
 
+// The method registry's order, as the CLI passes it (report/ does not depend on solvers/).
+const MethodOrder kOrder = {"exact", "lp-bound", "assignment", "sga", "cbba", "cnp"};
+
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
@@ -145,7 +148,7 @@ class ReportTest : public ::testing::Test {
 TEST_F(ReportTest, HtmlHasOneSvgPerPlotAndNothingExternal) {
   write_results();
   write_scaling();
-  const ReportFiles files = write_report({.dir = dir_.string(), .title = "Synthetic"});
+  const ReportFiles files = write_report({.dir = dir_.string(), .title = "Synthetic", .method_order = kOrder});
   EXPECT_EQ(files.plots, 8u);  // 5 results plots + 3 scaling plots
   const std::string html = slurp(files.html);
   EXPECT_EQ(occurrences(html, "<svg"), files.plots);
@@ -174,7 +177,7 @@ TEST_F(ReportTest, HtmlHasOneSvgPerPlotAndNothingExternal) {
 
 TEST_F(ReportTest, MarkdownShowsTheMeanGapsComputedFromTheRows) {
   write_results();
-  const ReportFiles files = write_report({.dir = dir_.string(), .title = ""});
+  const ReportFiles files = write_report({.dir = dir_.string(), .title = "", .method_order = kOrder});
   EXPECT_EQ(files.plots, 5u);
   const std::string md = slurp(files.markdown);
   for (const auto& [label, gaps] : gaps_) {
@@ -200,7 +203,7 @@ TEST_F(ReportTest, MarkdownShowsTheMeanGapsComputedFromTheRows) {
 
 TEST_F(ReportTest, TablesStateWhichGapsAreAgainstOptimaAndWhichAgainstBounds) {
   write_results();
-  const ReportFiles files = write_report({.dir = dir_.string(), .title = ""});
+  const ReportFiles files = write_report({.dir = dir_.string(), .title = "", .method_order = kOrder});
   const std::string md = slurp(files.markdown);
   // Per family: sizes 5 and 10 (2 seeds each) have optima, 20 and 40 bounds.
   EXPECT_THAT(md, HasSubstr("| uniform | 8 | 4 | 4 | 0 |"));
@@ -211,7 +214,7 @@ TEST_F(ReportTest, TablesStateWhichGapsAreAgainstOptimaAndWhichAgainstBounds) {
 
 TEST_F(ReportTest, MissingResultsIsAnInputErrorNamingTheFile) {
   try {
-    write_report({.dir = dir_.string(), .title = ""});
+    write_report({.dir = dir_.string(), .title = "", .method_order = kOrder});
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), HasSubstr((dir_ / "results.csv").string()));
@@ -222,7 +225,7 @@ TEST_F(ReportTest, MissingResultsIsAnInputErrorNamingTheFile) {
 
 TEST_F(ReportTest, MalformedResultsWritesNothing) {
   std::ofstream(dir_ / "results.csv") << "instance,family\nx,y\n";
-  EXPECT_THROW(write_report({.dir = dir_.string(), .title = ""}), InputError);
+  EXPECT_THROW(write_report({.dir = dir_.string(), .title = "", .method_order = kOrder}), InputError);
   EXPECT_FALSE(fs::exists(dir_ / "report.html"));
   EXPECT_FALSE(fs::exists(dir_ / "report.md"));
 }
@@ -252,7 +255,7 @@ TEST(Scaling, SizeFitUsesTheModalBundleAndSpeedUpPairsRuns) {
                     .runtime_s = 100.0});
   }
   EXPECT_EQ(size_bundle(rows, {.method = "cbba"}), 4);
-  const std::vector<ScalingSummary> summary = summarise_scaling(rows);
+  const std::vector<ScalingSummary> summary = summarise_scaling(rows, {});
   ASSERT_EQ(summary.size(), 2u);
   EXPECT_EQ(summary[0].threads, 1);
   EXPECT_EQ(summary[0].runs, 6u);

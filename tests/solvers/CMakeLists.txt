@@ -7,3 +7,5 @@ endforeach()
 if("cbba" IN_LIST TEAMTASK_SOLVERS AND "cnp" IN_LIST TEAMTASK_SOLVERS)
   add_subdirectory(scores)
 endif()
+# The method registry over every registered method.
+add_subdirectory(registry)

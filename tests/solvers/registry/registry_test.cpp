@@ -1,0 +1,255 @@
+// The method registry (solvers/registry.hpp, docs/methods.md): consistent
+// option lists, solve by name equals the solver called directly, one message
+// form for bad options and for refusals, and the stop flag.
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "instances/generate.hpp"
+#include "model/error.hpp"
+#include "solvers/cbba/cbba.hpp"
+#include "solvers/cnp/cnp.hpp"
+#include "solvers/exact/exact.hpp"
+#include "solvers/registry.hpp"
+#include "solvers/sga/sga.hpp"
+
+namespace teamtask::methods {
+namespace {
+
+using Options = std::map<std::string, std::string>;
+
+Problem small(std::uint64_t seed = 3) {
+  return instances::generate({.family = instances::Family::uniform, .agents = 4, .tasks = 10, .seed = seed});
+}
+
+/// The InputError message of `f`, or "" when it does not throw one.
+template <class F>
+std::string input_error(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Registry, OrderIsTheReportOrder) {
+  std::vector<std::string> listed;
+  for (const MethodInfo& m : list()) listed.push_back(m.name);
+  const std::vector<std::string> expected{"exact", "lp-bound", "assignment", "sga", "cbba", "cnp"};
+  EXPECT_EQ(listed, expected);
+  for (const std::string& name : expected) EXPECT_TRUE(has(name)) << name;
+  EXPECT_FALSE(has("nonsense"));
+  EXPECT_EQ(names(), "exact, lp-bound, assignment, sga, cbba, cnp");
+}
+
+TEST(Registry, OptionListsAreConsistent) {
+  const std::set<std::string> kinds{"flag", "integer", "number", "text", "list"};
+  std::set<std::string> methods_seen;
+  std::map<std::string, std::string> kind_of;  // one kind per option name across methods
+  for (const MethodInfo& m : list()) {
+    SCOPED_TRACE(m.name);
+    EXPECT_TRUE(methods_seen.insert(m.name).second) << "method registered twice";
+    EXPECT_FALSE(m.summary.empty());
+    EXPECT_EQ(m.summary.find('\n'), std::string::npos);
+    EXPECT_FALSE(m.accepts.empty());
+    std::set<std::string> names;
+    Options all_defaults;
+    for (const OptionInfo& o : m.options) {
+      SCOPED_TRACE(o.name);
+      EXPECT_TRUE(names.insert(o.name).second) << "option declared twice";
+      EXPECT_TRUE(kinds.contains(o.kind)) << o.kind;
+      EXPECT_FALSE(o.help.empty());
+      EXPECT_EQ(o.name.find_first_not_of("abcdefghijklmnopqrstuvwxyz-"), std::string::npos);
+      const auto [it, fresh] = kind_of.emplace(o.name, o.kind);
+      EXPECT_EQ(it->second, o.kind) << "the same option name with two kinds";
+      // Every default validates on its own.
+      EXPECT_EQ(option_problem(m.name, {{o.name, o.default_text}}), std::nullopt);
+      all_defaults[o.name] = o.default_text;
+    }
+    EXPECT_EQ(option_problem(m.name, all_defaults), std::nullopt);
+  }
+}
+
+void expect_same(const Solution& a, const Solution& b) {
+  EXPECT_EQ(a.objective, b.objective);
+  EXPECT_EQ(a.status, b.status);
+  ASSERT_EQ(a.plans.size(), b.plans.size());
+  for (std::size_t i = 0; i < a.plans.size(); ++i) EXPECT_EQ(a.plans[i], b.plans[i]) << "agent " << i;
+}
+
+TEST(Registry, SolveByNameEqualsTheSolver) {
+  const Problem p = small();
+  expect_same(solve(p, "sga", {{"timing", "earliest"}}),
+              sga::solve(p, {.timing = scoring::InsertionTiming::earliest}));
+  expect_same(solve(p, "sga", {}), sga::solve(p));
+  expect_same(solve(p, "cbba", {{"bid-warping", "true"}, {"threads", "2"}}),
+              cbba::solve(p, {.threads = 2, .bid_warping = true}));
+  expect_same(solve(p, "cbba", {{"no-stale-release", "true"}}), cbba::solve(p, {.release_stale = false}));
+  expect_same(solve(p, "cnp", {{"subcontract", "true"}, {"message-loss", "0.2"}, {"seed", "7"}, {"fail", "1 2@5"}}),
+              cnp::solve(p, {.subcontract = true,
+                             .message_loss = 0.2,
+                             .seed = 7,
+                             .failures = {{.agent_id = 1}, {.agent_id = 2, .time = 5}}}));
+  expect_same(solve(p, "cnp", {{"announce-order", "round-robin"}}),
+              cnp::solve(p, {.announce_order = cnp::AnnounceOrder::round_robin}));
+  expect_same(solve(p, "exact", {{"max-labels", "100000"}, {"time-limit", "30"}}),
+              exact::solve(p, {.time_limit_s = 30, .max_labels = 100000}));
+  const Solution exact = solve(p, "exact", {});
+  EXPECT_EQ(exact.status, Status::optimal);
+}
+
+TEST(Registry, RetimeIsAppliedAfterTheRun) {
+  const Problem p = instances::generate({.family = instances::Family::uniform, .agents = 4, .tasks = 12,
+                                         .seed = 2, .score = instances::ScoreMode::revisit_gaussian});
+  const Solution plain = solve(p, "sga", {});
+  const Solution retimed = solve(p, "sga", {{"retime", "true"}});
+  EXPECT_EQ(retimed.options.at("retime"), "true");
+  EXPECT_TRUE(retimed.stats.extra.contains("retime_gain"));
+  EXPECT_GE(retimed.objective, plain.objective);
+}
+
+TEST(Registry, BadOptionsNameTheMethodAndTheOption) {
+  const Problem p = small();
+  const std::string unknown = input_error([&] { solve(p, "nonsense", {}); });
+  EXPECT_NE(unknown.find("'nonsense'"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("exact, lp-bound, assignment, sga, cbba, cnp"), std::string::npos) << unknown;
+
+  const std::string not_taken = input_error([&] { solve(p, "sga", {{"bid-warping", "true"}}); });
+  EXPECT_EQ(not_taken.rfind("--bid-warping: method 'sga' does not take this option (its options: --timing, "
+                            "--record-insertions, --retime)", 0), 0U)
+      << not_taken;
+  const std::string made_up = input_error([&] { solve(p, "cbba", {{"frobnicate", "3"}}); });
+  EXPECT_EQ(made_up.rfind("--frobnicate: method 'cbba' does not take this option", 0), 0U) << made_up;
+
+  for (const auto& [method, option, value] :
+       std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"cbba", "threads", "0"},          {"cbba", "threads", "0x2"},
+           {"cbba", "max-rounds", "2147483648"}, {"cbba", "bid-warping", "yes"},
+           {"cnp", "seed", "-1"},             {"cnp", "seed", "18446744073709551616"},
+           {"cnp", "message-loss", "1"},      {"cnp", "fail", "4294967296"},
+           {"cnp", "fail", "1  2"},           {"cnp", "announce-order", "random"},
+           {"sga", "timing", "late"},         {"exact", "time-limit", "inf"},
+           {"exact", "time-limit", "0"},      {"exact", "time-limit", "1e308"},
+           {"lp-bound", "max-labels", "-1"},  {"assignment", "time-limit", "abc"}}) {
+    SCOPED_TRACE(method + " --" + option + " " + value);
+    const std::string message = input_error([&] { solve(p, method, {{option, value}}); });
+    EXPECT_EQ(message.rfind("method '" + method + "': --" + option + ": ", 0), 0U) << message;
+    const auto problem = option_problem(method, {{option, value}});
+    ASSERT_TRUE(problem.has_value());
+    EXPECT_EQ(problem->option, option);
+    EXPECT_EQ(problem->message, message);
+  }
+}
+
+TEST(Registry, RefusalsNameTheFileAndTheReason) {
+  // Moving targets: every method refuses them, in one form.
+  Problem::Data data = small().data();
+  data.tasks[1].vel = Point{1.0, 0.0, 0.0};
+  const Problem moving(data);
+  for (const MethodInfo& m : list()) {
+    SCOPED_TRACE(m.name);
+    try {
+      solve(moving, m.name, {}, {.instance_file = "moving.json"});
+      ADD_FAILURE() << "not refused";
+    } catch (const UnsupportedError& e) {
+      EXPECT_EQ(e.path(), "tasks[1].vx");
+      EXPECT_EQ(std::string(e.what()).rfind("moving.json: tasks[1].vx: method '" + m.name +
+                                                "' does not support moving targets", 0),
+                0U)
+          << e.what();
+    }
+  }
+  // A disconnected network: the decentralized methods refuse it.
+  const Problem split = instances::generate({.family = instances::Family::uniform, .agents = 4, .tasks = 8,
+                                             .seed = 1, .network = instances::NetworkShape::range,
+                                             .range = 1e-3});
+  ASSERT_FALSE(split.network_connected());
+  for (const std::string method : {"cbba", "cnp"}) {
+    try {
+      solve(split, method, {});
+      ADD_FAILURE() << method << " not refused";
+    } catch (const UnsupportedError& e) {
+      EXPECT_EQ(std::string(e.what()), "instance: network: method '" + method +
+                                           "' needs a connected communication network; this "
+                                           "instance's network is disconnected");
+    }
+  }
+  EXPECT_NO_THROW(solve(split, "sga", {}));
+  // max_bundle > 1: assignment names the value it refuses.
+  try {
+    solve(small(), "assignment", {}, {.instance_file = "b.json"});
+    ADD_FAILURE() << "assignment accepted max_bundle > 1";
+  } catch (const UnsupportedError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("b.json: max_bundle: method 'assignment' solves only", 0), 0U) << e.what();
+  }
+}
+
+TEST(Registry, APresetStopFlagInterruptsEveryMethod) {
+  const Problem p = small();
+  const std::atomic<bool> stop{true};
+  for (const MethodInfo& m : list()) {
+    SCOPED_TRACE(m.name);
+    EXPECT_THROW(solve(p, m.name, {}, {.stop = &stop}), Interrupted);
+  }
+}
+
+TEST(Registry, TheSolversLoopsHonourTheStopFlag) {
+  // Below the registry: each solver checks the flag itself.
+  const Problem p = small();
+  const std::atomic<bool> stop{true};
+  EXPECT_THROW(cbba::solve(p, {.stop = &stop}), Interrupted);
+  EXPECT_THROW(cnp::solve(p, {.stop = &stop}), Interrupted);
+  EXPECT_THROW(exact::solve(p, {.stop = &stop}), Interrupted);
+  EXPECT_THROW(exact::lp_bound(p, {.stop = &stop}), Interrupted);
+  const std::atomic<bool> go{false};
+  EXPECT_NO_THROW(cbba::solve(p, {.stop = &go}));
+}
+
+TEST(Registry, AStopFromAnotherThreadEndsALongExactSolve) {
+  // Without the flag this solve runs for many seconds (measured: more than
+  // 60 s on the 2-core machine); the flag set after 0.3 s ends it within
+  // the next deadline check.
+  const Problem p = instances::generate({.family = instances::Family::uniform, .agents = 30, .tasks = 120,
+                                         .seed = 1, .max_bundle = 6});
+  std::atomic<bool> stop{false};
+  std::thread setter([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    stop = true;
+  });
+  const auto started = std::chrono::steady_clock::now();
+  EXPECT_THROW(solve(p, "exact", {{"time-limit", "600"}}, {.stop = &stop}), Interrupted);
+  setter.join();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  EXPECT_LT(seconds, 20.0);
+}
+
+// docs/methods.md "The methods": one section per method naming every option.
+TEST(Registry, DocsListEveryOption) {
+  std::ifstream in(std::string(TEAMTASK_TEST_DATA) + "/../../docs/methods.md");
+  ASSERT_TRUE(in) << "docs/methods.md not found";
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string doc = buffer.str();
+  for (const MethodInfo& m : list()) {
+    SCOPED_TRACE(m.name);
+    const std::size_t start = doc.find("### `" + m.name + "`\n");
+    ASSERT_NE(start, std::string::npos) << "no section for the method";
+    const std::size_t end = doc.find("\n#", start + 1);
+    const std::string section = doc.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    for (const OptionInfo& o : m.options) {
+      const std::string row = "| `--" + o.name + "` | " + o.kind + " | " +
+                              (o.default_text.empty() ? "" : "`" + o.default_text + "`") + " |";
+      EXPECT_NE(section.find(row), std::string::npos) << "docs/methods.md lacks: " << row;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace teamtask::methods
