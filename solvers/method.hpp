@@ -50,7 +50,10 @@ struct Method {
 
 /// Value parsers shared by every option set. Each throws InputError
 /// "--NAME: expected ..., got 'TEXT'".
-/// Separates the items of a list option's text ("1 2@5").
+/// Separate the items of a list option's text ("1,2@5" or "1 2@5").
+inline constexpr const char* kListSeparators = ", ";
+/// What the CLI and campaign configs join items with: a space, because
+/// results.csv keeps the options' text and ',' separates its cells.
 inline constexpr char kListSeparator = ' ';
 
 namespace parse {
@@ -59,9 +62,8 @@ long long integer(const std::string& name, const std::string& text, long long lo
 std::uint64_t unsigned64(const std::string& name, const std::string& text);
 double number(const std::string& name, const std::string& text, double lo, double hi, bool lo_open,
               bool hi_open);
-/// The items of a list option's text: separated by one kListSeparator (a
-/// space: results.csv and solution options keep the text as it is, and
-/// ',', ';' and '=' have meanings there); empty items are refused.
+/// The items of a list option's text: separated by one ',' or space
+/// (kListSeparators); empty items are refused.
 std::vector<std::string> items(const std::string& name, const std::string& text);
 std::string number_text(double value);
 }  // namespace parse

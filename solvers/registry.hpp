@@ -41,7 +41,7 @@ struct SolveContext {
 };
 
 /// Solves `problem` with `method`; `options` are {"time-limit": "10", "bid-warping": "true", ...}
-/// (a list option's items are separated by one space: "1 2@5"). Throws InputError (unknown method, an option
+/// (a list option's items are separated by ',' or a space: "1,2@5"). Throws InputError (unknown method, an option
 /// the method does not take, a bad value: the message names the method and the option),
 /// UnsupportedError (the method refuses this instance: the message names the file and the
 /// reason), teamtask::Interrupted (model/error.hpp) when `stop` was set.

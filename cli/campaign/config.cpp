@@ -6,7 +6,7 @@
 #include "io/json_io.hpp"
 #include "io/json_reader.hpp"
 #include "model/error.hpp"
-#include "solvers/registry.hpp"
+#include "solvers/method.hpp"
 
 namespace teamtask::cli::campaign {
 namespace {
@@ -133,7 +133,18 @@ class Reader {
         }
       }
       // The registry's checks for this method (a method not in this build is
-      // named by the campaign when it resolves the methods).
+      // named by the campaign when it resolves the methods). A list's items
+      // are kept separated by spaces: results.csv keeps the options' text,
+      // and ',' separates its cells.
+      for (const methods::MethodInfo& info : methods::list()) {
+        if (info.name != out.method) continue;
+        for (const methods::OptionInfo& option : info.options) {
+          const auto it = out.options.find(option.name);
+          if (option.kind == "list" && it != out.options.end()) {
+            std::replace(it->second.begin(), it->second.end(), ',', methods::kListSeparator);
+          }
+        }
+      }
       if (methods::has(out.method)) {
         if (const auto problem = methods::option_problem(out.method, out.options)) {
           throw InputError(origin_ + ": " + path + ".options." + problem->option + ": " + problem->message);

@@ -104,9 +104,9 @@ std::vector<std::string> items(const std::string& name, const std::string& text)
   if (text.empty()) return out;
   std::size_t from = 0;
   while (true) {
-    const std::size_t space = text.find(kListSeparator, from);
+    const std::size_t space = text.find_first_of(kListSeparators, from);
     std::string item = text.substr(from, space == std::string::npos ? std::string::npos : space - from);
-    if (item.empty()) bad(name, "items separated by one space (an item is empty)", text);
+    if (item.empty()) bad(name, "items separated by one ',' or space (an item is empty)", text);
     out.push_back(std::move(item));
     if (space == std::string::npos) break;
     from = space + 1;

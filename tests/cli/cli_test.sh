@@ -512,7 +512,12 @@ PY
     [ ! -e "$work/x" ] || fail "campaign output written for a bad config"
     printf '{"format": "teamtask-campaign/1", "instances": [{"family": "uniform", "agents": 3, "tasks": 6, "seeds": [1]}],\n "methods": [{"method": "cnp", "options": {"fail": ["1", "2@3"]}}]}\n' >"$work/c.json"
     expect 0 "$TEAMTASK" campaign "$work/c.json" --out "$work/y" --quiet
-    grep -q ",cnp,fail=1 2@3," "$work/y/results.csv" || { cat "$work/y/results.csv"; fail "campaign list option lost"; } ;;
+    grep -q ",cnp,fail=1 2@3," "$work/y/results.csv" || { cat "$work/y/results.csv"; fail "campaign list option lost"; }
+    # "1,2@3" as one string: the same, and no ',' inside a results.csv cell.
+    sed -i 's/\["1", "2@3"\]/"1,2@3"/' "$work/c.json"
+    grep -q '"fail": "1,2@3"' "$work/c.json" || fail "sed"
+    expect 0 "$TEAMTASK" campaign "$work/c.json" --out "$work/z" --quiet
+    grep -q ",cnp,fail=1 2@3," "$work/z/results.csv" || { cat "$work/z/results.csv"; fail "campaign list text not normalised"; } ;;
   solver_refusals_name_path)
     python3 - "$work" <<'PY'
 import json, sys

@@ -97,6 +97,7 @@ TEST(Registry, SolveByNameEqualsTheSolver) {
                              .message_loss = 0.2,
                              .seed = 7,
                              .failures = {{.agent_id = 1}, {.agent_id = 2, .time = 5}}}));
+  expect_same(solve(p, "cnp", {{"fail", "1,2@5"}}), solve(p, "cnp", {{"fail", "1 2@5"}}));
   expect_same(solve(p, "cnp", {{"announce-order", "round-robin"}}),
               cnp::solve(p, {.announce_order = cnp::AnnounceOrder::round_robin}));
   expect_same(solve(p, "exact", {{"max-labels", "100000"}, {"time-limit", "30"}}),
