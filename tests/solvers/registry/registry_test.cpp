@@ -214,9 +214,9 @@ TEST(Registry, TheSolversLoopsHonourTheStopFlag) {
 }
 
 TEST(Registry, AStopFromAnotherThreadEndsALongExactSolve) {
-  // Without the flag this solve runs for many seconds (measured: more than
-  // 60 s on the 2-core machine); the flag set after 0.3 s ends it within
-  // the next deadline check.
+  // Without the flag this solve runs to its time limit (measured: still
+  // 'feasible' when a 20 s limit stops it, on the 2-core machine); the flag
+  // set after 0.3 s ends it at the next deadline check.
   const Problem p = instances::generate({.family = instances::Family::uniform, .agents = 30, .tasks = 120,
                                          .seed = 1, .max_bundle = 6});
   std::atomic<bool> stop{false};
