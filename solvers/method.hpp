@@ -8,6 +8,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -98,6 +99,22 @@ class OptionSet {
     add(std::move(name), "number", parse::number_text(T{}.*field), std::move(help),
         [=](T& t, const std::string& n, const std::string& v) {
           t.*field = parse::number(n, v, lo, hi, lo_open, hi_open);
+        });
+    return *this;
+  }
+  /// Free text; `check` throws InputError or std::invalid_argument for a bad
+  /// value (e.g. an empty command), with a message "expected ..., got ...".
+  OptionSet& text(std::string name, std::string T::*field, std::function<void(const std::string&)> check,
+                  std::string help) {
+    add(std::move(name), "text", T{}.*field, std::move(help),
+        [field, check](T& t, const std::string& n, const std::string& v) {
+          try {
+            check(v);
+          } catch (const std::invalid_argument& e) {
+            const std::string what = e.what();
+            throw InputError(what.rfind("--" + n + ":", 0) == 0 ? what : "--" + n + ": " + what);
+          }
+          t.*field = v;
         });
     return *this;
   }

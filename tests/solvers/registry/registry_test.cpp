@@ -16,6 +16,7 @@
 #include "solvers/cbba/cbba.hpp"
 #include "solvers/cnp/cnp.hpp"
 #include "solvers/exact/exact.hpp"
+#include "solvers/method.hpp"
 #include "solvers/registry.hpp"
 #include "solvers/sga/sga.hpp"
 
@@ -229,6 +230,37 @@ TEST(Registry, AStopFromAnotherThreadEndsALongExactSolve) {
   setter.join();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   EXPECT_LT(seconds, 20.0);
+}
+
+// The option set a method folder uses (solvers/method.hpp), on its own: the
+// kinds a future method (e.g. an external program's command) needs.
+TEST(OptionSet, ParsesEveryKindAndNamesTheOption) {
+  struct Mine {
+    std::string command;
+    std::vector<std::string> tags;
+    double share = 0.5;
+    bool retime = false;
+  };
+  OptionSet<Mine> set;
+  set.text("command", &Mine::command,
+           [](const std::string& v) {
+             if (v.empty()) throw std::invalid_argument("expected a command, got nothing");
+           },
+           "The program to run")
+      .list("tags", &Mine::tags, [](const std::string&) {}, "Tags")
+      .number("share", &Mine::share, 0.0, 1.0, false, false, "A share");
+  add_retime(set);
+  const Mine m = set.parse({{"command", "python3 x.py {instance} {out}"}, {"tags", "a,b c"}, {"retime", "1"}});
+  EXPECT_EQ(m.command, "python3 x.py {instance} {out}");
+  EXPECT_EQ(m.tags, (std::vector<std::string>{"a", "b", "c"}));
+  EXPECT_EQ(m.share, 0.5);
+  EXPECT_TRUE(m.retime);
+  EXPECT_EQ(input_error([&] { set.parse({{"command", ""}}); }), "--command: expected a command, got nothing");
+  EXPECT_EQ(input_error([&] { set.parse({{"share", "2"}}); }), "--share: expected a number >= 0 and <= 1, got \"2\"");
+  ASSERT_EQ(set.info().size(), 4U);
+  EXPECT_EQ(set.info()[0].kind, "text");
+  EXPECT_EQ(set.info()[2].default_text, "0.5");
+  EXPECT_EQ(set.info()[3].name, "retime");
 }
 
 // docs/methods.md "The methods": one section per method naming every option.
