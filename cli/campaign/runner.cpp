@@ -25,6 +25,7 @@
 #include "cli/campaign/transport.hpp"
 #include "io/json_io.hpp"
 #include "model/error.hpp"
+#include "solvers/registry.hpp"
 
 namespace teamtask::cli::campaign {
 namespace {
@@ -103,7 +104,8 @@ struct ResultQueue {
 };
 
 std::string run_job(const InstanceEntry& instance, const MethodEntry& method) {
-  Solution solution = method.info->run(instance.problem, method.options);
+  Solution solution =
+      methods::solve(instance.problem, method.spec.method, method.spec.options, {.instance_file = instance.file});
   for (const auto& [key, value] : method.spec.options) solution.options[key] = value;
   if (!method.spec.name.empty()) solution.method = method.spec.name;
   return io::solution_to_json(to_record(instance.problem, solution));

@@ -4,3 +4,4 @@
 add_library(teamtask_external external.cpp command.cpp subprocess.cpp)
 teamtask_target(teamtask_external)
 target_link_libraries(teamtask_external PUBLIC teamtask_model PRIVATE teamtask_io)
+teamtask_method(external LIBS teamtask_external)
