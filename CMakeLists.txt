@@ -14,6 +14,9 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Position-independent code everywhere: the static libraries are linked into
+# the Python module (python/) as well as into the executable.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -60,9 +63,20 @@ find_package(nlohmann_json 3.10 CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 
-# Every first-party target calls this: C++20, warnings, include root.
+# The version header every module may include as "teamtask/version.hpp"
+# (docs/api.md): the project version and the file formats this build writes.
+configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/generated/teamtask/version.hpp @ONLY)
+
+# Every first-party target calls this: C++20, warnings, include root. The
+# installed headers keep the in-tree include style ("model/problem.hpp"):
+# they live under <prefix>/include/teamtask, and <prefix>/include holds the
+# umbrella <teamtask/teamtask.hpp> (cmake/install.cmake).
 function(teamtask_target name)
-  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_include_directories(${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+    $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
+    $<INSTALL_INTERFACE:include/teamtask>
+    $<INSTALL_INTERFACE:include>)
   target_link_libraries(${name} PRIVATE teamtask_warnings)
 endfunction()
 
@@ -75,6 +89,12 @@ add_subdirectory(verify)
 add_subdirectory(report)
 add_subdirectory(solvers)
 add_subdirectory(cli)
+# The library API (docs/api.md).
+# TEAMTASK_METHODS_TARGET is the library that provides methods::solve and
+# methods::list (solvers/registry.hpp).
+set(TEAMTASK_METHODS_TARGET teamtask_registry_shim)
+add_subdirectory(api)
+include(cmake/install.cmake)
 if(TEAMTASK_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()

@@ -1,5 +1,5 @@
 # cli: the `teamtask` executable (docs/spec.md §6). On top of every other module.
-add_library(teamtask_cli_lib methods.cpp cmd_generate.cpp cmd_import.cpp cmd_solve.cpp
+add_library(teamtask_cli_lib methods.cpp cmd_generate.cpp generator_text.cpp cmd_import.cpp cmd_solve.cpp
   cmd_verify.cpp cmd_gap.cpp cmd_methods.cpp method_flags.cpp cmd_campaign.cpp
   campaign/config.cpp campaign/presets.cpp campaign/jobs.cpp campaign/runner.cpp
   campaign/results.cpp campaign/summary.cpp campaign/metadata.cpp cmd_bench.cpp bench/scaling.cpp arguments.cpp
@@ -50,7 +50,7 @@ if(GIT_FOUND)
   endif()
 endif()
 configure_file(build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/cli/build_info.hpp @ONLY)
-target_include_directories(teamtask_cli_lib PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_include_directories(teamtask_cli_lib PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
 target_link_libraries(teamtask_cli_lib PUBLIC teamtask_model CLI11::CLI11
   PRIVATE teamtask_io teamtask_instances teamtask_verify teamtask_scoring teamtask_timing teamtask_sga)
 target_link_libraries(teamtask_cli_lib PRIVATE nlohmann_json::nlohmann_json Threads::Threads)

@@ -7,6 +7,7 @@
 #include "io/json_io.hpp"
 #include "io/json_reader.hpp"
 #include "model/error.hpp"
+#include "teamtask/version.hpp"
 
 namespace teamtask::io {
 namespace {
@@ -120,6 +121,9 @@ SolutionRecord read_solution(const std::string& file) {
 std::string solution_to_json(const SolutionRecord& solution) {
   Json root = Json::object();
   root["format"] = kSolutionFormat;
+  // The teamtask that wrote the file (docs/formats.md): an "x-" key, so every
+  // teamtask-solution/1 reader reads the file (extensions are ignored).
+  root["x-teamtask-version"] = kVersion;
   root["instance"] = solution.instance;
   root["method"] = solution.method;
   root["objective"] = number(solution.objective);

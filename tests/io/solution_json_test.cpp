@@ -8,6 +8,7 @@
 #include "data_equal.hpp"
 #include "io/json_io.hpp"
 #include "model/error.hpp"
+#include "teamtask/version.hpp"
 
 namespace teamtask {
 namespace {
@@ -82,6 +83,21 @@ TEST(SolutionJson, RoundTripIsExact) {
   const SolutionRecord back = io::parse_solution(text, "s.json");
   test::expect_same_record(back, r);
   EXPECT_EQ(io::solution_to_json(back), text);
+}
+
+TEST(SolutionJson, RecordsTheWritersVersionAsAnExtension) {
+  // docs/formats.md "Versions": the format stays teamtask-solution/1; the
+  // version of the writer is the "x-teamtask-version" extension, right after
+  // "format", which every reader of the format ignores.
+  SolutionRecord r;
+  r.instance = "inst";
+  const std::string text = io::solution_to_json(r);
+  const std::string expected = std::string("{\n  \"format\": \"teamtask-solution/1\",\n  \"x-teamtask-version\": \"") +
+                               kVersion + "\",\n";
+  EXPECT_EQ(text.substr(0, expected.size()), expected) << text;
+  EXPECT_EQ(io::parse_solution(text, "s.json").instance, "inst");
+  // A file without it (an older writer, another program) reads the same.
+  EXPECT_EQ(io::parse_solution(doc(), "s.json").method, "cbba");
 }
 
 TEST(SolutionJson, EveryStatusRoundTrips) {

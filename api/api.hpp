@@ -1,0 +1,70 @@
+#pragma once
+// The library's own entry points (docs/api.md): what `teamtask generate`,
+// `solve`, `verify` and `campaign` do, as functions. Reading and writing
+// files is io/json_io.hpp's, solving by method name solvers/registry.hpp's;
+// <teamtask/teamtask.hpp> includes them all.
+//
+// Errors are the CLI's: InputError (bad input, the CLI's exit status 2, with
+// the CLI's message naming the file, the JSON path and what was expected),
+// UnsupportedError (a method or the checker refuses the instance, exit 2),
+// InternalError (exit 3).
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "model/problem.hpp"
+#include "model/solution.hpp"
+#include "verify/check.hpp"
+
+namespace teamtask::api {
+
+/// The project version, "0.1.0" (teamtask/version.hpp).
+const char* version();
+
+/// A generated instance, as `teamtask generate --family F --agents N --tasks M
+/// --seed S` with the further flags in `params` (without the dashes; '_' may
+/// stand for '-'): max-bundle, network, profile, fuel-model, score,
+/// distance-round, distance-decimals. Byte-identical to the CLI's for the
+/// same arguments. Throws InputError with the CLI's message.
+Problem generate(const std::string& family, int agents, int tasks, std::uint64_t seed = 1,
+                 const std::map<std::string, std::string>& params = {});
+
+/// Writes `problem` as a teamtask-instance/1 file, atomically.
+void write_problem(const Problem& problem, const std::string& file);
+/// Writes `solution` of `problem` as a teamtask-solution/1 file, atomically
+/// (what `teamtask solve --out FILE` writes). Throws InputError when the
+/// objective is not a finite number (JSON has none).
+void write_solution(const Problem& problem, const Solution& solution, const std::string& file);
+
+/// The independent checker on a solution record (what `teamtask verify`
+/// does). `instance_file` names the instance in a refusal ("" : "instance"):
+/// an instance the checker refuses is an UnsupportedError
+/// "<file>: <JSON path>: <reason>", the CLI's message.
+verify::CheckReport verify(const Problem& problem, const SolutionRecord& solution,
+                           const std::string& instance_file = "");
+/// The same for a solution a method returned.
+verify::CheckReport verify(const Problem& problem, const Solution& solution,
+                           const std::string& instance_file = "");
+
+/// What a campaign leaves (docs/campaign.md).
+struct CampaignResult {
+  std::string results_csv;            ///< <out_dir>/results.csv
+  int failed = 0;                     ///< jobs that threw
+  std::vector<std::string> findings;  ///< rows that are errors, one sentence each
+  /// The CLI's exit status: 0, or 1 when a job failed or a row is a finding.
+  bool ok() const { return failed == 0 && findings.empty(); }
+};
+
+/// Runs a campaign as `teamtask campaign` does: `config_or_preset` is a
+/// built-in preset's name (smoke, default, scaling) or a campaign file
+/// (teamtask-campaign/1). Resumable like the CLI's. `quiet`: no progress
+/// lines on stderr. Throws InputError for a bad configuration.
+CampaignResult run_campaign(const std::string& config_or_preset, const std::string& out_dir,
+                            int jobs = 1, bool quiet = true);
+/// The same for a campaign given as JSON text; `origin` names it in messages.
+CampaignResult run_campaign_text(const std::string& config_json, const std::string& origin,
+                                 const std::string& out_dir, int jobs = 1, bool quiet = true);
+
+}  // namespace teamtask::api
