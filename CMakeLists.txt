@@ -89,11 +89,12 @@ add_subdirectory(verify)
 add_subdirectory(report)
 add_subdirectory(solvers)
 add_subdirectory(cli)
-# The library API (docs/api.md).
+# The library API (docs/api.md) and the Python module (docs/python.md).
 # TEAMTASK_METHODS_TARGET is the library that provides methods::solve and
 # methods::list (solvers/registry.hpp).
 set(TEAMTASK_METHODS_TARGET teamtask_registry_shim)
 add_subdirectory(api)
+add_subdirectory(python)
 include(cmake/install.cmake)
 if(TEAMTASK_FUZZ)
   add_subdirectory(tests/fuzz)

@@ -8,6 +8,7 @@ PACKAGES=(
   libeigen3-dev coinor-libipopt-dev libnlopt-cxx-dev libsuitesparse-dev coinor-libcbc-dev
   liblemon-dev nlohmann-json3-dev libcli11-dev libbenchmark-dev libgtest-dev libgmock-dev
   libopenmpi-dev openmpi-bin libtbb-dev gnuplot-nox python3
+  pybind11-dev python3-dev python3-numpy python3-pandas python3-matplotlib python3-pytest
 )
 
 missing=()
