@@ -47,17 +47,4 @@ set(TEAMTASK_PYTHON_INSTALL_DIR
   CACHE STRING "Where cmake --install puts the teamtask package (relative: under the prefix)")
 install(TARGETS _teamtask LIBRARY DESTINATION ${TEAMTASK_PYTHON_INSTALL_DIR}/teamtask)
 install(FILES ${teamtask_python_files} DESTINATION ${TEAMTASK_PYTHON_INSTALL_DIR}/teamtask)
-
-# The pytest suite (python/tests), one CTest test per file, against the built module.
-if(TEAMTASK_BUILD_TESTS)
-  file(GLOB teamtask_python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
-  foreach(test_file IN LISTS teamtask_python_tests)
-    get_filename_component(test_name ${test_file} NAME_WE)
-    string(REGEX REPLACE "^test_" "" test_name ${test_name})
-    add_test(NAME python.${test_name}
-      COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file}
-      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-    set_tests_properties(python.${test_name} PROPERTIES ENVIRONMENT
-      "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};TEAMTASK_EXE=$<TARGET_FILE:teamtask>;TEAMTASK_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg")
-  endforeach()
-endif()
+# The pytest suite (python/tests) is registered with CTest by tests/python/.

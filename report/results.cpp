@@ -32,12 +32,13 @@ ResultsFormat parse_results_format(const std::string& campaign_json, const std::
     throw InputError(origin + ": $: expected a JSON object (campaign.json)");
   }
   if (!doc.contains("format") || !doc.at("format").is_string()) {
-    throw InputError(origin + ": format: expected \"teamtask-results/1\" or \"teamtask-results/2\"");
+    throw InputError(origin + ": format: expected \"teamtask-results/1\", \"teamtask-results/2\" or \"teamtask-results/3\"");
   }
   const std::string format = doc.at("format").get<std::string>();
   if (format == "teamtask-results/1") return ResultsFormat::v1;
   if (format == "teamtask-results/2") return ResultsFormat::v2;
-  throw InputError(origin + ": format: expected \"teamtask-results/1\" or \"teamtask-results/2\", got \"" +
+  if (format == "teamtask-results/3") return ResultsFormat::v3;
+  throw InputError(origin + ": format: expected \"teamtask-results/1\", \"teamtask-results/2\" or \"teamtask-results/3\", got \"" +
                    format + "\" (written by a newer teamtask?)");
 }
 
@@ -48,10 +49,14 @@ std::vector<ResultRow> parse_results(const std::string& text, const std::string&
       "fuel_model", "network",  "diameter",  "method",         "options",    "status",
       "objective",  "bound",    "reference", "reference_kind", "gap",        "runtime_s",
       "rounds",     "messages", "bytes",     "verified"};
-  if (format == ResultsFormat::v2) {
+  if (format == ResultsFormat::v2 || format == ResultsFormat::v3) {
     for (const std::string_view c : {"score", "lp_bound", "cg_rounds", "labels", "repairs", "stats"}) {
       required.push_back(c);
     }
+  }
+  if (format == ResultsFormat::v3) {
+    required.push_back("format");
+    required.push_back("teamtask_version");
   }
   const CsvTable table = parse_csv(text, origin, required);
   std::vector<ResultRow> rows;
@@ -81,6 +86,8 @@ std::vector<ResultRow> parse_results(const std::string& text, const std::string&
         .verified = csv.one_of("verified", {"yes", "no"}) == "yes",
         .line = csv.line(),
     };
+    // Format 3 names its format on every row: it must be the one campaign.json names.
+    if (format == ResultsFormat::v3) (void)csv.one_of("format", {"teamtask-results/3"});
     const std::string& kind = csv.one_of("reference_kind", {"optimum", "bound", "none"});
     row.reference_kind = kind == "optimum" ? ReferenceKind::optimum
                          : kind == "bound" ? ReferenceKind::bound

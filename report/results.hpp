@@ -82,9 +82,10 @@ inline const std::vector<std::string_view> kStatuses = {"converged", "not_conver
 
 /// The results.csv formats this build reads (docs/report.md, "Inputs"):
 /// teamtask-results/1 (no campaign.json; `score` and the statistics columns
-/// optional) and teamtask-results/2 (named by DIR/campaign.json; every column
-/// required).
-enum class ResultsFormat { v1 = 1, v2 = 2 };
+/// optional), teamtask-results/2 (named by DIR/campaign.json; every column
+/// required) and teamtask-results/3 (format 2 and the columns `format`, on
+/// every row the format campaign.json names, and `teamtask_version`).
+enum class ResultsFormat { v1 = 1, v2 = 2, v3 = 3 };
 
 /// The format a campaign.json text names. Throws InputError naming `origin`
 /// and the JSON path for anything but a known format.

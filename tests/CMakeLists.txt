@@ -17,7 +17,7 @@ function(teamtask_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(module model io timing scoring instances verify solvers cli report repo install)
+foreach(module model io timing scoring instances verify solvers cli report repo install api python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "cli/arguments.hpp"
+#include "teamtask/version.hpp"
 
 namespace teamtask::cli::campaign {
 namespace {
@@ -59,7 +60,7 @@ std::string results_header() {
       "status,objective,bound,reference,reference_kind,gap,runtime_s,rounds,messages,bytes,"
       "verified,score";
   for (const std::string& key : kStatColumns) header += "," + key;
-  return header + ",stats";
+  return header + ",stats,format,teamtask_version";
 }
 
 std::string results_csv(std::vector<Row> rows) {
@@ -92,7 +93,7 @@ std::string results_csv(std::vector<Row> rows) {
            optional_text(r.rounds) + "," + optional_text(r.messages) + "," +
            optional_text(r.bytes) + "," + (r.verified ? "yes" : "no") + "," + r.score;
     for (const std::string& key : kStatColumns) csv += "," + optional_text(stat(r, key));
-    csv += "," + other_stats(r) + "\n";
+    csv += "," + other_stats(r) + "," + kResultsFormat + "," + kVersion + "\n";
   }
   return csv;
 }

@@ -1,8 +1,9 @@
 #pragma once
-// results.csv, format `teamtask-results/2` (docs/campaign.md, "results.csv"):
+// results.csv, format `teamtask-results/3` (docs/campaign.md, "results.csv"):
 // one row per finished job, in job order, with the per-instance reference and
-// gap, and the solver statistics (lp_bound, cg_rounds, labels, repairs and
-// every other deterministic stats entry).
+// gap, the solver statistics (lp_bound, cg_rounds, labels, repairs and
+// every other deterministic stats entry), and the format and teamtask version
+// that wrote the file.
 
 #include <map>
 #include <optional>
@@ -12,7 +13,7 @@
 namespace teamtask::cli::campaign {
 
 /// The format this build writes: results.csv's columns and campaign.json.
-inline constexpr const char* kResultsFormat = "teamtask-results/2";
+inline constexpr const char* kResultsFormat = "teamtask-results/3";
 
 /// One line of results.csv before the per-instance reference is known.
 struct Row {

@@ -101,9 +101,7 @@ def test_bad_options_and_methods_raise_input_error(instance):
 def test_refusal_names_the_file(cli, tmp_path):
     file = tmp_path / "line.json"
     cli("generate", "--agents", 4, "--tasks", 6, "--network", "range:1", "--out", file)
-    done = cli("solve", file, "--method", "cbba")
-    if done.returncode == 0:
-        pytest.skip("this network is connected")
+    done = cli("solve", file, "--method", "cbba")  # 1 m range: no agent hears another
     with pytest.raises(teamtask.UnsupportedError) as caught:
         teamtask.solve(teamtask.Problem.load(file), method="cbba")
     assert str(caught.value) == cli_error(done)

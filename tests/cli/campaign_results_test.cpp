@@ -10,6 +10,7 @@
 
 #include "cli/campaign/results.hpp"
 #include "cli/campaign/summary.hpp"
+#include "teamtask/version.hpp"
 
 namespace teamtask::cli::campaign {
 namespace {
@@ -82,7 +83,7 @@ TEST(CampaignResults, StatisticsColumnsCarryTheSolversStats) {
   cbba.extra = {{"repairs", 2}, {"decisions", 17}};
   const std::string csv = results_csv({exact, cbba});
   EXPECT_EQ(lines(csv).at(0).substr(lines(csv).at(0).find(",score")),
-            ",score,lp_bound,cg_rounds,labels,repairs,stats");
+            ",score,lp_bound,cg_rounds,labels,repairs,stats,format,teamtask_version");
   EXPECT_EQ(field(csv, 1, "lp_bound"), "10.5");
   EXPECT_EQ(field(csv, 1, "cg_rounds"), "3");
   EXPECT_EQ(field(csv, 1, "labels"), "538");
@@ -92,6 +93,15 @@ TEST(CampaignResults, StatisticsColumnsCarryTheSolversStats) {
   EXPECT_EQ(field(csv, 2, "repairs"), "2");
   EXPECT_EQ(field(csv, 2, "lp_bound"), "");
   EXPECT_EQ(field(csv, 2, "stats"), "decisions=17");
+}
+
+TEST(CampaignResults, EveryRowNamesTheFormatAndTheVersion) {
+  // docs/campaign.md: a results.csv without its campaign.json still says what it is.
+  const std::string csv = results_csv({make(0, "a", "exact", 10.0), make(1, "a", "sga", 9.0)});
+  for (const std::size_t row : {1u, 2u}) {
+    EXPECT_EQ(field(csv, row, "format"), "teamtask-results/3");
+    EXPECT_EQ(field(csv, row, "teamtask_version"), kVersion);
+  }
 }
 
 TEST(CampaignSummary, UnverifiedRowsEnterNoMean) {
@@ -114,7 +124,7 @@ TEST(CampaignSummary, WorstGapOfNegativeGapsIsTheLargestOfThem) {
   std::string csv = header + "\n";
   for (const char* gap : {"-0.2", "-0.1"}) {
     csv += std::string("a,uniform,2,4,2,1,constant,full,1,sga,,converged,11,,10,optimum,") + gap +
-           ",0.25,,,,yes,exponential,,,,,\n";
+           ",0.25,,,,yes,exponential,,,,,,teamtask-results/3,0.1.0\n";
   }
   const std::string table = summary_table(csv, "results.csv");
   EXPECT_THAT(table, HasSubstr("-15.00%    -10.00%"));

@@ -273,7 +273,8 @@ PY
     grep -q "the reference is not verified" "$work/out" || fail "an invalid --reference was accepted" ;;
   campaign_records_format_and_runs)
     # campaign.json names the format, the build and every run; results.csv has
-    # the statistics columns; report reads format 2 and the format-1 baselines.
+    # the statistics columns and, on every row, the format and the version;
+    # report reads format 3 and the format-1 baselines.
     config="$TEST_DATA/campaign/tiny.json"
     expect 0 "$TEAMTASK" campaign "$config" --out "$work/c" --quiet
     expect 0 "$TEAMTASK" campaign "$config" --out "$work/c" --quiet
@@ -281,7 +282,7 @@ PY
     python3 - "$work/c/campaign.json" "$version" <<'PY' || fail "campaign.json content"
 import json, re, sys
 d = json.load(open(sys.argv[1]))
-assert d["format"] == "teamtask-results/2", d["format"]
+assert d["format"] == "teamtask-results/3", d["format"]
 assert d["campaign"] == "tiny" and d["preset"] is None, d
 assert d["config"]["format"] == "teamtask-campaign/1", d["config"]
 assert len(d["runs"]) == 2, d["runs"]
@@ -292,10 +293,11 @@ for run in d["runs"]:
     assert run["ended"] and run["failed"] == 0 and run["findings"] == 0 and run["jobs"] == 9, run
 assert d["runs"][0]["pending"] == 9 and d["runs"][1]["pending"] == 0, d["runs"]
 PY
-    head -1 "$work/c/results.csv" | grep -q ",verified,score,lp_bound,cg_rounds,labels,repairs,stats$" || fail "header"
+    head -1 "$work/c/results.csv" | grep -q ",verified,score,lp_bound,cg_rounds,labels,repairs,stats,format,teamtask_version$" || fail "header"
+    [ "$(tail -n +2 "$work/c/results.csv" | grep -vc ",teamtask-results/3,$version\$")" = 0 ] || fail "a row without the format and version"
     grep -q "assignments=" "$work/c/results.csv" || fail "sga's stats not carried"
     expect 0 "$TEAMTASK" report "$work/c" --quiet
-    grep -q "format teamtask-results/2).* Run by teamtask $version" "$work/c/report.md" || fail "report names no format or run"
+    grep -q "format teamtask-results/3).* Run by teamtask $version" "$work/c/report.md" || fail "report names no format or run"
     # Every committed baseline (format 1, some without the score column) still reads.
     for base in "$TEAMTASK_SOURCE"/reports/*/; do
       [ -e "$base/results.csv" ] || continue
@@ -303,11 +305,11 @@ PY
       expect 0 "$TEAMTASK" report "$work/old" --quiet
       grep -q "format teamtask-results/1" "$work/old/report.md" || fail "$base: not read as format 1"
     done
-    # Format 2 requires its columns; an unknown format is refused.
+    # Format 3 requires its columns; an unknown format is refused.
     cp "$work/c/campaign.json" "$work/old/"
     expect 2 "$TEAMTASK" report "$work/old"
-    grep -q "expected a column" "$work/out" || fail "a format-1 file passed as format 2"
-    sed -i 's#teamtask-results/2#teamtask-results/9#' "$work/old/campaign.json"
+    grep -q "expected a column" "$work/out" || fail "a format-1 file passed as format 3"
+    sed -i 's#teamtask-results/3#teamtask-results/9#' "$work/old/campaign.json"
     expect 2 "$TEAMTASK" report "$work/old"
     grep -q "campaign.json: format: expected" "$work/out" || fail "unknown format not named"
     mkdir "$work/foreign"; echo '{"runs": 3}' >"$work/foreign/campaign.json"

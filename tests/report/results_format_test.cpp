@@ -40,11 +40,31 @@ TEST(ResultsFormat, Version2RequiresAndReadsTheStatisticsColumns) {
   EXPECT_EQ(rows[0].stats, "root_columns=49");
 }
 
+TEST(ResultsFormat, Version3RequiresItsFormatOnEveryRow) {
+  const std::string v2 = kV1Header + ",score,lp_bound,cg_rounds,labels,repairs,stats";
+  const std::string v2_row = kV1Row + ",exponential,10.5,3,538,,root_columns=49";
+  // A format-2 file is not format 3: the two columns are missing.
+  EXPECT_THROW(parse_results(v2 + "\n" + v2_row + "\n", "r.csv", ResultsFormat::v3), InputError);
+  const std::string v3 = v2 + ",format,teamtask_version\n";
+  const auto rows = parse_results(v3 + v2_row + ",teamtask-results/3,0.1.0\n", "r.csv", ResultsFormat::v3);
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_DOUBLE_EQ(*rows[0].lp_bound, 10.5);
+  // A row naming another format contradicts campaign.json.
+  try {
+    parse_results(v3 + v2_row + ",teamtask-results/2,0.1.0\n", "r.csv", ResultsFormat::v3);
+    ADD_FAILURE() << "accepted a format-2 row in a format-3 file";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("format"));
+  }
+}
+
 TEST(ResultsFormat, CampaignJsonMustNameAKnownFormat) {
   EXPECT_EQ(parse_results_format(R"({"format": "teamtask-results/1"})", "c.json"), ResultsFormat::v1);
   EXPECT_EQ(parse_results_format(R"({"format": "teamtask-results/2", "runs": []})", "c.json"),
             ResultsFormat::v2);
-  for (const char* bad : {R"({"format": "teamtask-results/3"})", "{}", "[1]", "not json"}) {
+  EXPECT_EQ(parse_results_format(R"({"format": "teamtask-results/3", "runs": []})", "c.json"),
+            ResultsFormat::v3);
+  for (const char* bad : {R"({"format": "teamtask-results/4"})", "{}", "[1]", "not json"}) {
     try {
       parse_results_format(bad, "c.json");
       ADD_FAILURE() << "accepted " << bad;
