@@ -51,11 +51,15 @@ std::vector<ResultRow> parse_results(const std::string& text, const std::string&
       "fuel_model", "network",  "diameter",  "method",         "options",    "status",
       "objective",  "bound",    "reference", "reference_kind", "gap",        "runtime_s",
       "rounds",     "messages", "bytes",     "verified"};
-  if (format == ResultsFormat::v3) required.push_back("reason");
   if (format == ResultsFormat::v2 || format == ResultsFormat::v3) {
     for (const std::string_view c : {"score", "lp_bound", "cg_rounds", "labels", "repairs", "stats"}) {
       required.push_back(c);
     }
+  }
+  if (format == ResultsFormat::v3) {
+    required.push_back("reason");
+    required.push_back("format");
+    required.push_back("teamtask_version");
   }
   const CsvTable table = parse_csv(text, origin, required);
   std::vector<ResultRow> rows;
@@ -85,6 +89,8 @@ std::vector<ResultRow> parse_results(const std::string& text, const std::string&
         .verified = csv.one_of("verified", {"yes", "no"}) == "yes",
         .line = csv.line(),
     };
+    // Format 3 names its format on every row: it must be the one campaign.json names.
+    if (format == ResultsFormat::v3) (void)csv.one_of("format", {"teamtask-results/3"});
     const std::string& kind = csv.one_of("reference_kind", {"optimum", "bound", "none"});
     row.reference_kind = kind == "optimum" ? ReferenceKind::optimum
                          : kind == "bound" ? ReferenceKind::bound

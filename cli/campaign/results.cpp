@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "cli/arguments.hpp"
+#include "teamtask/version.hpp"
 
 namespace teamtask::cli::campaign {
 namespace {
@@ -77,7 +78,7 @@ std::string results_header() {
       "status,objective,bound,reference,reference_kind,gap,runtime_s,rounds,messages,bytes,"
       "verified,score";
   for (const std::string& key : kStatColumns) header += "," + key;
-  return header + ",stats,reason";
+  return header + ",stats,reason,format,teamtask_version";
 }
 
 std::string results_csv(std::vector<Row> rows) {
@@ -111,7 +112,7 @@ std::string results_csv(std::vector<Row> rows) {
            optional_text(r.rounds) + "," + optional_text(r.messages) + "," +
            optional_text(r.bytes) + "," + (r.verified ? "yes" : "no") + "," + r.score;
     for (const std::string& key : kStatColumns) csv += "," + optional_text(stat(r, key));
-    csv += "," + other_stats(r) + "," + field_text(r.reason) + "\n";
+    csv += "," + other_stats(r) + "," + field_text(r.reason) + "," + kResultsFormat + "," + kVersion + "\n";
   }
   return csv;
 }

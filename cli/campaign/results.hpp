@@ -2,8 +2,9 @@
 // results.csv, format `teamtask-results/3` (docs/campaign.md, "results.csv"):
 // one row per job, in job order, with the per-instance reference and gap, the
 // solver statistics (lp_bound, cg_rounds, labels, repairs and every other
-// deterministic stats entry) and, for a row that is not a verified solution,
-// the reason (a job that failed has status `error`).
+// deterministic stats entry), for a row that is not a verified solution the
+// reason (a job that failed has status `error`), and the format and teamtask
+// version that wrote the file.
 
 #include <map>
 #include <optional>
