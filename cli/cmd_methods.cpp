@@ -22,7 +22,8 @@ void print_options(const methods::MethodInfo& m) {
   if (m.options.empty()) std::cout << "  (no options)\n";
   for (const methods::OptionInfo& o : m.options) {
     std::cout << "  --" << std::left << std::setw(20) << o.name << " " << std::setw(8) << o.kind
-              << " default " << std::setw(8) << (o.default_text.empty() ? "-" : o.default_text)
+              << " default " << std::setw(8)
+              << (o.required ? "required" : o.default_text.empty() ? "-" : o.default_text)
               << " " << o.help << "\n";
   }
 }

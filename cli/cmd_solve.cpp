@@ -24,17 +24,6 @@ struct SolveArgs {
   MethodFlags flags;
 };
 
-/// The default of `method`'s option `name`; nullopt when it does not take it.
-std::optional<std::string> default_of(const std::string& method, const std::string& name) {
-  for (const methods::MethodInfo& m : methods::list()) {
-    if (m.name != method) continue;
-    for (const methods::OptionInfo& o : m.options) {
-      if (o.name == name) return o.default_text;
-    }
-  }
-  return std::nullopt;
-}
-
 void run_solve(const SolveArgs& args) {
   const std::map<std::string, std::string> options = given_options(args.flags);
   // Before the instance is read: an unknown method, an option the method
@@ -54,10 +43,6 @@ void run_solve(const SolveArgs& args) {
     throw InputError(args.instance + ": the objective of method " + solution.method + " is " +
                      value.str() + ", not a finite number (a sum of the instance's values " +
                      "overflows a double); nothing written");
-  }
-  if (const auto threads = default_of(args.method, "threads")) {
-    const auto given = options.find("threads");
-    solution.options["threads"] = std::to_string(std::stoi(given == options.end() ? *threads : given->second));
   }
   const std::string json = io::solution_to_json(to_record(problem, solution));
   if (args.out.empty()) {

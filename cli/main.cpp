@@ -10,7 +10,8 @@
 int main(int argc, char** argv) {
   CLI::App app{
       "teamtask: benchmark and verify decentralized task allocation (CBBA, CNP) for UAV teams\n"
-      "Exit status: 0 success, 1 a verification that fails, 2 bad input or usage, 3 internal "
+      "Exit status: 0 success, 1 a verification that fails (or an external method's program that "
+      "gave no usable solution), 2 bad input or usage, 3 internal "
       "error (e.g. a proved bound below a verified objective)."};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("teamtask ") + teamtask::cli::kToolVersion);

@@ -125,8 +125,8 @@ void define_errors(py::module_& m) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const UnsupportedError& x) {
-      const std::string text = x.path().empty() ? x.what() : x.path() + ": " + x.what();
-      PyErr_SetString(errors().unsupported.ptr(), text.c_str());
+      // The registry's refusals already read "<file>: <JSON path>: <reason>".
+      PyErr_SetString(errors().unsupported.ptr(), x.what());
     } catch (const InputError& x) {
       PyErr_SetString(errors().input.ptr(), x.what());
     } catch (const ModelError& x) {
@@ -290,6 +290,7 @@ void define_functions(py::module_& m) {
               od["kind"] = o.kind;
               od["default"] = o.default_text;
               od["help"] = o.help;
+              od["required"] = o.required;
               options.append(od);
             }
             py::dict d;

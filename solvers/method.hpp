@@ -155,6 +155,23 @@ class OptionSet {
     return *this;
   }
 
+  /// Marks option `name` (declared before) as required: validation fails
+  /// with "--NAME: <why>" when it is not given or given empty.
+  OptionSet& require(const std::string& name, std::string why) {
+    for (OptionInfo& o : info_) {
+      if (o.name == name) o.required = true;
+    }
+    required_.emplace_back(name, std::move(why));
+    return *this;
+  }
+  /// Throws InputError for the first required option missing from `values`.
+  void check_required(const std::map<std::string, std::string>& values) const {
+    for (const auto& [name, why] : required_) {
+      const auto it = values.find(name);
+      if (it == values.end() || it->second.empty()) throw InputError("--" + name + ": " + why);
+    }
+  }
+
   const std::vector<OptionInfo>& info() const { return info_; }
 
   /// T{} with every given value applied; throws InputError for an unknown
@@ -181,6 +198,7 @@ class OptionSet {
   }
   std::vector<OptionInfo> info_;
   std::map<std::string, Setter> setters_;
+  std::vector<std::pair<std::string, std::string>> required_;  ///< name, why
 };
 
 // The options several methods take, declared once (docs/methods.md "Common options").
@@ -228,7 +246,11 @@ Method make_method(std::string name, std::string summary, Accepts accepts,
            .summary = std::move(summary),
            .accepts = std::move(accepts),
            .options = set->info(),
-           .validate = [set](const std::map<std::string, std::string>& values) { (void)set->parse(values); },
+           .validate =
+               [set](const std::map<std::string, std::string>& values) {
+                 (void)set->parse(values);
+                 set->check_required(values);
+               },
            .run = {}};
   m.run = [set, run = std::move(run)](const Problem& p, const std::map<std::string, std::string>& values,
                                       const RunContext& context) {

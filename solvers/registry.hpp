@@ -21,6 +21,7 @@ struct OptionInfo {
   std::string kind;          ///< "flag" | "integer" | "number" | "text" | "list" (repeatable text)
   std::string default_text;  ///< default as text ("60", "false", "nearest", "" for lists)
   std::string help;          ///< one line
+  bool required = false;     ///< the method cannot run without it (external's command)
 };
 
 struct MethodInfo {

@@ -93,7 +93,15 @@ Solution solve(const Problem& problem, const std::string& method,
   throw_if_stopped(run, method);
   try {
     check_accepts(m, problem);
-    return m.run(problem, options, run);
+    Solution solution = m.run(problem, options, run);
+    // The thread count a solve ran with, for the record (results never depend on it).
+    for (const OptionInfo& o : m.options) {
+      if (o.name != "threads") continue;
+      const auto given = options.find("threads");
+      solution.options["threads"] =
+          std::to_string(std::stoi(given == options.end() ? o.default_text : given->second));
+    }
+    return solution;
   } catch (const UnsupportedError& e) {
     // One form for every refusal: "<file>: <JSON path>: <reason>".
     const std::string file = context.instance_file.empty() ? "instance" : context.instance_file;

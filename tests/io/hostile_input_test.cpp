@@ -88,12 +88,10 @@ TEST(HostileInput, KeysAreEscapedAndTruncatedInMessages) {
   EXPECT_LT(flood.size(), 600u);
   EXPECT_NE(flood.find("$[\"" + std::string(64, 'k') + "...\"]"), std::string::npos);
 
-  // A compatibility key with a space, and a control character in a type.
+  // A compatibility key with a space and a control character.
   const std::string compat =
-      problem_error(doc(R"(, "compatibility": {"my quad": ["track", "bad\u0001type"]})"));
-  EXPECT_EQ(compat,
-            "x.json: compatibility[\"my quad\"][1]: expected a task type used by some task, got "
-            "unknown type \"bad\\u0001type\"");
+      problem_error(doc(R"(, "compatibility": {"my\u0001quad": ["track", 5]})"));
+  EXPECT_EQ(compat, "x.json: compatibility[\"my\\u0001quad\"][1]: expected a string, got number");
 }
 
 TEST(HostileInput, MagnitudesBeyondTheLimitsAreRefused) {

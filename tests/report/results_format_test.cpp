@@ -43,15 +43,15 @@ TEST(ResultsFormat, Version2RequiresAndReadsTheStatisticsColumns) {
 TEST(ResultsFormat, Version3RequiresItsFormatOnEveryRow) {
   const std::string v2 = kV1Header + ",score,lp_bound,cg_rounds,labels,repairs,stats";
   const std::string v2_row = kV1Row + ",exponential,10.5,3,538,,root_columns=49";
-  // A format-2 file is not format 3: the two columns are missing.
+  // A format-2 file is not format 3: the three columns are missing.
   EXPECT_THROW(parse_results(v2 + "\n" + v2_row + "\n", "r.csv", ResultsFormat::v3), InputError);
-  const std::string v3 = v2 + ",format,teamtask_version\n";
-  const auto rows = parse_results(v3 + v2_row + ",teamtask-results/3,0.1.0\n", "r.csv", ResultsFormat::v3);
+  const std::string v3 = v2 + ",reason,format,teamtask_version\n";
+  const auto rows = parse_results(v3 + v2_row + ",,teamtask-results/3,0.1.0\n", "r.csv", ResultsFormat::v3);
   ASSERT_EQ(rows.size(), 1u);
   EXPECT_DOUBLE_EQ(*rows[0].lp_bound, 10.5);
   // A row naming another format contradicts campaign.json.
   try {
-    parse_results(v3 + v2_row + ",teamtask-results/2,0.1.0\n", "r.csv", ResultsFormat::v3);
+    parse_results(v3 + v2_row + ",,teamtask-results/2,0.1.0\n", "r.csv", ResultsFormat::v3);
     ADD_FAILURE() << "accepted a format-2 row in a format-3 file";
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), HasSubstr("format"));

@@ -43,11 +43,21 @@ std::string input_error(F&& f) {
 TEST(Registry, OrderIsTheReportOrder) {
   std::vector<std::string> listed;
   for (const MethodInfo& m : list()) listed.push_back(m.name);
-  const std::vector<std::string> expected{"exact", "lp-bound", "assignment", "sga", "cbba", "cnp"};
+  const std::vector<std::string> expected{"exact", "lp-bound", "assignment", "sga",
+                                        "cbba",  "cnp",      "external"};
   EXPECT_EQ(listed, expected);
   for (const std::string& name : expected) EXPECT_TRUE(has(name)) << name;
   EXPECT_FALSE(has("nonsense"));
-  EXPECT_EQ(names(), "exact, lp-bound, assignment, sga, cbba, cnp");
+  EXPECT_EQ(names(), "exact, lp-bound, assignment, sga, cbba, cnp, external");
+}
+
+/// A valid value for each required option of `m` (external's command).
+std::map<std::string, std::string> required_samples(const MethodInfo& m) {
+  std::map<std::string, std::string> out;
+  for (const OptionInfo& o : m.options) {
+    if (o.required) out[o.name] = "cp fixture.json {out} # {instance}";
+  }
+  return out;
 }
 
 TEST(Registry, OptionListsAreConsistent) {
@@ -70,11 +80,25 @@ TEST(Registry, OptionListsAreConsistent) {
       EXPECT_EQ(o.name.find_first_not_of("abcdefghijklmnopqrstuvwxyz-"), std::string::npos);
       const auto [it, fresh] = kind_of.emplace(o.name, o.kind);
       EXPECT_EQ(it->second, o.kind) << "the same option name with two kinds";
-      // Every default validates on its own.
-      EXPECT_EQ(option_problem(m.name, {{o.name, o.default_text}}), std::nullopt);
       all_defaults[o.name] = o.default_text;
+      if (o.required) continue;
+      // Every default validates on its own (with the required options given).
+      std::map<std::string, std::string> given = required_samples(m);
+      given[o.name] = o.default_text;
+      EXPECT_EQ(option_problem(m.name, given), std::nullopt);
     }
-    EXPECT_EQ(option_problem(m.name, all_defaults), std::nullopt);
+    const std::map<std::string, std::string> samples = required_samples(m);
+    if (samples.empty()) {
+      EXPECT_EQ(option_problem(m.name, all_defaults), std::nullopt);
+    } else {
+      // A required option has no usable default: leaving it out is a problem naming it.
+      const auto problem = option_problem(m.name, all_defaults);
+      ASSERT_TRUE(problem.has_value());
+      EXPECT_EQ(problem->option, samples.begin()->first);
+      std::map<std::string, std::string> completed = all_defaults;
+      for (const auto& [k, v] : samples) completed[k] = v;
+      EXPECT_EQ(option_problem(m.name, completed), std::nullopt);
+    }
   }
 }
 
@@ -158,7 +182,7 @@ TEST(Registry, RefusalsNameTheFileAndTheReason) {
   for (const MethodInfo& m : list()) {
     SCOPED_TRACE(m.name);
     try {
-      solve(moving, m.name, {}, {.instance_file = "moving.json"});
+      solve(moving, m.name, required_samples(m), {.instance_file = "moving.json"});
       ADD_FAILURE() << "not refused";
     } catch (const UnsupportedError& e) {
       EXPECT_EQ(e.path(), "tasks[1].vx");
@@ -198,7 +222,7 @@ TEST(Registry, APresetStopFlagInterruptsEveryMethod) {
   const std::atomic<bool> stop{true};
   for (const MethodInfo& m : list()) {
     SCOPED_TRACE(m.name);
-    EXPECT_THROW(solve(p, m.name, {}, {.stop = &stop}), Interrupted);
+    EXPECT_THROW(solve(p, m.name, required_samples(m), {.stop = &stop}), Interrupted);
   }
 }
 
