@@ -5,7 +5,7 @@ import json
 import os
 
 _TEXT = ["instance", "family", "fuel_model", "network", "method", "options", "status",
-         "reference_kind", "score", "stats", "format", "teamtask_version"]
+         "reference_kind", "score", "stats", "reason", "format", "teamtask_version"]
 _INTEGER = ["agents", "tasks", "max_bundle", "diameter"]
 _NULLABLE_INTEGER = ["rounds", "messages", "bytes", "cg_rounds", "labels", "repairs"]
 _NUMBER = ["objective", "bound", "reference", "gap", "runtime_s", "lp_bound"]
