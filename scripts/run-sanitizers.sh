@@ -6,6 +6,7 @@
 # Usage: scripts/run-sanitizers.sh [asan] [tsan]   (default: both)
 # Build folders: build-asan, build-tsan (BUILD_ROOT overrides the parent).
 # Any sanitizer report fails the run (halt_on_error, no recovery).
+# -g1: line tables only, enough for the file:line of every frame in a report.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT=$(pwd)
@@ -15,7 +16,7 @@ kinds=("$@")
 [ ${#kinds[@]} -eq 0 ] && kinds=(asan tsan)
 
 configure() {  # configure DIR SANITIZERS
-  cmake -S . -B "$1" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-g -O1" \
+  cmake -S . -B "$1" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-g1 -O1" \
     -DTEAMTASK_SANITIZE="$2" -DTEAMTASK_BUILD_BENCH=OFF -DTEAMTASK_WERROR=ON \
     ${CMAKE_EXTRA:-} >/dev/null
 }

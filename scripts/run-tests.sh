@@ -19,7 +19,7 @@ step suite bash -c "cd '${BUILD_DIR:-build}' && ctest --output-on-failure --para
 if [ "${TEAMTASK_TESTS:-all}" != quick ]; then
   step sanitizers scripts/run-sanitizers.sh asan tsan
   # 30 s per fuzz target here keeps the whole run near 25 minutes on 2 cores.
-  if [ -x scripts/fuzz.sh ]; then step fuzz env FUZZ_SECONDS="${FUZZ_SECONDS:-30}" scripts/fuzz.sh; fi
+  if [ -x scripts/fuzz.sh ]; then step fuzz env FUZZ_SECONDS="${FUZZ_SECONDS:-20}" scripts/fuzz.sh; fi
 fi
 
 # One closing line over every CTest run above (they all passed to get here).

@@ -15,6 +15,13 @@ function(teamtask_test name)
     TEAMTASK_TEST_DATA="${TEAMTASK_TEST_DATA}"
     TEAMTASK_BENCHMARKS_DIR="${TEAMTASK_BENCHMARKS_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  # Sanitizer builds (scripts/run-sanitizers.sh): the test code itself at -O0,
+  # the libraries it checks at the build's -O1. Instrumenting gtest's and the
+  # tests' templates at -O1 took most of the sanitizer jobs' compile time; the
+  # code under test keeps the optimisation level at which its bugs show.
+  if(TEAMTASK_SANITIZE)
+    target_compile_options(${name} PRIVATE -O0)
+  endif()
 endfunction()
 
 foreach(module model io timing scoring instances verify solvers cli report repo install api python)
