@@ -22,8 +22,9 @@ void print_options(const methods::MethodInfo& m) {
   if (m.options.empty()) std::cout << "  (no options)\n";
   for (const methods::OptionInfo& o : m.options) {
     std::cout << "  --" << std::left << std::setw(20) << o.name << " " << std::setw(8) << o.kind
-              << " default " << std::setw(8)
-              << (o.required ? "required" : o.default_text.empty() ? "-" : o.default_text)
+              << " " << std::setw(16)
+              << (o.required ? std::string("required")
+                             : "default " + (o.default_text.empty() ? std::string("-") : o.default_text))
               << " " << o.help << "\n";
   }
 }
