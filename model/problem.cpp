@@ -127,6 +127,22 @@ void validate_network(const Problem::Data& d) {
   }
 }
 
+// Distance rounding is a convention for legs between fixed points; an
+// intercept of a moving target has no rounded form (docs/spec.md §4).
+void validate_rounding_with_motion(const Problem::Data& d) {
+  if (d.distance.round == Rounding::none) return;
+  for (std::size_t k = 0; k < d.tasks.size(); ++k) {
+    const auto& v = d.tasks[k].vel;
+    if (v && (v->x != 0.0 || v->y != 0.0 || v->z != 0.0)) {
+      throw ModelError(at("tasks", k, "vx"),
+                       "a moving target cannot be combined with distance rounding (distance.round is \"" +
+                           std::string(d.distance.round == Rounding::floor ? "floor" : "nearest") +
+                           "\"): rounding applies to legs between fixed points, and an intercept has no "
+                           "rounded form; remove the velocity or set distance.round to \"none\"");
+    }
+  }
+}
+
 void validate(const Problem::Data& d) {
   if (d.max_bundle < 1) throw ModelError("max_bundle", "expected max_bundle >= 1");
   if (d.distance.decimals < 0 || d.distance.decimals > 9) {
@@ -135,6 +151,7 @@ void validate(const Problem::Data& d) {
   validate_agents(d.agents);
   validate_tasks(d.tasks);
   validate_network(d);
+  validate_rounding_with_motion(d);
 }
 
 std::vector<std::pair<int, int>> id_table(const auto& items) {
@@ -198,7 +215,13 @@ Problem::Problem(Data data) : data_(std::move(data)) {
       }
     }
   }
-  for (const Task& t : data_.tasks) has_moving_tasks_ = has_moving_tasks_ || t.vel.has_value();
+  for (const Task& t : data_.tasks) {
+    const double v2 = t.vel ? t.vel->x * t.vel->x + t.vel->y * t.vel->y + t.vel->z * t.vel->z : 0.0;
+    task_speed2_.push_back(v2);
+    task_speed_.push_back(std::sqrt(v2));
+    has_moving_tasks_ = has_moving_tasks_ || v2 > 0.0;
+  }
+  for (const Agent& a : data_.agents) agent_speed2_.push_back(a.velocity * a.velocity);
   for (const Task& t : data_.tasks) {
     task_non_increasing_.push_back(teamtask::reward_non_increasing(t) ? 1 : 0);
     rewards_non_increasing_ = rewards_non_increasing_ && task_non_increasing_.back() != 0;
@@ -297,13 +320,12 @@ int Problem::network_diameter() const {
   return diameter;
 }
 
-void require_static_targets(const Problem& problem, const std::string& method) {
+void require_static_targets(const Problem& problem, const std::string& method, const std::string& why) {
   if (!problem.has_moving_tasks()) return;
   for (TaskIndex j = 0; j < problem.num_tasks(); ++j) {
-    if (problem.task(j).vel) {
+    if (problem.moves(j)) {
       throw UnsupportedError(problem.task_path(j) + ".vx",
-                             "method '" + method +
-                                 "' does not support moving targets (tasks with vx/vy/vz) yet");
+                             "method '" + method + "' does not support moving targets here: " + why);
     }
   }
 }

@@ -148,8 +148,16 @@ class Problem {
   std::string agent_path(AgentIndex i) const;
   std::string task_path(TaskIndex j) const;
 
-  /// May agent i perform task j (by type)?
+  /// May agent i perform task j? By type, and for a moving target only when
+  /// the agent is strictly faster (s_i^2 > |v_j|^2, docs/spec.md §4).
   bool compatible(AgentIndex i, TaskIndex j) const {
+    if (!(task_speed2_[j] < agent_speed2_[i])) return false;
+    if (!data_.compatibility) return true;
+    return compatible_types_[static_cast<std::size_t>(agent_type_[i]) * num_task_types_ +
+                             task_type_[j]] != 0;
+  }
+  /// May agent i's type perform task j's type (ignoring speeds)?
+  bool type_compatible(AgentIndex i, TaskIndex j) const {
     if (!data_.compatibility) return true;
     return compatible_types_[static_cast<std::size_t>(agent_type_[i]) * num_task_types_ +
                              task_type_[j]] != 0;
@@ -160,8 +168,13 @@ class Problem {
     return data_.distance.apply(euclidean(a, b));
   }
 
-  /// True when some task has a velocity (docs/spec.md §4).
+  /// True when some task has a non-zero velocity (docs/spec.md §4). A task
+  /// whose velocity is (0, 0, 0) is static in every respect.
   bool has_moving_tasks() const { return has_moving_tasks_; }
+  /// Does task j move (a velocity other than (0, 0, 0))?
+  bool moves(TaskIndex j) const { return task_speed2_[j] > 0.0; }
+  /// |v_j| (0 for a static task).
+  double task_speed(TaskIndex j) const { return task_speed_[j]; }
   /// True when every task's reward is non-increasing on its window, so that
   /// earliest times are optimal for any fixed order (docs/spec.md §2).
   bool rewards_non_increasing() const { return rewards_non_increasing_; }
@@ -199,12 +212,16 @@ class Problem {
   std::vector<std::pair<int, int>> agent_ids_;    ///< (id, index) sorted by id
   std::vector<std::pair<int, int>> task_ids_;     ///< (id, index) sorted by id
   bool has_moving_tasks_ = false;
+  std::vector<double> task_speed2_;   ///< per task: vx^2 + vy^2 + vz^2 (0 when static)
+  std::vector<double> task_speed_;    ///< per task: sqrt(task_speed2_)
+  std::vector<double> agent_speed2_;  ///< per agent: velocity^2
   bool rewards_non_increasing_ = true;
   std::vector<std::uint8_t> task_non_increasing_;  ///< per task
 };
 
-/// Throws UnsupportedError naming `method` and the first moving task's
-/// "tasks[k].vx" when the problem has moving targets.
-void require_static_targets(const Problem& problem, const std::string& method);
+/// Throws UnsupportedError naming `method`, the first moving task's
+/// "tasks[k].vx" and `why` when the problem has moving targets.
+void require_static_targets(const Problem& problem, const std::string& method,
+                            const std::string& why = "not supported yet");
 
 }  // namespace teamtask
