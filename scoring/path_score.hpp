@@ -33,7 +33,8 @@ struct PathValue {
   double score() const { return reward - fuel; }
 };
 
-/// Value of `path` executed at `times` by agent i (docs/spec.md §2); feasibility is not checked.
+/// Value of `path` executed at `times` by agent i (docs/spec.md §2, moving targets §4);
+/// feasibility is not checked.
 PathValue evaluate_path(const Problem& problem, AgentIndex i, std::span<const TaskIndex> path,
                         std::span<const double> times);
 

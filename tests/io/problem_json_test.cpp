@@ -243,7 +243,8 @@ TEST(ProblemJson, RoundTripKeepsEveryFeatureAndEveryBit) {
                          .duration = 0,
                          .pos = {0.1, 0.2, 0.30000000000000004},
                          .discount = 0,
-                         .vel = Point{-1, 0.5, 1e-9}});
+                         // Zero velocity: static, so it may meet distance rounding (docs/spec.md §4).
+                         .vel = Point{0.0, -0.0, 0.0}});
   d.tasks.push_back(Task{.id = 2,
                          .type = "rescue",
                          .value = 999999999.5,
@@ -264,6 +265,37 @@ TEST(ProblemJson, RoundTripKeepsEveryFeatureAndEveryBit) {
             std::string::npos)
       << text;
   EXPECT_EQ(text.find("\"compatibility\""), std::string::npos);
+}
+
+TEST(ProblemJson, RoundTripKeepsEveryBitOfAVelocity) {
+  Problem::Data d;
+  d.name = "moving";
+  d.agents.push_back(Agent{.id = 0, .type = "car", .avail = 0, .start = {}, .velocity = 3.0, .fuel = 0.0,
+                           .return_by = std::nullopt, .return_to = std::nullopt});
+  d.tasks.push_back(Task{.id = 9, .type = "track", .value = 0.3, .start = -1.5, .end = 1e9, .duration = 0,
+                         .pos = {0.1, 0.2, 0.30000000000000004}, .discount = 0,
+                         .vel = Point{-1, 0.5, 1e-9}});
+  const Problem p(d);
+  const Problem q = io::parse_problem(io::problem_to_json(p), "moving.json");
+  test::expect_same_data(q.data(), p.data());
+  EXPECT_TRUE(q.moves(0));
+}
+
+TEST(ProblemJson, AMovingTargetWithDistanceRoundingIsRefusedAtItsVelocity) {
+  const std::string text = R"({"format": "teamtask-instance/1", "name": "r", "max_bundle": 1,
+    "fuel_model": "constant", "distance": {"round": "floor", "decimals": 1},
+    "agents": [{"id": 0, "type": "a", "avail": 0, "x": 0, "y": 0, "z": 0, "velocity": 2, "fuel": 0}],
+    "tasks": [{"id": 0, "type": "t", "value": 1, "start": 0, "end": 10, "duration": 0,
+               "x": 1, "y": 0, "z": 0, "discount": 0, "vx": 0, "vy": 0, "vz": 0},
+              {"id": 1, "type": "t", "value": 1, "start": 0, "end": 10, "duration": 0,
+               "x": 1, "y": 0, "z": 0, "discount": 0, "vx": 0, "vy": 1, "vz": 0}]})";
+  try {
+    io::parse_problem(text, "r.json");
+    FAIL() << "accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("tasks[1].vx"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("distance rounding"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
