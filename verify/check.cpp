@@ -1,4 +1,4 @@
-// The checker's driver: moving-target guard, structure, objective, schedule,
+// The checker's driver: structure, objective, schedule,
 // then the reported objective and bound (docs/verify.md).
 
 #include "verify/check.hpp"
@@ -80,7 +80,6 @@ const char* to_string(ViolationKind kind) {
 }
 
 CheckReport check(const Problem& problem, const SolutionRecord& solution) {
-  require_static_targets(problem, "verify");  // names the first moving task's path
   CheckReport report;
   report.violation = detail::check_structure(problem, solution);
   if (report.violation) return report;

@@ -1,6 +1,7 @@
 #pragma once
 // Internal parts of the checker, one pass group per file:
 //   structure.cpp  ids, agents, lengths, conflicts, bundle size, compatibility
+//   pursuit.cpp    moving targets: positions and intercepts
 //   schedule.cpp   the feasibility walk of docs/spec.md §2 (arrival, window, return)
 //   objective.cpp  the objective of docs/spec.md §2, recomputed from scratch
 //   reward.cpp     c_j(t) for every score kind
@@ -24,6 +25,19 @@ std::optional<Violation> check_structure(const Problem& problem, const SolutionR
 inline double travel(const Problem& problem, const Agent& agent, const Point& from, const Point& to) {
   return problem.distance(from, to) / agent.velocity;
 }
+
+// Moving targets (pursuit.cpp, docs/spec.md §4), independent of model/motion.
+/// May `agent` serve `task`: static, or strictly faster (s^2 > |v|^2)?
+bool serves(const Agent& agent, const Task& task);
+/// Does the task have a non-zero velocity?
+bool moving(const Task& task);
+/// |v| of a moving task, 0 otherwise.
+double speed(const Task& task);
+/// The task's position at time t.
+Point where(const Task& task, double t);
+/// The earliest time >= t0 at which `agent`, leaving q at t0, is with the
+/// moving `task` (+inf when it is not faster). Only for moving tasks.
+double meet(const Agent& agent, const Point& q, double t0, const Task& task);
 
 /// Time checks (arrival, window, return_deadline), in ViolationKind order.
 /// Requires check_structure() to have passed.

@@ -3,6 +3,7 @@
 // value_j * exp(-discount_j * (t_j - start_j))) minus the fuel cost;
 // objective = sum over agents of S_i.
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -17,18 +18,30 @@ double path_score(const Problem& problem, AgentIndex i, const AgentRecord& recor
   double reward = 0.0;
   double flown = 0.0;  // metres charged at agent.fuel per metre
   Point at = agent.start;
+  double leave = agent.avail;
   for (std::size_t k = 0; k < record.path.size(); ++k) {
     const Task& task = problem.task(problem.task_index(record.path[k]));
-    reward += detail::reward(task, record.times[k]);
+    const double t = record.times[k];
+    reward += detail::reward(task, t);
     switch (problem.fuel_model()) {
       case FuelModel::constant:
-        flown += problem.distance(agent.start, task.pos);  // whatever the order
+        flown += problem.distance(agent.start, task.pos);  // whatever the order; listed position
         break;
       case FuelModel::path:
-        flown += problem.distance(at, task.pos);
+        if (!moving(task)) {
+          flown += problem.distance(at, task.pos);
+        } else {
+          // docs/spec.md §4: the leg to the earliest intercept, the shadowing
+          // until the start, the following during the duration.
+          const double first = meet(agent, at, leave, task);
+          const Point p = where(task, first);
+          const double dx = p.x - at.x, dy = p.y - at.y, dz = p.z - at.z;
+          flown += std::sqrt(dx * dx + dy * dy + dz * dz) + speed(task) * (std::max(0.0, t - first) + task.duration);
+        }
         break;
     }
-    at = task.pos;
+    leave = t + task.duration;
+    at = where(task, leave);
   }
   if (problem.fuel_model() == FuelModel::path && agent.return_by && !record.path.empty()) {
     flown += problem.distance(at, agent.home());
@@ -39,7 +52,6 @@ double path_score(const Problem& problem, AgentIndex i, const AgentRecord& recor
 }  // namespace detail
 
 double recompute_objective(const Problem& problem, const SolutionRecord& solution) {
-  require_static_targets(problem, "verify");  // names the first moving task's path
   double total = 0.0;
   for (const AgentRecord& a : solution.agents) {
     const AgentIndex i = problem.agent_index(a.id);

@@ -123,10 +123,15 @@ Result incompatible(const Problem& problem, const SolutionRecord& s) {
     const AgentIndex i = problem.agent_index(a.id);
     for (std::size_t k = 0; k < a.path.size(); ++k) {
       const TaskIndex j = problem.task_index(a.path[k]);
-      if (!problem.compatible(i, j)) {
+      if (!problem.type_compatible(i, j)) {
         return make(ViolationKind::incompatible,
                     subject(a.id, a.path[k], k) + ": agent type \"" + problem.agent(i).type +
                         "\" may not perform task type \"" + problem.task(j).type + "\"");
+      }
+      if (!serves(problem.agent(i), problem.task(j))) {  // docs/spec.md §4
+        return make(ViolationKind::incompatible,
+                    subject(a.id, a.path[k], k) + ": the agent's speed " + num(problem.agent(i).velocity) +
+                        " is not above the moving target's speed " + num(speed(problem.task(j))));
       }
     }
   }

@@ -670,8 +670,7 @@ PY
       grep -q "moving.json: tasks\[1\].vx: method '$m' does not support moving targets" "$work/out" || { cat "$work/out"; fail "$m: moving task not named"; }
     done
     printf '{"format": "teamtask-solution/1", "instance": "r", "method": "x", "objective": 0, "status": "converged", "bound": null, "stats": {}, "agents": [{"id": 0, "path": [], "times": []}, {"id": 1, "path": [], "times": []}]}\n' >"$work/empty.sol"
-    expect 2 "$TEAMTASK" verify "$work/moving.json" "$work/empty.sol"
-    grep -q "moving.json: tasks\[1\].vx: method 'verify' does not support moving targets" "$work/out" || { cat "$work/out"; fail "verify: moving task not named"; }
+    expect 0 "$TEAMTASK" verify "$work/moving.json" "$work/empty.sol"
     [ ! -e "$work/s.json" ] || fail "output written for a refused instance" ;;
   input_size_limit)
     # solve /dev/zero read without limit.

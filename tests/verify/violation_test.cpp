@@ -293,14 +293,6 @@ TEST(ViolationKindNames, AreDistinct) {
   EXPECT_FALSE(names.contains("unknown"));
 }
 
-TEST(MovingTargets, AreUnsupported) {
-  Problem::Data d = tiny_problem().data();
-  d.tasks[0].vel = Point{1.0, 0.0, 0.0};
-  const Problem p(d);
-  EXPECT_THROW((void)check(p, valid_solution()), UnsupportedError);
-  EXPECT_THROW((void)recompute_objective(p, valid_solution()), UnsupportedError);
-}
-
 TEST(RecomputeObjective, RejectsRecordsItCannotScore) {
   const Problem p = tiny_problem();
   SolutionRecord s = valid_solution();
