@@ -219,7 +219,11 @@ Problem::Problem(Data data) : data_(std::move(data)) {
     const double v2 = t.vel ? t.vel->x * t.vel->x + t.vel->y * t.vel->y + t.vel->z * t.vel->z : 0.0;
     task_speed2_.push_back(v2);
     task_speed_.push_back(std::sqrt(v2));
-    has_moving_tasks_ = has_moving_tasks_ || v2 > 0.0;
+    // Non-zero components whose squares underflow still move (and are refused
+    // with distance rounding, as the validation above does).
+    const bool moves = t.vel && (t.vel->x != 0.0 || t.vel->y != 0.0 || t.vel->z != 0.0);
+    task_moves_.push_back(moves ? 1 : 0);
+    has_moving_tasks_ = has_moving_tasks_ || moves;
   }
   for (const Agent& a : data_.agents) agent_speed2_.push_back(a.velocity * a.velocity);
   for (const Task& t : data_.tasks) {

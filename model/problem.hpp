@@ -172,7 +172,7 @@ class Problem {
   /// whose velocity is (0, 0, 0) is static in every respect.
   bool has_moving_tasks() const { return has_moving_tasks_; }
   /// Does task j move (a velocity other than (0, 0, 0))?
-  bool moves(TaskIndex j) const { return task_speed2_[j] > 0.0; }
+  bool moves(TaskIndex j) const { return task_moves_[j] != 0; }
   /// |v_j| (0 for a static task).
   double task_speed(TaskIndex j) const { return task_speed_[j]; }
   /// True when every task's reward is non-increasing on its window, so that
@@ -212,6 +212,7 @@ class Problem {
   std::vector<std::pair<int, int>> agent_ids_;    ///< (id, index) sorted by id
   std::vector<std::pair<int, int>> task_ids_;     ///< (id, index) sorted by id
   bool has_moving_tasks_ = false;
+  std::vector<std::uint8_t> task_moves_;  ///< per task: some velocity component is non-zero
   std::vector<double> task_speed2_;   ///< per task: vx^2 + vy^2 + vz^2 (0 when static)
   std::vector<double> task_speed_;    ///< per task: sqrt(task_speed2_)
   std::vector<double> agent_speed2_;  ///< per agent: velocity^2
