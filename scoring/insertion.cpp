@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 
+#include "model/motion.hpp"
 #include "scoring/path_score.hpp"
 #include "timing/best_time.hpp"
 
@@ -31,9 +32,11 @@ void PathState::rebuild_gaps() {
   for (std::size_t k = 0; k < m; ++k) {
     const Task& t = problem_->task(tasks_[k]);
     prev_finish_[k + 1] = times_[k] + t.duration;
-    prev_pos_[k + 1] = t.pos;
+    // A moving task is left from where it is at the end of its service and
+    // met where it is at its start time (docs/spec.md §4); static: t.pos.
+    prev_pos_[k + 1] = departure_point(*problem_, tasks_[k], times_[k]);
     next_time_[k] = times_[k];
-    next_pos_[k] = t.pos;
+    next_pos_[k] = task_position(*problem_, tasks_[k], times_[k]);
   }
   next_time_[m] = a.return_by.value_or(std::numeric_limits<double>::infinity());
   next_pos_[m] = a.home();
@@ -41,43 +44,62 @@ void PathState::rebuild_gaps() {
     // The last gap replaces the return leg only when a return is flown and
     // the path is non-empty (an idle agent flies nothing, docs/spec.md §2).
     const bool has_leg = n < m || (a.return_by.has_value() && m > 0);
-    replaced_leg_[n] = (path_fuel && has_leg) ? problem_->distance(prev_pos_[n], next_pos_[n]) : 0.0;
+    if (!(path_fuel && has_leg)) {
+      replaced_leg_[n] = 0.0;
+    } else if (n < m && problem_->moves(tasks_[n])) {
+      // The leg to a moving stop: to its intercept, then shadowing it up to its start.
+      replaced_leg_[n] = flown_to(*problem_, agent_, prev_pos_[n], prev_finish_[n], tasks_[n], next_time_[n]);
+    } else {
+      replaced_leg_[n] = problem_->distance(prev_pos_[n], next_pos_[n]);
+    }
   }
 }
 
 Insertion PathState::gap_insertion(TaskIndex j, int n) const {
-  const Task& task = problem_->task(j);
   if (!may_fit(j, n)) return {};
-  return gap_insertion(j, n, problem_->distance(prev_pos_[n], task.pos));
+  if (problem_->moves(j)) return gap_insertion(j, n, 0.0, earliest_arrival(j, n));
+  const double d_in = problem_->distance(prev_pos_[n], problem_->task(j).pos);
+  return gap_insertion(j, n, d_in, prev_finish_[n] + d_in / velocity_);
+}
+
+double PathState::earliest_arrival(TaskIndex j, int n) const {
+  return arrival_time(*problem_, agent_, prev_pos_[n], prev_finish_[n], j);
 }
 
 bool PathState::may_fit(TaskIndex j, int n) const {
-  // Travel times are >= 0, so the window [lo, hi] lies inside this one: a
-  // test without square roots that rejects exactly a subset of what the full
-  // test rejects (floating +, - and max/min are monotone).
+  // Travel times are >= 0 (an intercept is never before the departure, a
+  // latest departure never after the deadline), so the window [lo, hi] lies
+  // inside this one: a test without square roots that rejects exactly a
+  // subset of what the full test rejects (floating +, - and max/min are
+  // monotone).
   const Task& task = problem_->task(j);
   return !(std::max(task.start, prev_finish_[n]) >
            std::min(task.end, next_time_[n] - task.duration) + kTimeTolerance);
 }
 
-Insertion PathState::gap_insertion(TaskIndex j, int n, double d_in) const {
+Insertion PathState::gap_insertion(TaskIndex j, int n, double d_in, double arrive) const {
   const Task& task = problem_->task(j);
   const Agent& a = problem_->agent(agent_);
   const int m = size();
-  const double lo = std::max(task.start, prev_finish_[n] + d_in / velocity_);
+  const bool moving_j = problem_->moves(j);
+  const bool moving_next = n < m && problem_->moves(tasks_[n]);
+  const double lo = std::max(task.start, arrive);
   if (lo > task.end + kTimeTolerance) return {};
   const bool bounded_after = n < m || a.return_by.has_value();
   double d_out = 0.0;
   double hi = task.end;
   if (bounded_after) {
-    d_out = problem_->distance(task.pos, next_pos_[n]);
-    hi = std::min(hi, next_time_[n] - task.duration - d_out / velocity_);
+    if (moving_j) {
+      // Leave p_j(t + duration) in time to be at the next stop's position at its start.
+      hi = std::min(hi, latest_departure(*problem_, agent_, j, next_pos_[n], next_time_[n]) - task.duration);
+    } else {
+      // A moving next stop is reachable by its start time iff its position at
+      // that time is (the intercept is monotone, docs/spec.md §4 FIFO).
+      d_out = problem_->distance(task.pos, next_pos_[n]);
+      hi = std::min(hi, next_time_[n] - task.duration - d_out / velocity_);
+    }
   }
   if (lo > hi + kTimeTolerance) return {};
-  const double fuel =
-      problem_->fuel_model() == FuelModel::constant
-          ? a.fuel * problem_->distance(a.start, task.pos)
-          : a.fuel * (d_in + (bounded_after ? d_out : 0.0) - replaced_leg_[n]);
   double t = lo;
   double r = 0.0;
   if (timing_ == InsertionTiming::earliest || problem_->reward_non_increasing(j)) {
@@ -87,7 +109,32 @@ Insertion PathState::gap_insertion(TaskIndex j, int n, double d_in) const {
     t = best.time;
     r = best.reward;
   }
+  double fuel = 0.0;
+  if (problem_->fuel_model() == FuelModel::constant) {
+    fuel = a.fuel * problem_->distance(a.start, task.pos);
+  } else if (!moving_j && !moving_next) {
+    fuel = a.fuel * (d_in + (bounded_after ? d_out : 0.0) - replaced_leg_[n]);
+  } else {
+    fuel = a.fuel * (moving_path_legs(j, n, t) - replaced_leg_[n]);
+  }
   return Insertion{.position = n, .time = t, .lo = lo, .hi = hi, .marginal = r - fuel};
+}
+
+double PathState::moving_path_legs(TaskIndex j, int n, double t) const {
+  // docs/spec.md §4 `path` fuel: to j's intercept and shadowing it up to t,
+  // following it during its duration, then from where it is left to the
+  // next stop (its intercept and shadowing up to its start) or home.
+  const Agent& a = problem_->agent(agent_);
+  const int m = size();
+  const double finish = t + problem_->task(j).duration;
+  double flown = flown_to(*problem_, agent_, prev_pos_[n], prev_finish_[n], j, t) + follow_distance(*problem_, j);
+  const Point leave = departure_point(*problem_, j, t);
+  if (n < m) {
+    flown += flown_to(*problem_, agent_, leave, finish, tasks_[n], next_time_[n]);
+  } else if (a.return_by.has_value()) {
+    flown += problem_->distance(leave, next_pos_[n]);
+  }
+  return flown;
 }
 
 Insertion PathState::best_insertion(TaskIndex j) const {
@@ -95,20 +142,23 @@ Insertion PathState::best_insertion(TaskIndex j) const {
   const bool constant_fuel = problem_->fuel_model() == FuelModel::constant;
   const double latest = task.end + kTimeTolerance;
   const bool monotone = problem_->reward_non_increasing(j);
+  const bool moving = problem_->moves(j);
   Insertion best;
   double best_lo = std::numeric_limits<double>::infinity();
   for (int n = 0; n <= size(); ++n) {
     // prev_finish_ is non-decreasing along the path: once it passes the
     // window end no later gap can be feasible either.
     if (prev_finish_[n] > latest) break;
-    const double d_in = problem_->distance(prev_pos_[n], task.pos);
+    // A moving target's intercept costs a square root: reject first what
+    // fails even without travel (may_fit; such a gap is infeasible anyway).
+    if (moving && !may_fit(j, n)) continue;
+    const double d_in = moving ? 0.0 : problem_->distance(prev_pos_[n], task.pos);
+    const double arrive = moving ? earliest_arrival(j, n) : prev_finish_[n] + d_in / velocity_;
     // Constant fuel: the marginal fuel is the same for every gap and the
     // reward never increases with time, so a gap whose earliest start is not
     // before the best one's cannot score strictly more: skip it without exp().
-    if (constant_fuel && monotone && !(std::max(task.start, prev_finish_[n] + d_in / velocity_) < best_lo)) {
-      continue;
-    }
-    const Insertion here = gap_insertion(j, n, d_in);
+    if (constant_fuel && monotone && !(std::max(task.start, arrive) < best_lo)) continue;
+    const Insertion here = gap_insertion(j, n, d_in, arrive);
     if (!here.feasible()) continue;
     best_lo = std::min(best_lo, here.lo);
     if (here.marginal > best.marginal || !best.feasible()) best = here;

@@ -4,8 +4,9 @@
 // start time and its marginal score.
 //
 // PathState caches, for each gap n = 0..|p| of the path, the finish time and
-// position of the previous stop, the start time and position of the next one,
-// and the length of the leg it replaces. A query is then O(1) per position
+// departure point of the previous stop, the start time and position (at that
+// time) of the next one, and the length of the leg it replaces (moving
+// targets: docs/spec.md §4, docs/scoring.md#moving-targets). A query is then O(1) per position
 // (two leg lengths, one exp), never a re-walk of the path.
 
 #include <limits>
@@ -80,8 +81,14 @@ class PathState {
 
  private:
   void rebuild_gaps();
-  /// gap_insertion with the leg length d(prev, j) already computed.
-  Insertion gap_insertion(TaskIndex j, int n, double d_in) const;
+  /// gap_insertion with the earliest arrival at j already computed (and,
+  /// for a static j, the leg length d(prev, j) it came from).
+  Insertion gap_insertion(TaskIndex j, int n, double d_in, double arrive) const;
+  /// Earliest time the agent, leaving gap n's previous stop, meets task j.
+  double earliest_arrival(TaskIndex j, int n) const;
+  /// `path` fuel distance of gap n with j inserted at t when j or the next
+  /// stop moves: in-leg + shadowing + following + out-leg (docs/spec.md §4).
+  double moving_path_legs(TaskIndex j, int n, double t) const;
 
   const Problem* problem_;
   AgentIndex agent_;
@@ -92,10 +99,10 @@ class PathState {
   std::vector<double> times_;     ///< start time per path entry
   // Per gap n (size |p| + 1): what precedes and follows an insertion there.
   std::vector<double> prev_finish_;  ///< avail (n = 0) or finish time of entry n-1
-  std::vector<Point> prev_pos_;      ///< agent start (n = 0) or position of entry n-1
+  std::vector<Point> prev_pos_;      ///< agent start (n = 0) or departure point of entry n-1
   std::vector<double> next_time_;    ///< start of entry n; for n = |p| the return deadline bound
-  std::vector<Point> next_pos_;      ///< position of entry n; for n = |p| the home position
-  std::vector<double> replaced_leg_;  ///< d(prev, next) ('path' fuel), 0 where no leg exists
+  std::vector<Point> next_pos_;      ///< position of entry n at its start; for n = |p| the home position
+  std::vector<double> replaced_leg_;  ///< distance flown prev -> next ('path' fuel), 0 where no leg exists
 };
 
 }  // namespace teamtask::scoring

@@ -1,5 +1,6 @@
 #include "scoring/repair.hpp"
 
+#include "model/motion.hpp"
 #include "scoring/path_score.hpp"
 #include "timing/retime.hpp"
 
@@ -10,12 +11,14 @@ bool times_feasible(const Problem& problem, AgentIndex i, const AgentPlan& plan)
   double ready = a.avail;
   Point at = a.start;
   for (std::size_t k = 0; k < plan.path.size(); ++k) {
-    const Task& t = problem.task(plan.path[k]);
+    const TaskIndex j = plan.path[k];
+    const Task& t = problem.task(j);
     const double time = plan.times[k];
-    if (time + kTimeTolerance < ready + travel_time(problem, i, at, t.pos)) return false;
+    // Static: ready + d(at, j) / v; moving: the intercept (docs/spec.md §4).
+    if (time + kTimeTolerance < arrival_time(problem, i, at, ready, j)) return false;
     if (time < t.start - kTimeTolerance || time > t.end + kTimeTolerance) return false;
     ready = time + t.duration;
-    at = t.pos;
+    at = departure_point(problem, j, time);
   }
   return !a.return_by || plan.path.empty() ||
          ready + travel_time(problem, i, at, a.home()) <= *a.return_by + kTimeTolerance;

@@ -1,5 +1,7 @@
 #include "timing/retime.hpp"
 
+#include "model/motion.hpp"
+
 #include <algorithm>
 #include <limits>
 #include <stdexcept>
@@ -18,32 +20,65 @@ const char* to_string(RetimeMethod method) {
   return "?";
 }
 
+bool Chain::has_moving_leg() const {
+  return std::any_of(moving_leg.begin(), moving_leg.end(), [](char c) { return c != 0; });
+}
+
+double Chain::earliest_next(int k, double t) const {
+  const std::size_t u = static_cast<std::size_t>(k);
+  if (moving_leg[u] == 0) return t + gap[u];
+  const double finish = t + problem->task(tasks[u]).duration;
+  return arrival_time(*problem, agent, departure_point(*problem, tasks[u], t), finish, tasks[u + 1]);
+}
+
+double Chain::latest_prev(int k, double t) const {
+  const std::size_t u = static_cast<std::size_t>(k);
+  if (moving_leg[u] == 0) return t - gap[u];
+  // Leave p_k(f) at f in time to be where task k+1 is at t (FIFO: reaching
+  // that point by t is reaching the target by t).
+  const Point to = task_position(*problem, tasks[u + 1], t);
+  return latest_departure(*problem, agent, tasks[u], to, t) - problem->task(tasks[u]).duration;
+}
+
 std::optional<Chain> make_chain(const Problem& problem, AgentIndex agent, std::span<const TaskIndex> order) {
   const Agent& a = problem.agent(agent);
   const std::size_t m = order.size();
+  const std::size_t legs = m > 0 ? m - 1 : 0;
   Chain c{.tasks = {order.begin(), order.end()}, .lower = std::vector<double>(m),
-          .upper = std::vector<double>(m), .gap = std::vector<double>(m > 0 ? m - 1 : 0)};
+          .upper = std::vector<double>(m), .gap = std::vector<double>(legs),
+          .moving_leg = std::vector<char>(legs, 0), .problem = &problem, .agent = agent};
   auto travel = [&](const Point& p, const Point& q) { return problem.distance(p, q) / a.velocity; };
   double ready = a.avail;
   Point at = a.start;
   for (std::size_t k = 0; k < m; ++k) {
     const Task& t = problem.task(order[k]);
-    c.lower[k] = std::max(t.start, ready + travel(at, t.pos));
+    const double arrive = problem.moves(order[k]) ? arrival_time(problem, agent, at, ready, order[k])
+                                                  : ready + travel(at, t.pos);
+    c.lower[k] = std::max(t.start, arrive);
     if (c.lower[k] > t.end + kTimeTolerance) return std::nullopt;
-    if (k + 1 < m) c.gap[k] = t.duration + travel(t.pos, problem.task(order[k + 1]).pos);
+    if (k + 1 < m) {
+      if (problem.moves(order[k]) || problem.moves(order[k + 1])) {
+        c.moving_leg[k] = 1;
+        c.gap[k] = std::numeric_limits<double>::quiet_NaN();
+      } else {
+        c.gap[k] = t.duration + travel(t.pos, problem.task(order[k + 1]).pos);
+      }
+    }
     ready = c.lower[k] + t.duration;
-    at = t.pos;
+    at = departure_point(problem, order[k], c.lower[k]);
   }
   if (m == 0) return c;
   double latest = std::numeric_limits<double>::infinity();
   if (a.return_by) {
     const Task& last = problem.task(order[m - 1]);
-    latest = *a.return_by - last.duration - travel(last.pos, a.home());
+    latest = problem.moves(order[m - 1])
+                 ? latest_departure(problem, agent, order[m - 1], a.home(), *a.return_by) - last.duration
+                 : *a.return_by - last.duration - travel(last.pos, a.home());
     if (c.lower[m - 1] > latest + kTimeTolerance) return std::nullopt;
   }
   for (std::size_t k = m; k-- > 0;) {
     const Task& t = problem.task(order[k]);
-    if (k + 1 < m) latest = c.upper[k + 1] - c.gap[k];
+    if (k + 1 < m) latest = c.latest_prev(static_cast<int>(k), c.upper[k + 1]);
     // Within the tolerance a bound may cross the earliest time: keep the
     // point (the earliest times are feasible up to kTimeTolerance).
     c.upper[k] = std::max(c.lower[k], std::min(t.end, latest));
@@ -62,7 +97,7 @@ double total_reward(const Problem& problem, const Chain& chain, std::span<const 
 
 void make_feasible(const Chain& chain, std::vector<double>& times) {
   for (int k = 0; k < chain.size(); ++k) times[k] = std::clamp(times[k], chain.lower[k], chain.upper[k]);
-  for (int k = 1; k < chain.size(); ++k) times[k] = std::max(times[k], times[k - 1] + chain.gap[k - 1]);
+  for (int k = 1; k < chain.size(); ++k) times[k] = std::max(times[k], chain.earliest_next(k - 1, times[k - 1]));
 }
 
 Retimed retime_earliest(const Problem& problem, const Chain& chain) {
@@ -97,9 +132,22 @@ bool applicable(const Problem& problem, const Chain& chain, RetimeMethod method)
   auto all = [&](auto pred) {
     return std::all_of(chain.tasks.begin(), chain.tasks.end(), [&](TaskIndex j) { return pred(problem.task(j)); });
   };
+  // dp, lp and ipopt take each leg as a constant separation tau_{k+1} - tau_k
+  // >= gap_k; a moving leg's separation depends on tau_k (the intercept).
+  const bool constant_separations = !chain.has_moving_leg();
   switch (method) {
     case RetimeMethod::automatic:
     case RetimeMethod::earliest:  // always feasible; optimal only for non-increasing rewards
+    case RetimeMethod::ascent: return true;
+    case RetimeMethod::dp:
+    case RetimeMethod::lp:
+    case RetimeMethod::ipopt:
+      if (!constant_separations) return false;
+      break;
+  }
+  switch (method) {
+    case RetimeMethod::automatic:
+    case RetimeMethod::earliest:
     case RetimeMethod::ascent: return true;
     case RetimeMethod::dp: return all([](const Task& t) { return reward_piecewise_linear(t); });
     case RetimeMethod::lp: return all([](const Task& t) { return detail::concave_piecewise_linear(t); });
@@ -115,7 +163,8 @@ std::optional<Retimed> retime_path(const Problem& problem, AgentIndex agent, std
   if (!chain) return std::nullopt;
   if (!applicable(problem, *chain, method)) {
     throw std::invalid_argument(std::string("re-timing method ") + to_string(method) +
-                                " does not apply to the score kinds of this path");
+                                (chain->has_moving_leg() ? " does not apply to a path with a moving target"
+                                                         : " does not apply to the score kinds of this path"));
   }
   if (!start.empty() && start.size() != order.size()) throw std::invalid_argument("re-timing: start size");
   switch (method) {
@@ -129,6 +178,12 @@ std::optional<Retimed> retime_path(const Problem& problem, AgentIndex agent, std
   Retimed earliest = detail::retime_earliest(problem, *chain);
   if (earliest.proved) return earliest;
   if (applicable(problem, *chain, RetimeMethod::dp)) return detail::retime_dp(problem, *chain);
+  if (chain->has_moving_leg()) {
+    // No constant separations for the DP on samples or Ipopt: local ascent.
+    Retimed local = detail::retime_ascent(problem, *chain, start);
+    local.proved = false;
+    return local;
+  }
   // No exact method: the best of local searches from the given times and
   // from the global DP on sampled rewards.
   Retimed best = detail::retime_ascent(problem, *chain, start);

@@ -13,7 +13,12 @@
 //             optimum (global when the objective is concave), serialised (not thread-safe)
 //   ascent    block-coordinate ascent with the 1-D solvers of best_time.hpp: any reward, local
 //   automatic earliest, else dp, else the best of ascent from the given times and
-//             the DP on densely sampled rewards polished by ascent and Ipopt (not proved)
+//             the DP on densely sampled rewards polished by ascent and Ipopt (not proved);
+//             with a moving leg: earliest when proved, else ascent (not proved)
+// Moving targets (docs/spec.md §4): a leg's travel depends on the times, so
+// the separations are the intercept functions of Chain (FIFO keeps them
+// monotone); under the `path` fuel model the fuel then depends on the times
+// too, and these methods still maximise the reward only (docs/timing.md).
 
 #include <optional>
 #include <span>
@@ -38,10 +43,22 @@ struct Retimed {
 /// The feasible bounds of each position after propagating the chain both
 /// ways (lower = earliest times, upper = latest times), and the minimal
 /// separation gap[k] = duration_k + travel(k, k+1) between positions k, k+1.
+/// A leg with a moving task (docs/spec.md §4) has no constant separation:
+/// moving_leg[k] is set, gap[k] is NaN, and earliest_next / latest_prev give
+/// the bound from the intercept (both monotone in t by FIFO). For a static
+/// leg they are t + gap[k] and t - gap[k].
 struct Chain {
   std::vector<TaskIndex> tasks;
   std::vector<double> lower, upper, gap;
+  std::vector<char> moving_leg;  ///< per leg k -> k+1: task k or k+1 moves
+  const Problem* problem = nullptr;
+  AgentIndex agent = kNone;
   int size() const { return static_cast<int>(tasks.size()); }
+  bool has_moving_leg() const;
+  /// Earliest start of position k+1 when position k starts at t (window not applied).
+  double earliest_next(int k, double t) const;
+  /// Latest start of position k when position k+1 starts at t (window not applied).
+  double latest_prev(int k, double t) const;
 };
 
 /// nullopt when the order has no feasible times.
@@ -49,6 +66,8 @@ std::optional<Chain> make_chain(const Problem& problem, AgentIndex agent, std::s
 
 /// Can `method` re-time this chain (exactly for earliest/dp/lp)? ipopt needs
 /// each reward smooth or concave piecewise linear; ascent and automatic take any.
+/// dp, lp and ipopt model the legs as constant separations: false for a
+/// chain with a moving leg (docs/timing.md#moving-targets).
 bool applicable(const Problem& problem, const Chain& chain, RetimeMethod method);
 
 /// Re-times `order` for `agent`; nullopt when the order is infeasible.
@@ -69,7 +88,7 @@ Retimed retime_ascent(const Problem& problem, const Chain& chain, std::span<cons
 Retimed retime_sampled_dp(const Problem& problem, const Chain& chain);
 double total_reward(const Problem& problem, const Chain& chain, std::span<const double> times);
 /// Clamps `times` into the chain's ranges, then pushes each forwards to
-/// keep the separations gap_k (times from local solvers or callers).
+/// keep the separations (earliest_next; times from local solvers or callers).
 void make_feasible(const Chain& chain, std::vector<double>& times);
 /// Is the reward concave on the task's window (piecewise linear, slopes non-increasing)?
 bool concave_piecewise_linear(const Task& task);

@@ -26,8 +26,10 @@ Retimed retime_ascent(const Problem& problem, const Chain& chain, std::span<cons
     const double before = out.reward;
     for (int k = 0; k < m; ++k) {
       const Task& task = problem.task(chain.tasks[k]);
-      const double lo = k == 0 ? chain.lower[0] : std::max(chain.lower[k], out.times[k - 1] + chain.gap[k - 1]);
-      const double hi = k + 1 == m ? chain.upper[k] : std::min(chain.upper[k], out.times[k + 1] - chain.gap[k]);
+      const double lo =
+          k == 0 ? chain.lower[0] : std::max(chain.lower[k], chain.earliest_next(k - 1, out.times[k - 1]));
+      const double hi =
+          k + 1 == m ? chain.upper[k] : std::min(chain.upper[k], chain.latest_prev(k, out.times[k + 1]));
       const TimedReward here = best_time(task, lo, hi);
       if (here.reward > reward_at(task, out.times[k])) out.times[k] = here.time;
     }

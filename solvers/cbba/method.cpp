@@ -51,7 +51,7 @@ std::vector<Method> register_cbba() {
             "Report the round and the number of agents still changing on stderr, at most once a "
             "second (long runs)");
   add_retime(*set);
-  Accepts accepts{.needs_connected_network = true};
+  Accepts accepts{.moving_targets = true, .needs_connected_network = true};
   return {make_method<CbbaOptions>(
       "cbba", "consensus-based bundle algorithm (decentralized, docs/spec.md §3)", accepts, set,
       [](const Problem& p, const CbbaOptions& o, const RunContext& context) {

@@ -81,7 +81,6 @@ Solution solve(const Problem& problem, const Options& options) {
   if (const auto problems = options.validate(); !problems.empty()) {
     throw std::invalid_argument(problems.front());
   }
-  require_static_targets(problem, "cbba");
   if (!problem.network_connected()) {
     throw UnsupportedError("network", "cbba: the communication network of instance '" + problem.name() +
                            "' is disconnected; CBBA needs a connected network (docs/spec.md §3)");

@@ -42,7 +42,7 @@ std::vector<Method> register_cnp() {
               "earliest (docs/spec.md §3's t = lo); equal when rewards never increase");
   add_record_insertions(*set);
   add_retime(*set);
-  Accepts accepts{.needs_connected_network = true};
+  Accepts accepts{.moving_targets = true, .needs_connected_network = true};
   return {make_method<CnpOptions>(
       "cnp", "Contract Net Protocol (message-driven auctions, docs/cnp.md)", accepts, set,
       [](const Problem& p, const CnpOptions& o, const RunContext& context) {

@@ -82,7 +82,6 @@ Solution solve(const Problem& problem, const Options& options) {
   if (const auto problems = options.validate(); !problems.empty()) {
     throw std::invalid_argument(problems.front());
   }
-  require_static_targets(problem, "cnp");
   if (!problem.network_connected()) {
     throw UnsupportedError("network", "method 'cnp' needs a connected communication network");
   }

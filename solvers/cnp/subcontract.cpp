@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "model/motion.hpp"
 #include "scoring/path_score.hpp"
 #include "solvers/cnp/agent.hpp"
 
@@ -19,11 +20,11 @@ bool times_feasible(const Problem& problem, AgentIndex i, const std::vector<Task
   Point at = a.start;
   for (std::size_t k = 0; k < path.size(); ++k) {
     const Task& t = problem.task(path[k]);
-    const double arrive = ready + scoring::travel_time(problem, i, at, t.pos);
+    const double arrive = arrival_time(problem, i, at, ready, path[k]);  // docs/spec.md §4
     if (times[k] + kTimeTolerance < arrive) return false;
     if (times[k] + kTimeTolerance < t.start || times[k] > t.end + kTimeTolerance) return false;
     ready = times[k] + t.duration;
-    at = t.pos;
+    at = departure_point(problem, path[k], times[k]);
   }
   if (a.return_by && !path.empty()) {
     if (ready + scoring::travel_time(problem, i, at, a.home()) > *a.return_by + kTimeTolerance) {

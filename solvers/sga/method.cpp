@@ -22,7 +22,8 @@ std::vector<Method> register_sga() {
   add_record_insertions(*set);
   add_retime(*set);
   return {make_method<SgaOptions>(
-      "sga", "sequential greedy assignment (centralized reference, docs/spec.md §3)", Accepts{}, set,
+      "sga", "sequential greedy assignment (centralized reference, docs/spec.md §3)",
+      Accepts{.moving_targets = true}, set,
       [](const Problem& p, const SgaOptions& o, const RunContext&) {
         return sga::solve(p, {.timing = o.timing == "earliest" ? scoring::InsertionTiming::earliest
                                                                 : scoring::InsertionTiming::optimal,

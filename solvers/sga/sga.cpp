@@ -78,7 +78,6 @@ struct AgentView {
 }  // namespace
 
 Solution solve(const Problem& problem, const Options& options) {
-  require_static_targets(problem, "sga");
   const auto started = std::chrono::steady_clock::now();
   const int na = problem.num_agents();
   std::vector<AgentView> views;

@@ -133,13 +133,6 @@ TEST(CbbaRefuses, DisconnectedNetworkNamingTheInstance) {
   }
 }
 
-TEST(CbbaRefuses, MovingTargets) {
-  const Problem p = testing::line_problem(2, 2, {}, [](Problem::Data& d) {
-    d.tasks[0].vel = Point{1, 0, 0};
-  });
-  EXPECT_THROW(solve(p), UnsupportedError);
-}
-
 TEST(CbbaRefuses, InvalidOptions) {
   const Problem p = testing::line_problem();
   EXPECT_THROW(solve(p, {.threads = 0}), std::invalid_argument);

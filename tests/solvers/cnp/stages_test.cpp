@@ -128,12 +128,9 @@ TEST(CnpStages, ExpeditingRecomputesAndAnswersFailure) {
   EXPECT_EQ(testing::check(p, s), "");
 }
 
-TEST(CnpStages, RefusesMovingTargetsAndDisconnectedNetworks) {
+TEST(CnpStages, RefusesDisconnectedNetworks) {
   Problem::Data d = testing::stage_problem().data();
   d.network = Network{.kind = Network::Kind::edges, .edges = {{0, 1}}};
-  EXPECT_THROW(solve(Problem(d)), UnsupportedError);
-  d = testing::stage_problem().data();
-  d.tasks[0].vel = Point{1, 0, 0};
   EXPECT_THROW(solve(Problem(d)), UnsupportedError);
   EXPECT_THROW(solve(testing::stage_problem(), {.failures = {{.agent_id = 9}}}), InputError);
   EXPECT_THROW(solve(testing::stage_problem(), {.message_loss = 1.0}), std::invalid_argument);

@@ -175,12 +175,16 @@ TEST(Registry, BadOptionsNameTheMethodAndTheOption) {
 }
 
 TEST(Registry, RefusalsNameTheFileAndTheReason) {
-  // Moving targets: every method refuses them, in one form.
+  // Moving targets: every method that declares "moving targets: no"
+  // refuses them, in one form; sga, cbba, cnp and external accept them.
   Problem::Data data = small().data();
   data.tasks[1].vel = Point{1.0, 0.0, 0.0};
   const Problem moving(data);
   for (const MethodInfo& m : list()) {
     SCOPED_TRACE(m.name);
+    const bool accepted = m.accepts.find("moving targets: yes") != std::string::npos;
+    if (m.name == "sga" || m.name == "cbba" || m.name == "cnp" || m.name == "external") EXPECT_TRUE(accepted);
+    if (accepted) continue;
     try {
       solve(moving, m.name, required_samples(m), {.instance_file = "moving.json"});
       ADD_FAILURE() << "not refused";
@@ -305,6 +309,8 @@ TEST(Registry, DocsListEveryOption) {
                               (o.default_text.empty() ? "" : "`" + o.default_text + "`") + " |";
       EXPECT_NE(section.find(row), std::string::npos) << "docs/methods.md lacks: " << row;
     }
+    EXPECT_NE(section.find("Accepts: " + m.accepts), std::string::npos)
+        << "docs/methods.md lacks: Accepts: " << m.accepts;
   }
 }
 
