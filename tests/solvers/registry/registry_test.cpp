@@ -183,7 +183,9 @@ TEST(Registry, RefusalsNameTheFileAndTheReason) {
   for (const MethodInfo& m : list()) {
     SCOPED_TRACE(m.name);
     const bool accepted = m.accepts.find("moving targets: yes") != std::string::npos;
-    if (m.name == "sga" || m.name == "cbba" || m.name == "cnp" || m.name == "external") EXPECT_TRUE(accepted);
+    if (m.name == "sga" || m.name == "cbba" || m.name == "cnp" || m.name == "external") {
+      EXPECT_TRUE(accepted);
+    }
     if (accepted) continue;
     try {
       solve(moving, m.name, required_samples(m), {.instance_file = "moving.json"});
