@@ -9,6 +9,8 @@
 #include "model/error.hpp"
 #include "scoring/insertion.hpp"
 #include "scoring/path_score.hpp"
+#include "scoring/repair.hpp"
+#include "tests/scoring/moving_reference.hpp"
 #include "tests/scoring/random_problem.hpp"
 #include "verify/check.hpp"
 
@@ -126,11 +128,52 @@ INSTANTIATE_TEST_SUITE_P(Families, SgaOnFamily,
                            return name;
                          });
 
-TEST(Sga, RefusesMovingTargets) {
+// Moving targets (docs/spec.md §4): zero velocities give the static result
+// bit for bit; on moving instances SGA still equals the naive greedy over
+// the same insertion query, and its times are feasible (independent intercept).
+TEST(Sga, ZeroVelocityIsBitIdenticalToStatic) {
+  for (const instances::Family family : {instances::Family::uniform, instances::Family::tight_windows,
+                                         instances::Family::return_deadline, instances::Family::heterogeneous}) {
+    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+      for (const FuelModel fuel : {FuelModel::constant, FuelModel::path}) {
+        const Problem p = instances::generate(
+            {.family = family, .agents = 6, .tasks = 30, .seed = seed, .fuel_model = fuel});
+        const Problem zero = testing::moving_variant(p, static_cast<unsigned>(seed), 1.0, true);
+        const Solution a = solve(p), b = solve(zero);
+        EXPECT_EQ(a.plans, b.plans) << p.name();
+        EXPECT_EQ(a.objective, b.objective) << p.name();
+      }
+    }
+  }
+}
+
+TEST(Sga, MovingTargetsEqualNaiveGreedyAndAreFeasible) {
+  int moving_served = 0;
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    for (const FuelModel fuel : {FuelModel::constant, FuelModel::path}) {
+      const Problem p = testing::random_moving_problem(seed, 4, 30, 4, fuel, seed % 2 == 0, 0.5);
+      const Solution s = solve(p);
+      EXPECT_EQ(s.plans, naive_sga(p)) << "seed " << seed;
+      EXPECT_DOUBLE_EQ(s.objective, scoring::objective(p, s.plans));
+      for (AgentIndex i = 0; i < p.num_agents(); ++i) {
+        EXPECT_TRUE(scoring::times_feasible(p, i, s.plans[i])) << "seed " << seed;
+        EXPECT_TRUE(testing::reference::times_ok(p, i, s.plans[i].path, s.plans[i].times)) << "seed " << seed;
+        for (const TaskIndex j : s.plans[i].path) moving_served += p.moves(j) ? 1 : 0;
+      }
+      const verify::CheckReport r = verify::check(p, to_record(p, s));  // the checker's own intercepts
+      EXPECT_TRUE(r.ok()) << "seed " << seed << ": " << r.violation->message;
+      EXPECT_NEAR(r.objective, s.objective, 1e-6 * std::max(1.0, std::abs(s.objective)));
+    }
+  }
+  EXPECT_GT(moving_served, 100);
+}
+
+TEST(Sga, ATargetAsFastAsTheAgentIsNotServed) {
   Problem::Data d{.name = "moving", .max_bundle = 1};
   d.agents.push_back(Agent{.id = 0, .type = "u", .velocity = 1});
   d.tasks.push_back(Task{.id = 0, .type = "t", .value = 1, .end = 10, .vel = Point{1, 0, 0}});
-  EXPECT_THROW(solve(Problem(std::move(d))), UnsupportedError);
+  const Solution s = solve(Problem(std::move(d)));
+  EXPECT_TRUE(s.plans[0].path.empty());
 }
 
 }  // namespace
