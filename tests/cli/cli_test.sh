@@ -665,9 +665,13 @@ PY
     grep -q "bundle.json: max_bundle: method 'assignment' solves only max_bundle = 1" "$work/out" || { cat "$work/out"; fail "max_bundle not named"; }
     expect 2 "$TEAMTASK" solve "$work/score.json" --method exact --out "$work/s.json"
     grep -q "score.json: tasks\[1\].score: method 'exact' does not support task 2" "$work/out" || { cat "$work/out"; fail "score not named"; }
-    for m in sga cbba cnp exact lp-bound; do
+    for m in exact lp-bound; do
       expect 2 "$TEAMTASK" solve "$work/moving.json" --method $m --out "$work/s.json"
       grep -q "moving.json: tasks\[1\].vx: method '$m' does not support moving targets" "$work/out" || { cat "$work/out"; fail "$m: moving task not named"; }
+    done
+    for m in sga cbba cnp; do  # these accept moving targets (docs/spec.md §4)
+      expect 0 "$TEAMTASK" solve "$work/moving.json" --method $m --out "$work/m.json"
+      expect 0 "$TEAMTASK" verify "$work/moving.json" "$work/m.json"
     done
     printf '{"format": "teamtask-solution/1", "instance": "r", "method": "x", "objective": 0, "status": "converged", "bound": null, "stats": {}, "agents": [{"id": 0, "path": [], "times": []}, {"id": 1, "path": [], "times": []}]}\n' >"$work/empty.sol"
     expect 0 "$TEAMTASK" verify "$work/moving.json" "$work/empty.sol"
