@@ -98,7 +98,55 @@ void require_exact_scores(const Problem& problem, const std::string& method) {
 
 namespace {
 
+TaskIndex first_moving(const Problem& problem) {
+  for (TaskIndex j = 0; j < problem.num_tasks(); ++j) {
+    if (problem.moves(j)) return j;
+  }
+  return kNone;
+}
+
+}  // namespace
+
+void require_moving_fuel(const Problem& problem, const std::string& method) {
+  if (!problem.has_moving_tasks() || problem.fuel_model() != FuelModel::path) return;
+  const TaskIndex m = first_moving(problem);
+  throw UnsupportedError("fuel_model", "method '" + method + "' does not support the path fuel model with moving " +
+                         "targets (task " + std::to_string(problem.task(m).id) + " moves): under 'path' a later " +
+                         "start can save fuel (a target coming towards the agent), so earliest times are not " +
+                         "always optimal and the labeling would not be exact (docs/spec.md §4); use the " +
+                         "constant fuel model, or sga, cbba or cnp for this instance");
+}
+
+void require_exact_moving(const Problem& problem, const std::string& method) {
+  if (!problem.has_moving_tasks()) return;
+  require_moving_fuel(problem, method);
+  for (AgentIndex i = 0; i < problem.num_agents(); ++i) {
+    TaskIndex moving = kNone;  // a moving task agent i may serve
+    for (TaskIndex j = 0; j < problem.num_tasks() && moving == kNone; ++j) {
+      if (problem.compatible(i, j) && problem.moves(j)) moving = j;
+    }
+    if (moving == kNone) continue;
+    for (TaskIndex j = 0; j < problem.num_tasks(); ++j) {
+      if (!problem.compatible(i, j) || problem.reward_non_increasing(j)) continue;
+      throw UnsupportedError(
+          problem.task_path(j) + ".score",
+          "method '" + method + "' does not support task " + std::to_string(problem.task(j).id) + "'s " +
+              describe_score(problem.task(j)) + " score for agent " + std::to_string(problem.agent(i).id) +
+              ", who may serve moving task " + std::to_string(problem.task(moving).id) +
+              ": its reward can increase in its window, and the exact re-timing of a path assumes fixed " +
+              "separations between start times, which a leg to or from a moving target does not have " +
+              "(docs/exact.md \"Moving targets\"); accepted with moving targets: rewards that never " +
+              "increase in their windows, constant fuel; use sga, cbba or cnp for this instance");
+    }
+  }
+}
+
+namespace {
+
 constexpr int kTriangleTestLimit = 400;
+/// Moving graphs: the margin per unit of conditioning, bundle slot and time
+/// scale (docs/exact.md "Moving targets").
+constexpr double kMovingMarginPerUlp = 1e-9;
 
 /// The largest violation delta >= 0 of the triangle inequality with durations
 /// (agent_graph.hpp) over `tasks`, or +infinity above kTriangleTestLimit tasks.
@@ -137,6 +185,65 @@ double rounding_allowance(const AgentGraph& g, const std::vector<TaskIndex>& tas
   return 64.0 * std::numeric_limits<double>::epsilon() * scale;
 }
 
+/// Static graphs: the smallest legs into each task, the measured triangle
+/// inequality and the earliest starts (docs/exact.md "Tolerances").
+void build_static_bounds(AgentGraph& g, const std::vector<TaskIndex>& compatible) {
+  const auto nn = static_cast<std::size_t>(g.num_tasks);
+  for (const TaskIndex k : compatible) {
+    double best_t = std::numeric_limits<double>::infinity();
+    double best_f = std::numeric_limits<double>::infinity();
+    for (const TaskIndex m : compatible) {
+      if (m == k) continue;
+      best_t = std::min(best_t, g.tt(m, k));
+      best_f = std::min(best_f, g.leg(m, k));
+    }
+    g.min_in_travel[k] = std::isfinite(best_t) ? best_t : 0.0;
+    g.min_in_fuel[k] = std::isfinite(best_f) ? best_f : 0.0;
+  }
+  const double gap = triangle_gap(g, compatible);
+  g.triangle = std::isfinite(gap);
+  if (g.triangle) {
+    const int between = std::max(0, std::min(g.max_bundle, static_cast<int>(compatible.size())) - 1);
+    g.slack = between * (gap + rounding_allowance(g, compatible));
+  }
+  double min_start = std::numeric_limits<double>::infinity();
+  for (const TaskIndex m : compatible) min_start = std::min(min_start, g.travel_from_start[m]);
+  g.earliest.assign(nn, 0.0);
+  for (const TaskIndex j : compatible) {
+    // First leg >= min_start and last leg >= min_in_travel when j is not
+    // first; with the triangle measured, direct minus the slack.
+    const double direct = g.avail + g.travel_from_start[j];
+    double arrive = std::min(direct, g.avail + min_start + g.min_in_travel[j]);
+    if (g.triangle) arrive = std::max(arrive, direct - g.slack);
+    g.earliest[static_cast<std::size_t>(j)] = std::max(g.start_time[j], arrive);
+  }
+}
+
+/// Moving graphs (docs/exact.md "Moving targets"): no fixed travel matrix,
+/// so no triangle test and no smallest incoming leg (min_in_travel stays 0);
+/// the earliest start of task j on any path is the direct intercept from the
+/// agent's start at avail (the set of points the agent can reach by time t is
+/// the ball of radius s (t - avail) around its start), minus the margin.
+void build_moving_bounds(AgentGraph& g, const std::vector<TaskIndex>& compatible) {
+  const Problem& problem = *g.problem;
+  const double s = problem.agent(g.agent).velocity;
+  double scale = std::max({1.0, std::abs(g.avail), g.has_return ? std::abs(g.return_by) : 0.0});
+  double kappa = 1.0;
+  for (const TaskIndex j : compatible) {
+    scale = std::max(scale, std::abs(g.end_time[j]) + g.duration[j]);
+    if (problem.moves(j)) {
+      const double v = problem.task_speed(j);
+      kappa = std::max(kappa, (s * s + v * v) / (s * s - v * v));
+    }
+  }
+  g.margin = kMovingMarginPerUlp * kappa * std::max(1, g.max_bundle) * scale;
+  g.earliest.assign(static_cast<std::size_t>(g.num_tasks), 0.0);
+  for (const TaskIndex j : compatible) {
+    const double direct = g.arrival(kNone, 0.0, g.avail, j) - g.margin;
+    g.earliest[static_cast<std::size_t>(j)] = std::max(g.start_time[j], std::max(g.avail, direct));
+  }
+}
+
 }  // namespace
 
 AgentGraph build_agent_graph(const Problem& problem, AgentIndex i) {
@@ -144,7 +251,10 @@ AgentGraph build_agent_graph(const Problem& problem, AgentIndex i) {
   const int n = problem.num_tasks();
   const auto nn = static_cast<std::size_t>(n);
   AgentGraph g;
+  g.problem = &problem;
   g.agent = i;
+  g.start_point = agent.start;
+  g.home_point = agent.home();
   g.max_bundle = problem.max_bundle();
   g.num_tasks = n;
   g.avail = agent.avail;
@@ -196,35 +306,12 @@ AgentGraph build_agent_graph(const Problem& problem, AgentIndex i) {
   for (TaskIndex j = 0; j < n; ++j) {
     if (problem.compatible(i, j)) compatible.push_back(j);
   }
-  for (const TaskIndex k : compatible) {
-    double best_t = std::numeric_limits<double>::infinity();
-    double best_f = std::numeric_limits<double>::infinity();
-    for (const TaskIndex m : compatible) {
-      if (m == k) continue;
-      best_t = std::min(best_t, g.tt(m, k));
-      best_f = std::min(best_f, g.leg(m, k));
-    }
-    g.min_in_travel[k] = std::isfinite(best_t) ? best_t : 0.0;
-    g.min_in_fuel[k] = std::isfinite(best_f) ? best_f : 0.0;
+  g.moving = std::any_of(compatible.begin(), compatible.end(), [&](TaskIndex j) { return problem.moves(j); });
+  if (g.moving) {
+    build_moving_bounds(g, compatible);
+  } else {
+    build_static_bounds(g, compatible);
   }
-  const double gap = triangle_gap(g, compatible);
-  g.triangle = std::isfinite(gap);
-  if (g.triangle) {
-    const int between = std::max(0, std::min(g.max_bundle, static_cast<int>(compatible.size())) - 1);
-    g.slack = between * (gap + rounding_allowance(g, compatible));
-  }
-  double min_start = std::numeric_limits<double>::infinity();
-  for (const TaskIndex m : compatible) min_start = std::min(min_start, g.travel_from_start[m]);
-  g.earliest.assign(nn, 0.0);
-  for (const TaskIndex j : compatible) {
-    // First leg >= min_start and last leg >= min_in_travel when j is not
-    // first; with the triangle measured, direct minus the slack.
-    const double direct = g.avail + g.travel_from_start[j];
-    double arrive = std::min(direct, g.avail + min_start + g.min_in_travel[j]);
-    if (g.triangle) arrive = std::max(arrive, direct - g.slack);
-    g.earliest[static_cast<std::size_t>(j)] = std::max(g.start_time[j], arrive);
-  }
-  g.problem = &problem;
   g.plain.assign(nn, 0);
   for (TaskIndex j = 0; j < n; ++j) {
     g.plain[static_cast<std::size_t>(j)] = problem.task(j).score.is_default() ? 1 : 0;

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "model/motion.hpp"
 #include "model/problem.hpp"
 
 namespace teamtask::exact {
@@ -64,6 +65,18 @@ struct AgentGraph {
   double slack = 0.0;
   /// Per task: a lower bound on its start time on any path of the agent.
   std::vector<double> earliest;
+  /// Some task the agent may perform moves (docs/spec.md §4): legs touching
+  /// a moving task are computed from the departure point and time
+  /// (model/motion.hpp), `triangle` is off, min_in_travel is 0, and the
+  /// lower bounds are the direct ones of the reachable set minus `margin`
+  /// (docs/exact.md "Moving targets"). False: every table and expression
+  /// is the static one.
+  bool moving = false;
+  /// Moving graphs: what a computed direct leg may exceed a computed detour
+  /// by through floating-point rounding (docs/exact.md "Moving targets").
+  double margin = 0.0;
+  Point start_point;  ///< the agent's start
+  Point home_point;   ///< the agent's home (return_to or start)
   /// The problem (for rewards other than the default exponential and re-timing).
   const Problem* problem = nullptr;
   /// Some task the agent may perform has a reward that can increase with
@@ -83,9 +96,32 @@ struct AgentGraph {
     const double fallback = min_in_travel[static_cast<std::size_t>(k)];
     return triangle ? std::max(fallback, tt(j, k) - slack) : fallback;
   }
-  /// Lower bound on the travel time from task k home, directly or through other tasks.
+  /// Lower bound on the travel time from task k home, directly or through
+  /// other tasks (moving graphs: the direct leg of a static task minus the
+  /// margin, 0 for a moving task, whose departure point is not known here).
   double home_bound(TaskIndex k) const {
+    if (moving) return problem->moves(k) ? 0.0 : std::max(0.0, travel_home[static_cast<std::size_t>(k)] - margin);
     return triangle ? std::max(0.0, travel_home[static_cast<std::size_t>(k)] - slack) : 0.0;
+  }
+  /// Earliest time the agent can be at task k when it leaves task `from`
+  /// (started at from_time, finished at ready; kNone: its start at avail):
+  /// the static tables, or the intercept (model/motion.hpp) when a moving
+  /// task is involved. Not clamped to k's window.
+  double arrival(TaskIndex from, double from_time, double ready, TaskIndex k) const {
+    if (from == kNone) {
+      return problem->moves(k) ? arrival_time(*problem, agent, start_point, ready, k)
+                               : ready + travel_from_start[static_cast<std::size_t>(k)];
+    }
+    if (problem->moves(from) || problem->moves(k)) {
+      return arrival_time(*problem, agent, departure_point(*problem, from, from_time), ready, k);
+    }
+    return ready + tt(from, k);
+  }
+  /// Time the agent is home when it leaves task `last` (started at time,
+  /// finished at ready) directly.
+  double home_arrival(TaskIndex last, double time, double ready) const {
+    if (!problem->moves(last)) return ready + travel_home[static_cast<std::size_t>(last)];
+    return ready + problem->distance(departure_point(*problem, last, time), home_point) / problem->agent(agent).velocity;
   }
   /// Reward of task k started at t (when retime: its envelope, an upper
   /// bound on the reward of any start time >= t, non-increasing in t).
@@ -112,6 +148,17 @@ bool earliest_times_exact(const Problem& problem, AgentIndex i);
 /// for every agent, the tasks it may perform all have non-increasing rewards or
 /// all have piecewise-linear rewards (the kinds `exact` and `lp-bound` solve exactly).
 void require_exact_scores(const Problem& problem, const std::string& method);
+
+/// With moving targets (docs/exact.md "Moving targets"): throws UnsupportedError
+/// naming `method` and the reason for the path fuel model (a later start can
+/// save fuel, so earliest times are not exact).
+void require_moving_fuel(const Problem& problem, const std::string& method);
+
+/// With moving targets: require_moving_fuel, and every task an agent that
+/// may serve a moving task may perform has a non-increasing reward (the
+/// exact re-timing assumes fixed separations); else UnsupportedError naming
+/// the task, the agent and the moving task.
+void require_exact_moving(const Problem& problem, const std::string& method);
 
 /// "linear (slope -0.5)", "revisit (gaussian)", ...: a task's score kind for messages.
 std::string describe_score(const Task& task);

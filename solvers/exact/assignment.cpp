@@ -3,6 +3,7 @@
 #include <optional>
 
 #include "model/error.hpp"
+#include "model/motion.hpp"
 #include "scoring/path_score.hpp"
 #include "solvers/exact/agent_graph.hpp"
 #include "solvers/exact/deadline.hpp"
@@ -16,6 +17,32 @@
 namespace teamtask::exact {
 namespace detail {
 
+namespace {
+
+/// The best start time of moving task j (rising reward, constant fuel) as
+/// agent i's only task: the closed form on [lo, hi], lo = max(start, the
+/// intercept from the agent's start at avail), hi = min(end, the latest
+/// departure for home by return_by - duration). Every time in between is
+/// feasible: the way home from p_j(f) at f arrives later for a later f
+/// (FIFO), and the constant model's fuel does not depend on the time
+/// (docs/exact.md "Moving targets"). nullopt when infeasible.
+std::optional<std::vector<double>> best_moving_time(const Problem& problem, AgentIndex i, TaskIndex j) {
+  const Agent& a = problem.agent(i);
+  const Task& t = problem.task(j);
+  const double lo = std::max(t.start, arrival_time(problem, i, a.start, a.avail, j));
+  if (lo > t.end + kTimeTolerance) return std::nullopt;
+  double hi = t.end;
+  if (a.return_by) {
+    const double latest = latest_departure(problem, i, j, a.home(), *a.return_by) - t.duration;
+    if (lo > latest + kTimeTolerance) return std::nullopt;
+    hi = std::min(hi, latest);
+  }
+  hi = std::max(lo, hi);
+  return std::vector<double>{timing::best_time(t, lo, hi, timing::TimingSolver::closed_form).time};
+}
+
+}  // namespace
+
 std::vector<Column> single_task_columns(const Problem& problem) {
   std::vector<Column> columns;
   for (AgentIndex i = 0; i < problem.num_agents(); ++i) {
@@ -25,6 +52,8 @@ std::vector<Column> single_task_columns(const Problem& problem) {
       std::optional<std::vector<double>> times;
       if (problem.reward_non_increasing(j)) {
         times = scoring::earliest_times(problem, i, path);
+      } else if (problem.moves(j)) {
+        times = best_moving_time(problem, i, j);
       } else if (const auto chain = timing::make_chain(problem, i, path)) {
         // The best time in [earliest arrival, min(end, latest return)]:
         // exact by the closed form (require_assignment checked it exists).
@@ -42,7 +71,7 @@ std::vector<Column> single_task_columns(const Problem& problem) {
 }
 
 void require_assignment(const Problem& problem, const std::string& method) {
-  require_static_targets(problem, method);
+  require_moving_fuel(problem, method);
   if (problem.max_bundle() != 1) {
     throw UnsupportedError("max_bundle", "method '" + method + "' solves only max_bundle = 1 (one task per agent); " +
                            "this instance has max_bundle = " + std::to_string(problem.max_bundle()) +

@@ -98,9 +98,20 @@ void throw_if_stopped(const Deadline& deadline, const std::string& method) {
   }
 }
 
+/// SGA's solution; on moving targets SGA does not accept (yet), the empty one:
+/// the start solution is a convenience, never part of a proof.
+Solution start_solution(const Problem& problem) {
+  try {
+    return sga::solve(problem);
+  } catch (const UnsupportedError&) {
+    if (!problem.has_moving_tasks()) throw;
+    return to_solution(problem, {}, "sga");
+  }
+}
+
 Context start(const Problem& problem, const Options& /*options*/) {
   Context ctx;
-  ctx.incumbent = sga::solve(problem);
+  ctx.incumbent = start_solution(problem);
   ctx.graphs.reserve(static_cast<std::size_t>(problem.num_agents()));
   for (AgentIndex i = 0; i < problem.num_agents(); ++i) {
     ctx.graphs.push_back(build_agent_graph(problem, i));
@@ -214,7 +225,7 @@ void record_limits(Solution& out, const Options& options, const Context& ctx) {
 }  // namespace detail
 
 Solution solve(const Problem& problem, const Options& options) {
-  require_static_targets(problem, "exact");
+  require_exact_moving(problem, "exact");
   require_exact_scores(problem, "exact");
   detail::check(options);
   const Deadline deadline = detail::make_deadline(options);

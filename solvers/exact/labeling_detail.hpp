@@ -69,12 +69,23 @@ class BitStore {
 /// no longer return home in time.
 inline bool extend(const AgentGraph& g, std::span<const double> pi, const Label* from, int from_index,
                    TaskIndex k, Label& out) {
-  const double travel = from == nullptr ? g.travel_from_start[k] : g.tt(from->last, k);
   const double ready = from == nullptr ? g.avail : from->ready;
-  const double t = std::max(g.start_time[k], ready + travel);
+  double arrive = 0.0;
+  if (g.moving) {
+    arrive = g.arrival(from == nullptr ? kNone : from->last, from == nullptr ? 0.0 : from->time, ready, k);
+  } else {
+    const double travel = from == nullptr ? g.travel_from_start[k] : g.tt(from->last, k);
+    arrive = ready + travel;
+  }
+  const double t = std::max(g.start_time[k], arrive);
   if (late(t, g.end_time[k])) return false;
   const double finish = t + g.duration[k];
-  if (g.has_return && late(finish + g.home_bound(k), g.return_by)) return false;
+  if (g.has_return) {
+    // Moving graphs: the direct way home from k's departure point bounds
+    // every way home (docs/exact.md "Moving targets").
+    const double home = g.moving ? g.home_arrival(k, t, finish) - g.margin : finish + g.home_bound(k);
+    if (late(home, g.return_by)) return false;
+  }
   const double fuel = (!g.path_fuel || from == nullptr) ? g.task_fuel[k] : g.leg(from->last, k);
   const double gain = g.reward(k, t) - fuel;
   out.parent = from_index;
@@ -92,13 +103,21 @@ inline bool extend(const AgentGraph& g, std::span<const double> pi, const Label*
 
 /// Closing the path at `l`: feasible when home is reached by return_by.
 inline bool can_close(const AgentGraph& g, const Label& l) {
+  if (g.moving) return !g.has_return || !late(g.home_arrival(l.last, l.time, l.ready), g.return_by);
   return !g.has_return || !late(l.ready + g.travel_home[l.last], g.return_by);
 }
 /// Fuel of the return leg (path model with return_by), else 0.
 inline double closing_fuel(const AgentGraph& g, const Label& l) { return g.home_fuel[l.last]; }
 
 /// Lower bound on the start time of task m if it follows `l` (possibly after others).
+/// Moving graphs: the direct intercept from l's departure point and time
+/// minus the margin (the reachable set grows at the agent's speed, docs/exact.md
+/// "Moving targets"), never below l.ready.
 inline double earliest_next(const AgentGraph& g, const Label& l, TaskIndex m) {
+  if (g.moving) {
+    const double direct = g.arrival(l.last, l.time, l.ready, m) - g.margin;
+    return std::max(g.start_time[m], std::max(l.ready, direct));
+  }
   return std::max(g.start_time[m], l.ready + g.travel_bound(l.last, m));
 }
 

@@ -11,7 +11,7 @@
 namespace teamtask::exact {
 
 Solution lp_bound(const Problem& problem, const Options& options) {
-  require_static_targets(problem, "lp-bound");
+  require_exact_moving(problem, "lp-bound");
   require_exact_scores(problem, "lp-bound");
   detail::check(options);
   const Deadline deadline = detail::make_deadline(options);

@@ -55,10 +55,16 @@ exact::Options to_exact(const ExactOptions& o, const RunContext& context) {
 }
 
 Accepts exact_accepts() {
-  return {.score_kinds =
+  return {.moving_targets = true,
+          .fuel_models = "constant, path (path: static targets only)",
+          .score_kinds =
               "per agent, rewards that never increase in their windows (any kind) or piecewise "
-              "linear rewards (docs/exact.md \"Score kinds\")",
-          .check = exact::require_exact_scores};
+              "linear rewards (docs/exact.md \"Score kinds\"); an agent that may serve a moving "
+              "target: rewards that never increase (docs/exact.md \"Moving targets\")",
+          .check = [](const Problem& problem, const std::string& method) {
+            exact::require_exact_moving(problem, method);
+            exact::require_exact_scores(problem, method);
+          }};
 }
 
 }  // namespace
@@ -69,6 +75,8 @@ std::vector<Method> register_exact() {
   add_time_limit(*assignment_set);
   add_threads(*assignment_set);
   Accepts assignment_accepts{
+      .moving_targets = true,
+      .fuel_models = "constant, path (path: static targets only)",
       .score_kinds = "rewards non-increasing in their windows, piecewise linear, or gaussian "
                      "revisit with one peak; max_bundle = 1 only",
       .check = exact::detail::require_assignment};

@@ -51,15 +51,23 @@ double optimistic_score(const AgentGraph& g, const std::vector<TaskIndex>& order
 
 bool feasible_at_earliest_times(const AgentGraph& g, const std::vector<TaskIndex>& order) {
   double t = g.avail;
+  double tau = 0.0;  // start time of prev
   TaskIndex prev = kNone;
   for (const TaskIndex j : order) {
     const auto uj = static_cast<std::size_t>(j);
-    const double arrive = prev == kNone ? t + g.travel_from_start[uj] : t + g.tt(prev, j);
+    double arrive = 0.0;
+    if (g.moving) {
+      arrive = g.arrival(prev, tau, t, j);
+    } else {
+      arrive = prev == kNone ? t + g.travel_from_start[uj] : t + g.tt(prev, j);
+    }
     const double start = std::max(g.start_time[uj], arrive);
     if (late(start, g.end_time[uj])) return false;
     t = start + g.duration[uj];
+    tau = start;
     prev = j;
   }
+  if (g.moving && g.has_return && prev != kNone) return !late(g.home_arrival(prev, tau, t), g.return_by);
   return !(g.has_return && prev != kNone &&
            late(t + g.travel_home[static_cast<std::size_t>(prev)], g.return_by));
 }

@@ -94,13 +94,19 @@ TEST(Oracle, EmptyInstances) {
   EXPECT_EQ(s.plans.size(), 1U);
 }
 
-TEST(Oracle, RefusesMovingTargets) {
+TEST(Oracle, MovingTargetAsFastAsTheAgentIsNotServed) {
+  // docs/spec.md §4: s_i^2 > |v_j|^2 or the pair is incompatible; the
+  // constant fuel model is accepted with moving targets, path is not.
   Problem::Data d{.name = "moving", .max_bundle = 1};
   d.agents.push_back(Agent{.id = 0, .type = "quad", .velocity = 1});
   d.tasks.push_back(Task{.id = 0, .type = "t", .value = 1, .end = 10, .vel = Point{1, 0, 0}});
   const Problem p(d);
-  EXPECT_THROW(exact::solve(p), UnsupportedError);
-  EXPECT_THROW(exact::lp_bound(p), UnsupportedError);
+  EXPECT_EQ(exact::solve(p).status, Status::optimal);
+  EXPECT_EQ(exact::solve(p).objective, 0.0);
+  EXPECT_EQ(*exact::lp_bound(p).bound, 0.0);
+  d.fuel_model = FuelModel::path;
+  EXPECT_THROW(exact::solve(Problem(d)), UnsupportedError);
+  EXPECT_THROW(exact::lp_bound(Problem(d)), UnsupportedError);
 }
 
 }  // namespace
