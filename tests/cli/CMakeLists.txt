@@ -13,7 +13,8 @@ foreach(scenario help_exits_0 compatibility_unused_types usage_error_exits_2 unk
     cbba_no_stale_release non_finite_objective_is_an_error
     deep_json_refused magnitude_limits integer_options_strict solver_refusals_name_path
     method_flags_from_registry
-    input_size_limit memory_linear_in_agents external_solve_verifies campaign_external_mixed)
+    input_size_limit memory_linear_in_agents external_solve_verifies campaign_external_mixed
+    exact_moving_targets)
   add_test(NAME cli.${scenario} COMMAND bash ${CLI_TEST} ${scenario})
   set_tests_properties(cli.${scenario} PROPERTIES ENVIRONMENT "${CLI_ENV}" TIMEOUT 120)
 endforeach()

@@ -666,6 +666,7 @@ PY
     expect 2 "$TEAMTASK" solve "$work/score.json" --method exact --out "$work/s.json"
     grep -q "score.json: tasks\[1\].score: method 'exact' does not support task 2" "$work/out" || { cat "$work/out"; fail "score not named"; }
     for m in sga cbba cnp exact lp-bound; do
+      "$TEAMTASK" methods --options $m | grep -q 'moving targets: no' || continue  # accepted now
       expect 2 "$TEAMTASK" solve "$work/moving.json" --method $m --out "$work/s.json"
       grep -q "moving.json: tasks\[1\].vx: method '$m' does not support moving targets" "$work/out" || { cat "$work/out"; fail "$m: moving task not named"; }
     done
@@ -699,6 +700,34 @@ PY
     [ "$(wc -l <"$work/out")" -eq 1 ] || { cat "$work/out"; fail "expected one message line"; }
     [ ! -e "$work/s.json" ] || fail "output written for bad input"
     [ -z "$(ls -A "$work" | grep -v '^out$')" ] || fail "temporary files left behind" ;;
+  exact_moving_targets)
+    # docs/exact.md "Moving targets": constant fuel solved and verified;
+    # path fuel, and a rising reward for an agent that may serve a moving
+    # target, refused with the reason (exit 2, nothing written).
+    python3 - "$work" <<'PY'
+import json, sys
+agent = lambda i, x: {"id": i, "type": "a", "avail": 0, "x": x, "y": 0, "z": 0, "velocity": 10, "fuel": 0.01}
+task = lambda i, x, **kw: dict({"id": i, "type": "t", "value": 10, "start": 0, "end": 1000, "duration": 1,
+                                 "x": x, "y": 0, "z": 0, "discount": 0.001}, **kw)
+base = {"format": "teamtask-instance/1", "name": "m", "max_bundle": 1, "fuel_model": "constant",
+        "agents": [agent(1, 0), agent(0, 50)], "tasks": [task(5, 10, vx=-2, vy=1, vz=0), task(2, 20, vx=3, vy=0, vz=0)]}
+def save(name, **changes):
+    json.dump(dict(base, **changes), open(sys.argv[1] + "/" + name, "w"))
+save("moving.json")
+save("path.json", fuel_model="path")
+save("rising.json", max_bundle=2, tasks=[task(5, 10, vx=-2, vy=1, vz=0), task(2, 20, score={"kind": "linear", "slope": -0.01})])
+PY
+    for m in exact lp-bound assignment; do
+      expect 0 "$TEAMTASK" solve "$work/moving.json" --method $m --out "$work/$m.sol"
+      expect 0 "$TEAMTASK" verify "$work/moving.json" "$work/$m.sol"
+      expect 2 "$TEAMTASK" solve "$work/path.json" --method $m --out "$work/s.json"
+      grep -q "path.json: fuel_model: method '$m' does not support the path fuel model with moving targets (task 2 moves)" "$work/out" || { cat "$work/out"; fail "$m: path fuel not refused"; }
+    done
+    for m in exact lp-bound; do
+      expect 2 "$TEAMTASK" solve "$work/rising.json" --method $m --out "$work/s.json"
+      grep -q "rising.json: tasks\[1\].score: method '$m' does not support task 2's linear (slope -0.01) score for agent 0, who may serve moving task 5" "$work/out" || { cat "$work/out"; fail "$m: rising reward not refused"; }
+    done
+    [ ! -e "$work/s.json" ] || fail "output written for a refused instance" ;;
   *) fail "unknown scenario $scenario" ;;
 esac
 echo "PASS: $scenario"

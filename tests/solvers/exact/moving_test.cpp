@@ -106,6 +106,7 @@ TEST_P(MovingOracle, ExactEqualsBruteForce) {
     ASSERT_TRUE(s.bound.has_value());
     EXPECT_GE(*s.bound, optimum - tol(optimum));
     EXPECT_EQ(moving::check(p, s), "");
+    EXPECT_EQ(violation(p, s), "");  // the checker's own pursuit code
   }
   EXPECT_GT(nonzero, 60);  // the instances are not trivially empty
 }
@@ -160,6 +161,7 @@ TEST(Moving, AssignmentEqualsBruteForce) {
     EXPECT_NEAR(cbc.objective, optimum, tol(optimum));
     EXPECT_EQ(moving::check(p, flow), "");
     EXPECT_EQ(moving::check(p, cbc), "");
+    EXPECT_EQ(violation(p, flow), "");
     if (seed % 2 == 1) {
       EXPECT_NEAR(exact::solve(p).objective, optimum, tol(optimum));
     }

@@ -175,12 +175,13 @@ TEST(Registry, BadOptionsNameTheMethodAndTheOption) {
 }
 
 TEST(Registry, RefusalsNameTheFileAndTheReason) {
-  // Moving targets: every method refuses them, in one form.
+  // Moving targets: every method that does not accept them refuses them, in one form.
   Problem::Data data = small().data();
   data.tasks[1].vel = Point{1.0, 0.0, 0.0};
   const Problem moving(data);
   for (const MethodInfo& m : list()) {
     SCOPED_TRACE(m.name);
+    if (m.accepts.find("moving targets: yes") != std::string::npos) continue;
     try {
       solve(moving, m.name, required_samples(m), {.instance_file = "moving.json"});
       ADD_FAILURE() << "not refused";
