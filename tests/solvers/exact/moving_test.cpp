@@ -15,6 +15,12 @@
 #include "solvers/exact/exact.hpp"
 #include "solvers/sga/sga.hpp"
 #include "tiny.hpp"
+#ifdef TEAMTASK_TEST_CBBA
+#include "solvers/cbba/cbba.hpp"
+#endif
+#ifdef TEAMTASK_TEST_CNP
+#include "solvers/cnp/cnp.hpp"
+#endif
 
 namespace teamtask::testing {
 namespace {
@@ -194,6 +200,20 @@ TEST(Moving, ZeroVelocityGivesTheStaticResultsExactly) {
   }
 }
 
+/// Compares `run`'s solution with the proved optimum `s` when the method
+/// accepts the instance; returns whether it did.
+bool not_above(const Problem& p, const Solution& s, const char* name, const std::function<Solution()>& run) {
+  try {
+    const Solution h = run();
+    EXPECT_EQ(moving::check(p, h), "") << name;
+    EXPECT_EQ(violation(p, h), "") << name;
+    EXPECT_LE(h.objective, s.objective + tol(s.objective)) << name;
+    return true;
+  } catch (const UnsupportedError&) {
+    return false;  // the method does not take moving targets (yet)
+  }
+}
+
 TEST(Moving, NoHeuristicAboveTheProvedOptimum) {
   int compared = 0;
   for (std::uint64_t seed = 1; seed <= 40; ++seed) {
@@ -201,16 +221,15 @@ TEST(Moving, NoHeuristicAboveTheProvedOptimum) {
     SCOPED_TRACE(p.name());
     const Solution s = exact::solve(p, {.time_limit_s = 30.0});
     ASSERT_EQ(s.status, Status::optimal);
-    try {
-      const Solution h = sga::solve(p);
-      EXPECT_EQ(moving::check(p, h), "");
-      EXPECT_LE(h.objective, s.objective + tol(s.objective));
-      ++compared;
-    } catch (const UnsupportedError&) {
-      // SGA without moving targets: nothing to compare.
-    }
+    compared += not_above(p, s, "sga", [&] { return sga::solve(p); }) ? 1 : 0;
+#ifdef TEAMTASK_TEST_CBBA
+    compared += not_above(p, s, "cbba", [&] { return cbba::solve(p); }) ? 1 : 0;
+#endif
+#ifdef TEAMTASK_TEST_CNP
+    compared += not_above(p, s, "cnp", [&] { return cnp::solve(p); }) ? 1 : 0;
+#endif
   }
-  if (compared == 0) GTEST_SKIP() << "sga does not accept moving targets in this build";
+  if (compared == 0) GTEST_SKIP() << "no heuristic of this build accepts moving targets";
 }
 
 TEST(Moving, RefusesPathFuel) {
