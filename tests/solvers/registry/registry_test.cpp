@@ -175,18 +175,20 @@ TEST(Registry, BadOptionsNameTheMethodAndTheOption) {
 }
 
 TEST(Registry, RefusalsNameTheFileAndTheReason) {
-  // Moving targets: every method that declares "moving targets: no"
-  // refuses them, in one form; sga, cbba, cnp and external accept them.
+  // Moving targets with the path fuel model: the methods whose Accepts line
+  // says "path: static targets only" refuse them, in one form; sga, cbba,
+  // cnp and external accept moving targets under both fuel models.
   Problem::Data data = small().data();
+  data.fuel_model = FuelModel::path;
+  data.max_bundle = 1;  // assignment's own limit would come first otherwise
   data.tasks[1].vel = Point{1.0, 0.0, 0.0};
   const Problem moving(data);
   for (const MethodInfo& m : list()) {
     SCOPED_TRACE(m.name);
-    const bool accepted = m.accepts.find("moving targets: yes") != std::string::npos;
-    if (m.name == "sga" || m.name == "cbba" || m.name == "cnp" || m.name == "external") {
-      EXPECT_TRUE(accepted);
-    }
-    if (accepted) continue;
+    EXPECT_NE(m.accepts.find("moving targets: yes"), std::string::npos);
+    const bool refuses = m.accepts.find("path: static targets only") != std::string::npos;
+    EXPECT_EQ(refuses, m.name == "exact" || m.name == "lp-bound" || m.name == "assignment");
+    if (!refuses) continue;
     try {
       solve(moving, m.name, required_samples(m), {.instance_file = "moving.json"});
       ADD_FAILURE() << "not refused";
