@@ -668,7 +668,7 @@ PY
     grep -q "score.json: tasks\[1\].score: method 'exact' does not support task 2" "$work/out" || { cat "$work/out"; fail "score not named"; }
     for m in exact lp-bound; do  # path fuel with moving targets (docs/moving.md, "Fuel")
       expect 2 "$TEAMTASK" solve "$work/moving-path.json" --method $m --out "$work/s.json"
-      grep -q "moving-path.json: tasks\[1\].vx: method '$m' does not support moving targets" "$work/out" || { cat "$work/out"; fail "$m: moving task not named"; }
+      grep -q "moving-path.json: fuel_model: method '$m' does not support the path fuel model with moving targets (task 2 moves)" "$work/out" || { cat "$work/out"; fail "$m: path fuel with a moving task not named"; }
     done
     for m in sga cbba cnp exact lp-bound; do  # these accept moving targets (docs/spec.md §4)
       expect 0 "$TEAMTASK" solve "$work/moving.json" --method $m --out "$work/m.json"

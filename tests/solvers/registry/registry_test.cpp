@@ -193,9 +193,10 @@ TEST(Registry, RefusalsNameTheFileAndTheReason) {
       solve(moving, m.name, required_samples(m), {.instance_file = "moving.json"});
       ADD_FAILURE() << "not refused";
     } catch (const UnsupportedError& e) {
-      EXPECT_EQ(e.path(), "tasks[1].vx");
-      EXPECT_EQ(std::string(e.what()).rfind("moving.json: tasks[1].vx: method '" + m.name +
-                                                "' does not support moving targets", 0),
+      EXPECT_EQ(e.path(), "fuel_model");
+      EXPECT_EQ(std::string(e.what()).rfind("moving.json: fuel_model: method '" + m.name +
+                                                "' does not support the path fuel model with moving targets",
+                                            0),
                 0U)
           << e.what();
     }
