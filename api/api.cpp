@@ -72,10 +72,14 @@ Problem generate(const std::string& family, int agents, int tasks, std::uint64_t
       text.distance_round = value;
     } else if (key == "distance-decimals") {
       text.distance_decimals = integer_param(key, value);
+    } else if (key == "moving") {
+      text.moving = value;
+    } else if (key == "target-speed") {
+      text.target_speed = value;
     } else {
       throw InputError("generate: unknown parameter '" + raw_key +
                        "' (expected max_bundle, network, profile, fuel_model, score, "
-                       "distance_round or distance_decimals)");
+                       "distance_round, distance_decimals, moving or target_speed)");
     }
   }
   cli::apply_generator_text(text, options);

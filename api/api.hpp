@@ -26,7 +26,7 @@ const char* version();
 /// A generated instance, as `teamtask generate --family F --agents N --tasks M
 /// --seed S` with the further flags in `params` (without the dashes; '_' may
 /// stand for '-'): max-bundle, network, profile, fuel-model, score,
-/// distance-round, distance-decimals. Byte-identical to the CLI's for the
+/// distance-round, distance-decimals, moving, target-speed. Byte-identical to the CLI's for the
 /// same arguments. Throws InputError with the CLI's message.
 Problem generate(const std::string& family, int agents, int tasks, std::uint64_t seed = 1,
                  const std::map<std::string, std::string>& params = {});

@@ -89,6 +89,13 @@ void add_generate(CLI::App& app) {
   cmd->add_option("--distance-decimals", args->text.distance_decimals,
                   "Digits kept after the decimal point by --distance-round (0..9)")
       ->default_val(0);
+  cmd->add_option("--moving", args->text.moving,
+                  "Fraction of the tasks that move, in [0, 1] (docs/instances.md, \"Moving targets\"); "
+                  "the rest of the instance is that of --moving 0")
+      ->default_val("0");
+  cmd->add_option("--target-speed", args->text.target_speed,
+                  "Speed range LO:HI (m/s) of the moving tasks (default: the family's, below its "
+                  "agent speeds)");
   cmd->add_option("--out,-o", args->out, "Output file (or folder when --count > 1)")->required();
   cmd->callback([args] { run_generate(*args); });
 }

@@ -1,9 +1,54 @@
 #include "cli/generator_text.hpp"
 
+#include <charconv>
+#include <cmath>
+
 #include "cli/arguments.hpp"
 #include "model/error.hpp"
 
 namespace teamtask::cli {
+namespace {
+
+/// The whole of `text` as a finite decimal number, or nullopt.
+std::optional<double> finite_number(const std::string& text) {
+  double v = 0.0;
+  const char* last = text.data() + text.size();
+  const auto [end, ec] = std::from_chars(text.data(), last, v);
+  if (text.empty() || ec != std::errc{} || end != last || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+/// --moving and --target-speed (docs/instances.md, "Moving targets").
+void apply_moving(const GeneratorText& text, instances::GeneratorOptions& o) {
+  if (!text.moving.empty()) {
+    const auto fraction = finite_number(text.moving);
+    if (!fraction || *fraction < 0.0 || *fraction > 1.0) {
+      throw InputError("--moving: expected the fraction of moving tasks, a number in [0, 1], got '" +
+                       text.moving + "'");
+    }
+    o.moving = *fraction == 0.0 ? 0.0 : *fraction;  // "-0" is no moving target
+  }
+  if (!text.target_speed.empty()) {
+    const std::size_t colon = text.target_speed.find(':');
+    const auto lo = colon == std::string::npos ? std::nullopt
+                                               : finite_number(text.target_speed.substr(0, colon));
+    const auto hi = colon == std::string::npos ? std::nullopt
+                                               : finite_number(text.target_speed.substr(colon + 1));
+    if (!lo || !hi || *lo < 0.0 || *lo > *hi || *hi > limits::kVelocity) {
+      throw InputError("--target-speed: expected LO:HI, target speeds in m/s with 0 <= LO <= HI <= 1e9, got '" +
+                       text.target_speed + "'");
+    }
+    if (!(o.moving > 0.0)) throw InputError("--target-speed: only meaningful with --moving > 0");
+    o.target_speed = instances::SpeedRange{.lo = *lo == 0.0 ? 0.0 : *lo, .hi = *hi == 0.0 ? 0.0 : *hi};
+  }
+  if (o.moving > 0.0 && o.distance.round != Rounding::none) {
+    throw InputError("--moving: moving targets cannot be combined with --distance-round " +
+                     text.distance_round + " (docs/spec.md §4: rounded legs are defined between fixed "
+                     "points only); drop one of the two");
+  }
+}
+
+}  // namespace
 
 void apply_generator_text(const GeneratorText& text, instances::GeneratorOptions& o) {
   const auto family = instances::parse_family(text.family);
@@ -39,6 +84,7 @@ void apply_generator_text(const GeneratorText& text, instances::GeneratorOptions
   }
   o.distance.decimals = text.distance_decimals;
   if (text.max_bundle != 0) o.max_bundle = text.max_bundle;
+  apply_moving(text, o);
   if (const auto problems = o.validate(); !problems.empty()) throw InputError(problems.front());
 }
 

@@ -18,6 +18,8 @@ struct GeneratorText {
   std::string distance_round = "none";
   int distance_decimals = 0;
   int max_bundle = 0;                 ///< 0: the family's default
+  std::string moving;                 ///< fraction of moving tasks in [0, 1]; empty: none
+  std::string target_speed;           ///< "LO:HI" (m/s); empty: the family's default
 };
 
 /// Sets the fields of `options` that `text` names and validates the whole

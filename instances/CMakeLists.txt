@@ -3,6 +3,7 @@ add_library(teamtask_instances
   rng.cpp
   profiles.cpp
   sampling.cpp
+  moving.cpp
   networks.cpp
   generate.cpp
   scores.cpp

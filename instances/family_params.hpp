@@ -80,6 +80,9 @@ struct FamilyParams {
   int position_decimals = 1;           ///< grid of positions: 10^-k m
   int time_decimals = 1;               ///< grid of times and durations: 10^-k s
   int default_max_bundle = 4;          ///< L_t when the user gives none
+  /// Speeds of moving targets when none are given: below every agent
+  /// speed of the family (docs/instances.md, "Moving targets").
+  Range target_speed;
 };
 
 /// The parameters of `family` under `profile` (profiles.cpp).
@@ -107,6 +110,11 @@ std::vector<Task> make_tasks(const FamilyParams& p, int m, Rng& rng);
 /// byte-identical to those of earlier versions.
 std::optional<std::map<std::string, std::vector<std::string>>> used_compatibility(
     const FamilyParams& p, const std::vector<Task>& tasks);
+
+/// Gives round(fraction * N_t) of `tasks` a horizontal velocity (vz = 0) of
+/// speed U[speed.lo, speed.hi] and a direction uniform on the circle, every
+/// draw from `rng` (moving.cpp); the other tasks and fields are untouched.
+void make_moving(std::vector<Task>& tasks, double fraction, const SpeedRange& speed, Rng& rng);
 
 /// The `network` (docs/spec.md §1) object for the requested shape over agent ids 0..n-1
 /// (networks.cpp). `rng` is used by the random tree only.

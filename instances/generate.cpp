@@ -4,6 +4,7 @@
 #include "instances/generate.hpp"
 
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
@@ -34,7 +35,15 @@ constexpr std::array<std::pair<NetworkShape, const char*>, 6> kShapes{{
 
 /// Independent random streams of one seed, so that e.g. changing the number
 /// of tasks leaves the agents unchanged (rng.hpp, Rng(seed, stream)).
-enum Stream : std::uint64_t { kAgentStream = 1, kTaskStream = 2, kNetworkStream = 3, kScoreStream = 4 };
+/// The moving targets have a stream of their own, so that the static part of
+/// an instance is the same with and without them.
+enum Stream : std::uint64_t {
+  kAgentStream = 1,
+  kTaskStream = 2,
+  kNetworkStream = 3,
+  kScoreStream = 4,
+  kMovingStream = 5,
+};
 
 /// Sizes beyond these are almost certainly typing mistakes.
 constexpr int kMaxAgents = 100000;
@@ -49,6 +58,17 @@ const char* rounding_name(Rounding r) {
   return "?";
 }
 
+/// Shortest text that reads back as exactly `v` (names and provenance).
+std::string number_text(double v) {
+  char buffer[64];
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
+  return ec == std::errc{} ? std::string(buffer, end) : std::string("nan");
+}
+
+SpeedRange resolved_speed(const GeneratorOptions& o) {
+  return o.target_speed.value_or(default_target_speed(o.family, o.profile));
+}
+
 std::string instance_name(const GeneratorOptions& o) {
   std::string name = std::string(to_string(o.family)) + "-a" + std::to_string(o.agents) + "-t" +
                      std::to_string(o.tasks) + "-s" + std::to_string(o.seed);
@@ -56,6 +76,13 @@ std::string instance_name(const GeneratorOptions& o) {
   if (o.score != ScoreMode::exponential) name += std::string("-") + to_string(o.score);
   if (o.distance.round != Rounding::none) {
     name += std::string("-") + rounding_name(o.distance.round) + std::to_string(o.distance.decimals);
+  }
+  if (o.moving > 0.0) {
+    name += "-mv" + number_text(o.moving);
+    const SpeedRange speed = resolved_speed(o);
+    if (speed != default_target_speed(o.family, o.profile)) {
+      name += "-ts" + number_text(speed.lo) + "-" + number_text(speed.hi);
+    }
   }
   return name;
 }
@@ -74,11 +101,21 @@ std::string provenance(const GeneratorOptions& o, int max_bundle) {
     json += ",\"distance\":{\"round\":\"" + std::string(rounding_name(o.distance.round)) +
             "\",\"decimals\":" + std::to_string(o.distance.decimals) + "}";
   }
+  if (o.moving > 0.0) {
+    const SpeedRange speed = resolved_speed(o);
+    json += ",\"moving\":" + number_text(o.moving) + ",\"target_speed\":[" +
+            number_text(speed.lo) + "," + number_text(speed.hi) + "]";
+  }
   json += ",\"generator\":\"teamtask-instances/1\"}";
   return json;
 }
 
 }  // namespace
+
+SpeedRange default_target_speed(Family family, Profile profile) {
+  const detail::Range r = detail::family_params(family, profile).target_speed;
+  return {.lo = r.lo, .hi = r.hi};
+}
 
 const char* to_string(Family f) {
   for (const auto& [family, name] : kFamilies) {
@@ -150,6 +187,24 @@ std::vector<std::string> GeneratorOptions::validate() const {
     problems.push_back("distance.decimals: expected 0..9 digits after the decimal point, got " +
                        std::to_string(distance.decimals));
   }
+  if (!(std::isfinite(moving) && moving >= 0.0 && moving <= 1.0)) {
+    problems.push_back("moving: expected a fraction of moving tasks in [0, 1], got " +
+                       number_text(moving));
+  }
+  if (target_speed) {
+    const SpeedRange& v = *target_speed;
+    if (!(std::isfinite(v.lo) && std::isfinite(v.hi) && v.lo >= 0.0 && v.lo <= v.hi &&
+          v.hi <= limits::kVelocity)) {
+      problems.push_back("target_speed: expected speeds 0 <= LO <= HI <= 1e9 m/s, got " +
+                         number_text(v.lo) + ":" + number_text(v.hi));
+    } else if (!(moving > 0.0)) {
+      problems.push_back("target_speed: only meaningful with a moving fraction > 0");
+    }
+  }
+  if (moving > 0.0 && distance.round != Rounding::none) {
+    problems.push_back("moving: distance rounding is not defined for moving targets "
+                       "(docs/spec.md §4); use moving targets or distance rounding, not both");
+  }
   if (fuel_model != FuelModel::constant && fuel_model != FuelModel::path) {
     problems.push_back("fuel_model: expected constant or path");
   }
@@ -178,6 +233,10 @@ Problem generate(const GeneratorOptions& options) {
   Rng score_rng(options.seed, kScoreStream);
   detail::draw_scores(data.tasks, options.score, score_rng);
   data.compatibility = detail::used_compatibility(params, data.tasks);
+  if (options.moving > 0.0) {
+    Rng moving_rng(options.seed, kMovingStream);
+    detail::make_moving(data.tasks, options.moving, resolved_speed(options), moving_rng);
+  }
   data.distance = options.distance;
   data.network = detail::make_network(options.network, options.agents, options.range, network_rng);
   data.extensions["x-generator"] = provenance(options, data.max_bundle);

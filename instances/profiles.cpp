@@ -35,6 +35,7 @@ FamilyParams teamtask_base() {
       .position_decimals = 1,
       .time_decimals = 1,
       .default_max_bundle = 4,
+      .target_speed = {2.0, 10.0},  // agents fly 20-50 m/s
   };
 }
 
@@ -68,6 +69,7 @@ FamilyParams teamtask_params(Family family) {
           {.type = "survey", .value = {10.0, 60.0}, .duration = {60.0, 120.0},
            .discount = {0.0005, 0.001}, .z = {50.0, 150.0}},
       };
+      p.target_speed = {1.0, 5.0};  // the slowest agents (cars) drive 8-15 m/s
       p.compatibility = std::map<std::string, std::vector<std::string>>{
           {"quad", {"track", "rescue"}},
           {"fixedwing", {"track", "survey"}},
@@ -94,6 +96,7 @@ FamilyParams teamtask_params(Family family) {
       p.windows = {.span = kHorizon, .fit_in_span = true, .per_duration = 0.0,
                    .width = {kHorizon, kHorizon}};
       p.default_max_bundle = 1;
+      p.target_speed = {1.0, 5.0};  // the UAVs fly 10-20 m/s
       break;
   }
   return p;
@@ -140,6 +143,7 @@ FamilyParams mit_base() {
       .position_decimals = 2,
       .time_decimals = 2,
       .default_max_bundle = 10,
+      .target_speed = {0.2, 1.0},  // every agent moves at 2 m/s
   };
 }
 

@@ -244,7 +244,8 @@ void define_functions(py::module_& m) {
         },
         py::arg("family") = "uniform", py::arg("agents") = 5, py::arg("tasks") = 20, py::arg("seed") = 1,
         "A seeded instance, as `teamtask generate` (byte-identical); further keywords are its flags: "
-        "max_bundle, network, profile, fuel_model, score, distance_round, distance_decimals.");
+        "max_bundle, network, profile, fuel_model, score, distance_round, distance_decimals, moving "
+        "(fraction of moving tasks) and target_speed ('LO:HI', m/s).");
 
   m.def("solve", [](const PyProblem& p, const std::string& method, const py::kwargs& kwargs) {
           const std::map<std::string, std::string> options = option_map(kwargs);

@@ -57,32 +57,32 @@ std::string series_colour(std::size_t index) {
   return kColours[index % kColours.size()];
 }
 
-std::optional<PlotSpec> plot_gap_distribution(const std::vector<ResultRow>& rows,
-                                              const ResultsSummary& summary) {
+namespace {
+
+/// Box plots of the gap per method (x) and group (one colour per group):
+/// `group_of` gives a row's group index in `groups`, or nullopt to leave it out.
+template <class GroupOf>
+std::optional<PlotSpec> gap_boxes(const std::vector<ResultRow>& rows, const ResultsSummary& summary,
+                                  PlotSpec plot, const std::string& key_title,
+                                  const std::vector<std::string>& groups, GroupOf group_of) {
   std::vector<std::size_t> methods;  // indices into summary.methods with gaps
   for (std::size_t m = 0; m < summary.methods.size(); ++m) {
     if (summary.methods[m].gaps > 0) methods.push_back(m);
   }
   if (methods.empty()) return std::nullopt;
-  const std::size_t families = summary.families.size();
-  const double slot = 0.8 / static_cast<double>(families);
-  PlotSpec plot{.name = "gap_distribution",
-                .title = "Gap per method and family",
-                .caption =
-                    "One box per method and family: the box spans the quartiles, the "
-                    "thick line is the median, the whiskers reach the smallest and "
-                    "largest gap; each point is one instance."};
+  const std::size_t count = groups.size();
+  const double slot = 0.8 / static_cast<double>(count);
   std::vector<std::string> labels;
   std::vector<std::string> plot_items;
   std::size_t point_index = 0;
-  for (std::size_t f = 0; f < families; ++f) {
+  for (std::size_t f = 0; f < count; ++f) {
     std::ostringstream boxes, points;
-    const double offset = (static_cast<double>(f) - (static_cast<double>(families) - 1) / 2) * slot;
+    const double offset = (static_cast<double>(f) - (static_cast<double>(count) - 1) / 2) * slot;
     for (std::size_t c = 0; c < methods.size(); ++c) {
       const MethodKey& key = summary.methods[methods[c]].key;
       std::vector<double> gaps;
       for (const ResultRow& row : rows) {
-        if (row.key == key && row.family == summary.families[f] && row.gap) {
+        if (row.key == key && group_of(row) == std::optional<std::size_t>(f) && row.gap) {
           gaps.push_back(*row.gap * 100.0);
         }
       }
@@ -105,16 +105,17 @@ std::optional<PlotSpec> plot_gap_distribution(const std::vector<ResultRow>& rows
     const std::string colour = "lc rgb '" + series_colour(f) + "'";
     // gnuplot wants the title before "whiskerbars".
     plot_items.push_back("'" + box_file + "' using 1:3:2:6:5 with candlesticks title " +
-                         gnuplot_quote(summary.families[f]) + " noenhanced whiskerbars " + colour +
+                         gnuplot_quote(groups[f]) + " noenhanced whiskerbars " + colour +
                          " fs solid 0.25 border");
     plot_items.push_back("'" + box_file + "' using 1:4:4:4:4 with candlesticks " + colour +
                          " lw 2 notitle");
     plot_items.push_back("'" + point_file + "' using 1:2 with points pt 7 ps 0.35 " + colour +
                          " notitle");
   }
+  if (plot_items.empty()) return std::nullopt;
   for (const std::size_t m : methods) labels.push_back(summary.methods[m].key.label());
   std::string script = kCommon;
-  script += "set key title 'family:' left\n";
+  script += "set key title '" + key_title + "' left\n";
   script += category_tics(labels);
   script += "set ylabel 'gap (%)'\nset yrange [*<0:*]\n";
   script += "set boxwidth " + data_number(slot * 0.8) + " absolute\n";
@@ -122,6 +123,42 @@ std::optional<PlotSpec> plot_gap_distribution(const std::vector<ResultRow>& rows
   for (std::size_t i = 1; i < plot_items.size(); ++i) script += ", \\\n     " + plot_items[i];
   plot.script = script + "\n";
   return plot;
+}
+
+}  // namespace
+
+std::optional<PlotSpec> plot_gap_distribution(const std::vector<ResultRow>& rows,
+                                              const ResultsSummary& summary) {
+  PlotSpec plot{.name = "gap_distribution",
+                .title = "Gap per method and family",
+                .caption =
+                    "One box per method and family: the box spans the quartiles, the "
+                    "thick line is the median, the whiskers reach the smallest and "
+                    "largest gap; each point is one instance."};
+  const std::vector<std::string>& families = summary.families;
+  return gap_boxes(rows, summary, std::move(plot), "family:", families,
+                   [&](const ResultRow& row) -> std::optional<std::size_t> {
+                     const auto it = std::find(families.begin(), families.end(), row.family);
+                     if (it == families.end()) return std::nullopt;
+                     return static_cast<std::size_t>(it - families.begin());
+                   });
+}
+
+std::optional<PlotSpec> plot_moving_gaps(const std::vector<ResultRow>& rows,
+                                         const ResultsSummary& summary) {
+  const bool moving = std::any_of(rows.begin(), rows.end(),
+                                  [](const ResultRow& r) { return r.moving_tasks > 0 && r.gap; });
+  if (!moving) return std::nullopt;
+  PlotSpec plot{.name = "gap_moving",
+                .title = "Gap per method, with and without moving targets",
+                .caption =
+                    "One box per method on instances without moving targets (static) and "
+                    "on instances with some (moving): quartiles, median, smallest and "
+                    "largest gap; each point is one instance."};
+  return gap_boxes(rows, summary, std::move(plot), "instances:", {"static", "moving"},
+                   [](const ResultRow& row) -> std::optional<std::size_t> {
+                     return row.moving_tasks > 0 ? 1 : 0;
+                   });
 }
 
 std::optional<PlotSpec> plot_gap_vs_size(const std::vector<ResultRow>& rows,

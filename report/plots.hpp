@@ -20,6 +20,10 @@ std::string series_colour(std::size_t index);
 /// individual gaps as jittered points.
 std::optional<PlotSpec> plot_gap_distribution(const std::vector<ResultRow>& rows,
                                               const ResultsSummary& summary);
+/// Box plot of the gap per method on instances without and with moving
+/// targets (`moving_tasks`); nullopt when no row with moving targets has a gap.
+std::optional<PlotSpec> plot_moving_gaps(const std::vector<ResultRow>& rows,
+                                         const ResultsSummary& summary);
 /// Gap against N_t per method: every row as a point, the mean per N_t as a line.
 std::optional<PlotSpec> plot_gap_vs_size(const std::vector<ResultRow>& rows,
                                          const ResultsSummary& summary);

@@ -2,6 +2,7 @@
 
 #include "report/score_table.hpp"
 #include "report/report.hpp"
+#include "report/moving.hpp"
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -51,6 +52,22 @@ Section results_section(const std::vector<ResultRow>& all_rows, const MethodOrde
   return s;
 }
 
+/// The "Moving targets" section, when some row has moving targets.
+std::optional<Section> moving_section(const std::vector<ResultRow>& all_rows, const MethodOrder& order) {
+  if (!has_moving_rows(all_rows)) return std::nullopt;
+  const ResultsSummary summary = summarise(all_rows, order);
+  const std::vector<ResultRow> rows = counted_rows(all_rows, summary.audit);
+  Section s{.title = "Moving targets",
+            .intro =
+                "Instances with moving targets (results.csv moving_tasks > 0; docs/spec.md §4) "
+                "next to those without, per method. The gaps are those of the Results section, "
+                "split by whether the instance has a moving task."};
+  s.tables = {*moving_table(all_rows, summary)};
+  add_plot(s, plot_moving_gaps(rows, summary),
+           "No moving-targets plot: no counted row with moving targets has a gap.");
+  return s;
+}
+
 /// " Written by teamtask V (commit C) on HOST, started D." per run of
 /// campaign.json, or "" when it lists none.
 std::string describe_runs(const std::string& campaign_json) {
@@ -94,6 +111,9 @@ ReportContent build_report(const std::string& title,
                            const std::string& source, const MethodOrder& order) {
   ReportContent content{.title = title, .source = source};
   if (results) content.sections.push_back(results_section(*results, order));
+  if (results) {
+    if (auto moving = moving_section(*results, order)) content.sections.push_back(std::move(*moving));
+  }
   if (scaling) content.sections.push_back(scaling_section(*scaling, order));
   return content;
 }

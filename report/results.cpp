@@ -31,17 +31,16 @@ ResultsFormat parse_results_format(const std::string& campaign_json, const std::
   if (doc.is_discarded() || !doc.is_object()) {
     throw InputError(origin + ": $: expected a JSON object (campaign.json)");
   }
-  if (!doc.contains("format") || !doc.at("format").is_string()) {
-    throw InputError(origin + ": format: expected \"teamtask-results/1\", \"teamtask-results/2\" or "
-                     "\"teamtask-results/3\"");
-  }
+  const std::string expected =
+      ": format: expected \"teamtask-results/1\", \"teamtask-results/2\", \"teamtask-results/3\" or "
+      "\"teamtask-results/4\"";
+  if (!doc.contains("format") || !doc.at("format").is_string()) throw InputError(origin + expected);
   const std::string format = doc.at("format").get<std::string>();
   if (format == "teamtask-results/1") return ResultsFormat::v1;
   if (format == "teamtask-results/2") return ResultsFormat::v2;
   if (format == "teamtask-results/3") return ResultsFormat::v3;
-  throw InputError(origin + ": format: expected \"teamtask-results/1\", \"teamtask-results/2\" or "
-                   "\"teamtask-results/3\", got \"" +
-                   format + "\" (written by a newer teamtask?)");
+  if (format == "teamtask-results/4") return ResultsFormat::v4;
+  throw InputError(origin + expected + ", got \"" + format + "\" (written by a newer teamtask?)");
 }
 
 std::vector<ResultRow> parse_results(const std::string& text, const std::string& origin,
@@ -51,12 +50,13 @@ std::vector<ResultRow> parse_results(const std::string& text, const std::string&
       "fuel_model", "network",  "diameter",  "method",         "options",    "status",
       "objective",  "bound",    "reference", "reference_kind", "gap",        "runtime_s",
       "rounds",     "messages", "bytes",     "verified"};
-  if (format == ResultsFormat::v2 || format == ResultsFormat::v3) {
+  if (format != ResultsFormat::v1) {
     for (const std::string_view c : {"score", "lp_bound", "cg_rounds", "labels", "repairs", "stats"}) {
       required.push_back(c);
     }
   }
-  if (format == ResultsFormat::v3) {
+  if (format == ResultsFormat::v4) required.push_back("moving_tasks");
+  if (format == ResultsFormat::v3 || format == ResultsFormat::v4) {
     required.push_back("reason");
     required.push_back("format");
     required.push_back("teamtask_version");
@@ -89,8 +89,16 @@ std::vector<ResultRow> parse_results(const std::string& text, const std::string&
         .verified = csv.one_of("verified", {"yes", "no"}) == "yes",
         .line = csv.line(),
     };
-    // Format 3 names its format on every row: it must be the one campaign.json names.
+    // Formats 3 and 4 name the format on every row: it must be the one campaign.json names.
     if (format == ResultsFormat::v3) (void)csv.one_of("format", {"teamtask-results/3"});
+    if (format == ResultsFormat::v4) {
+      (void)csv.one_of("format", {"teamtask-results/4"});
+      row.moving_tasks = csv.required_count("moving_tasks");
+      if (row.moving_tasks > row.tasks) {
+        csv.fail("moving_tasks", "expected at most the row's " + std::to_string(row.tasks) + " tasks, got " +
+                                     std::to_string(row.moving_tasks));
+      }
+    }
     const std::string& kind = csv.one_of("reference_kind", {"optimum", "bound", "none"});
     row.reference_kind = kind == "optimum" ? ReferenceKind::optimum
                          : kind == "bound" ? ReferenceKind::bound

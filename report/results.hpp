@@ -58,6 +58,9 @@ struct ResultRow {
   std::optional<double> repairs;    ///< plans the repair step changed (CBBA)
   std::string stats;                ///< other statistics, "key=value;..." as written
   std::string reason;               ///< why not verified / why the job failed (format 3)
+  /// Tasks of the instance with a non-zero velocity (format 4; 0 in older
+  /// formats, whose campaigns could not generate moving targets).
+  long long moving_tasks = 0;
   std::size_t line = 0;             ///< line in results.csv, for messages
 };
 
@@ -88,8 +91,8 @@ inline const std::vector<std::string_view> kStatuses = {"converged", "not_conver
 /// optional), teamtask-results/2 (named by DIR/campaign.json; every column
 /// required) and teamtask-results/3 (format 2 plus `reason`, and the columns
 /// `format`, on every row the format campaign.json names, and
-/// `teamtask_version`).
-enum class ResultsFormat { v1 = 1, v2 = 2, v3 = 3 };
+/// `teamtask_version`) and teamtask-results/4 (format 3 plus `moving_tasks`).
+enum class ResultsFormat { v1 = 1, v2 = 2, v3 = 3, v4 = 4 };
 
 /// The format a campaign.json text names. Throws InputError naming `origin`
 /// and the JSON path for anything but a known format.

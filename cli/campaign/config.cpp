@@ -70,12 +70,13 @@ class Reader {
 
   InstanceBlock block(const json& b, const std::string& path, instances::Family family) const {
     for (const auto& [key, value] : b.items()) {
-      static const std::vector<std::string> known{"family",     "agents",      "tasks",
-                                                  "max_bundle", "seeds",       "fuel_model",
-                                                  "network",    "profile",     "score"};
+      static const std::vector<std::string> known{"family",     "agents",  "tasks",
+                                                  "max_bundle", "seeds",   "fuel_model",
+                                                  "network",    "profile", "score",
+                                                  "moving"};
       if (std::find(known.begin(), known.end(), key) == known.end()) {
         fail(path + "." + key, "one of family, agents, tasks, max_bundle, seeds, fuel_model, "
-                               "network, profile, score (unknown key)");
+                               "network, profile, score, moving (unknown key)");
       }
     }
     InstanceBlock out;
@@ -100,12 +101,49 @@ class Reader {
         out.scores.push_back(*mode);
       }
     }
+    if (b.contains("moving")) moving(b.at("moving"), path + ".moving", out);
     if (b.contains("profile")) {
       const json& p = b.at("profile");
       if (!p.is_string() || (p != "teamtask" && p != "mit")) fail(path + ".profile", "teamtask or mit");
       out.profile = p == "mit" ? instances::Profile::mit : instances::Profile::teamtask;
     }
     return out;
+  }
+
+  /// The block's "moving": {"fraction": F or [F, ...], "target_speed": [LO, HI]}.
+  void moving(const json& m, const std::string& path, InstanceBlock& out) const {
+    if (!m.is_object()) fail(path, "an object {\"fraction\": ..., \"target_speed\": [LO, HI]}");
+    for (const auto& [key, value] : m.items()) {
+      if (key != "fraction" && key != "target_speed") {
+        fail(path + "." + key, "fraction or target_speed (unknown key)");
+      }
+    }
+    const json& given = member(m, path, "fraction");
+    const json fractions = given.is_array() ? given : json::array({given});
+    if (fractions.empty()) fail(path + ".fraction", "a fraction or a non-empty list of fractions");
+    out.moving.clear();
+    for (std::size_t k = 0; k < fractions.size(); ++k) {
+      const json& f = fractions[k];
+      const std::string at = path + ".fraction" + (given.is_array() ? "[" + std::to_string(k) + "]" : "");
+      if (!f.is_number() || !(f.get<double>() >= 0.0 && f.get<double>() <= 1.0)) {
+        fail(at, "a fraction of moving tasks in [0, 1], got " + f.dump());
+      }
+      out.moving.push_back(f.get<double>() == 0.0 ? 0.0 : f.get<double>());
+    }
+    if (m.contains("target_speed")) {
+      const json& v = m.at("target_speed");
+      const std::string at = path + ".target_speed";
+      const bool pair = v.is_array() && v.size() == 2 && v[0].is_number() && v[1].is_number();
+      if (!pair || !(v[0].get<double>() >= 0.0 && v[0].get<double>() <= v[1].get<double>() &&
+                     v[1].get<double>() <= limits::kVelocity)) {
+        fail(at, "[LO, HI], target speeds in m/s with 0 <= LO <= HI <= 1e9, got " + v.dump());
+      }
+      if (std::none_of(out.moving.begin(), out.moving.end(), [](double f) { return f > 0.0; })) {
+        fail(at, "no target_speed: no fraction is above 0, so no task moves");
+      }
+      out.target_speed = instances::SpeedRange{.lo = v[0].get<double>() == 0.0 ? 0.0 : v[0].get<double>(),
+                                               .hi = v[1].get<double>() == 0.0 ? 0.0 : v[1].get<double>()};
+    }
   }
 
   MethodSpec method(const json& m, const std::string& path) const {

@@ -23,6 +23,11 @@ struct InstanceBlock {
   std::vector<std::string> networks{"full"};  ///< full | line | ring | star | tree | range:R
   instances::Profile profile = instances::Profile::teamtask;
   std::vector<instances::ScoreMode> scores{instances::ScoreMode::exponential};  ///< generate --score
+  /// Fractions of moving tasks (generate --moving; block "moving" of
+  /// docs/campaign.md), one instance per fraction; {0}: static instances only.
+  std::vector<double> moving{0.0};
+  /// Speed range of the moving tasks (generate --target-speed); nullopt: the family's default.
+  std::optional<instances::SpeedRange> target_speed;
 };
 
 /// Which instances a method runs on (all limits inclusive; absent: no limit).

@@ -43,6 +43,7 @@ std::vector<InstanceEntry> expand_instances(const Config& config, const std::str
           for (const FuelModel fuel : b.fuel_models) {
            for (const instances::ScoreMode score : b.scores) {
             for (const std::string& network : b.networks) {
+             for (const double moving : b.moving) {
               for (const std::uint64_t seed : b.seeds) {
                 instances::GeneratorOptions o{.family = b.family,
                                               .agents = agents,
@@ -50,7 +51,9 @@ std::vector<InstanceEntry> expand_instances(const Config& config, const std::str
                                               .seed = seed,
                                               .profile = b.profile,
                                               .fuel_model = fuel,
-                                              .score = score};
+                                              .score = score,
+                                              .moving = moving};
+                if (moving > 0.0) o.target_speed = b.target_speed;
                 if (bundle > 0) o.max_bundle = bundle;
                 parse_network(network, o);
                 if (const auto problems = o.validate(); !problems.empty()) {
@@ -65,6 +68,8 @@ std::vector<InstanceEntry> expand_instances(const Config& config, const std::str
                 data.name = name;
                 Problem problem(std::move(data));
                 const int diameter = problem.network_diameter();
+                int moving_tasks = 0;
+                for (int j = 0; j < problem.num_tasks(); ++j) moving_tasks += problem.moves(j) ? 1 : 0;
                 out.push_back(InstanceEntry{
                     .problem = std::move(problem),
                     .name = name,
@@ -74,8 +79,10 @@ std::vector<InstanceEntry> expand_instances(const Config& config, const std::str
                     .fuel_model = fuel_name,
                     .network = network,
                     .diameter = diameter,
+                    .moving_tasks = moving_tasks,
                     .file = (std::filesystem::path(out_dir) / "instances" / (name + ".json")).string()});
               }
+             }
             }
            }
           }
@@ -165,6 +172,7 @@ Row make_failure_row(std::size_t index, const InstanceEntry& instance, const Met
              .tasks = p.num_tasks(),
              .max_bundle = p.max_bundle(),
              .diameter = instance.diameter,
+             .moving_tasks = instance.moving_tasks,
              .seed = instance.seed,
              .runtime_s = runtime_s,
              .verified = false,
@@ -189,6 +197,7 @@ Row make_row(const Job& /*job*/, std::size_t index, const InstanceEntry& instanc
              .tasks = p.num_tasks(),
              .max_bundle = p.max_bundle(),
              .diameter = instance.diameter,
+             .moving_tasks = instance.moving_tasks,
              .seed = instance.seed,
              .objective = record.objective,
              .bound = record.bound,

@@ -22,6 +22,7 @@ struct InstanceEntry {
   std::string fuel_model;
   std::string network;
   int diameter = 0;        ///< hops; -1 when disconnected
+  int moving_tasks = 0;    ///< tasks with a non-zero velocity (Problem::moves)
   std::string file;        ///< DIR/instances/<name>.json
 };
 

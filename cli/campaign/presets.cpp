@@ -37,8 +37,9 @@ constexpr const char* kSmoke = R"({
 })";
 
 // The README's main job: every family and method at sizes where `exact`
-// proves optima, plus larger sizes held against `lp-bound`. About 10 minutes
-// on 2 cores.
+// proves optima, plus larger sizes held against `lp-bound`, and a few small
+// instances with half of the tasks moving (docs/spec.md §4) next to their
+// static versions (the first block's seeds 1-3). About 10 minutes on 2 cores.
 constexpr const char* kDefault = R"({
   "format": "teamtask-campaign/1",
   "name": "default",
@@ -53,7 +54,9 @@ constexpr const char* kDefault = R"({
     {"family": ["uniform", "tight-windows", "heterogeneous"], "agents": 20, "tasks": 100,
      "max_bundle": 5, "seeds": [1, 2], "network": ["full", "tree"]},
     {"family": ["uniform", "tight-windows"], "agents": 4, "tasks": 12, "max_bundle": 3,
-     "seeds": [1, 2], "score": ["revisit-triangular", "piecewise", "revisit-gaussian"]}
+     "seeds": [1, 2], "score": ["revisit-triangular", "piecewise", "revisit-gaussian"]},
+    {"family": ["uniform", "clustered"], "agents": 4, "tasks": 12, "max_bundle": 3,
+     "seeds": [1, 2, 3], "moving": {"fraction": 0.5}}
   ],
   "methods": [
     {"method": "sga"},

@@ -78,7 +78,7 @@ std::string results_header() {
       "status,objective,bound,reference,reference_kind,gap,runtime_s,rounds,messages,bytes,"
       "verified,score";
   for (const std::string& key : kStatColumns) header += "," + key;
-  return header + ",stats,reason,format,teamtask_version";
+  return header + ",stats,reason,moving_tasks,format,teamtask_version";
 }
 
 std::string results_csv(std::vector<Row> rows) {
@@ -112,7 +112,8 @@ std::string results_csv(std::vector<Row> rows) {
            optional_text(r.rounds) + "," + optional_text(r.messages) + "," +
            optional_text(r.bytes) + "," + (r.verified ? "yes" : "no") + "," + r.score;
     for (const std::string& key : kStatColumns) csv += "," + optional_text(stat(r, key));
-    csv += "," + other_stats(r) + "," + field_text(r.reason) + "," + kResultsFormat + "," + kVersion + "\n";
+    csv += "," + other_stats(r) + "," + field_text(r.reason) + "," + std::to_string(r.moving_tasks) + "," +
+           kResultsFormat + "," + kVersion + "\n";
   }
   return csv;
 }

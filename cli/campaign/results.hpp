@@ -1,10 +1,10 @@
 #pragma once
-// results.csv, format `teamtask-results/3` (docs/campaign.md, "results.csv"):
+// results.csv, format `teamtask-results/4` (docs/campaign.md, "results.csv"):
 // one row per job, in job order, with the per-instance reference and gap, the
 // solver statistics (lp_bound, cg_rounds, labels, repairs and every other
 // deterministic stats entry), for a row that is not a verified solution the
-// reason (a job that failed has status `error`), and the format and teamtask
-// version that wrote the file.
+// reason (a job that failed has status `error`), the instance's number of
+// moving tasks, and the format and teamtask version that wrote the file.
 
 #include <map>
 #include <optional>
@@ -14,7 +14,7 @@
 namespace teamtask::cli::campaign {
 
 /// The format this build writes: results.csv's columns and campaign.json.
-inline constexpr const char* kResultsFormat = "teamtask-results/3";
+inline constexpr const char* kResultsFormat = "teamtask-results/4";
 /// The status of a job that failed (threw; e.g. an external program that crashed).
 inline constexpr const char* kErrorStatus = "error";
 
@@ -23,6 +23,7 @@ struct Row {
   std::size_t job = 0;  ///< position in the job list (the row order)
   std::string instance, family, score, fuel_model, network, method, options, status;
   int agents = 0, tasks = 0, max_bundle = 0, diameter = 0;
+  int moving_tasks = 0;  ///< tasks of the instance with a non-zero velocity (format 4)
   std::uint64_t seed = 0;
   double objective = 0.0;
   std::optional<double> bound;

@@ -6,7 +6,7 @@ import os
 
 _TEXT = ["instance", "family", "fuel_model", "network", "method", "options", "status",
          "reference_kind", "score", "stats", "reason", "format", "teamtask_version"]
-_INTEGER = ["agents", "tasks", "max_bundle", "diameter"]
+_INTEGER = ["agents", "tasks", "max_bundle", "diameter", "moving_tasks"]
 _NULLABLE_INTEGER = ["rounds", "messages", "bytes", "cg_rounds", "labels", "repairs"]
 _NUMBER = ["objective", "bound", "reference", "gap", "runtime_s", "lp_bound"]
 
@@ -21,7 +21,7 @@ def _format(folder):
 
 def read_results(folder):
     """The rows of `folder`/results.csv (or of the CSV file given), typed:
-    text columns as str (empty when not applicable), agents/tasks/... as
+    text columns as str (empty when not applicable), agents/tasks/moving_tasks/... as
     int64, counters (rounds, messages, bytes, cg_rounds, labels, repairs) as
     nullable Int64, seed as UInt64, numbers as float64 (NaN when empty),
     verified as bool. Columns this version does not know stay text.

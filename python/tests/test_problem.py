@@ -76,12 +76,24 @@ def test_missing_file_and_syntax_errors(cli, tmp_path):
         teamtask.Problem.from_dict({"format": "teamtask-instance/1", "name": float("nan")})
 
 
+def test_generate_moving_is_the_cli_instance(cli, tmp_path):
+    file = tmp_path / "m.json"
+    assert cli("generate", "--agents", 3, "--tasks", 8, "--moving", 0.5, "--target-speed", "1:4",
+               "--out", file).returncode == 0
+    p = teamtask.generate(agents=3, tasks=8, moving=0.5, target_speed="1:4")
+    assert p.to_json() == file.read_text()
+    assert sum(1 for t in p.to_dict()["tasks"] if "vx" in t) == 4
+
+
 def test_generate_errors_are_the_cli_messages(cli, tmp_path):
     cases = [
         ({"family": "nope"}, ["--family", "nope"]),
         ({"network": "mesh"}, ["--network", "mesh"]),
         ({"score": "cubic"}, ["--score", "cubic"]),
         ({"fuel_model": "diesel"}, ["--fuel-model", "diesel"]),
+        ({"moving": 1.5}, ["--moving", "1.5"]),
+        ({"moving": 0.5, "target_speed": "9:2"}, ["--moving", "0.5", "--target-speed", "9:2"]),
+        ({"moving": 0.5, "distance_round": "floor"}, ["--moving", "0.5", "--distance-round", "floor"]),
     ]
     for kwargs, flags in cases:
         expected = cli_error(cli("generate", "--agents", 2, "--tasks", 3, *flags, "--out", tmp_path / "x.json"))

@@ -13,7 +13,8 @@ foreach(scenario help_exits_0 compatibility_unused_types usage_error_exits_2 unk
     cbba_no_stale_release non_finite_objective_is_an_error
     deep_json_refused magnitude_limits integer_options_strict solver_refusals_name_path
     method_flags_from_registry
-    input_size_limit memory_linear_in_agents external_solve_verifies campaign_external_mixed)
+    input_size_limit memory_linear_in_agents external_solve_verifies campaign_external_mixed
+    generate_moving_targets campaign_moving_block)
   add_test(NAME cli.${scenario} COMMAND bash ${CLI_TEST} ${scenario})
   set_tests_properties(cli.${scenario} PROPERTIES ENVIRONMENT "${CLI_ENV}" TIMEOUT 120)
 endforeach()
@@ -41,6 +42,10 @@ teamtask_test(test_exit_status SOURCES exit_status_test.cpp LIBS teamtask_cli_li
 # results.csv and the campaign's summary table.
 teamtask_test(test_campaign_results SOURCES campaign_results_test.cpp
   LIBS teamtask_cli_lib teamtask_report teamtask_model)
+
+# The campaign config's `moving` block and the default preset's moving instances.
+teamtask_test(test_campaign_config SOURCES campaign_config_test.cpp
+  LIBS teamtask_cli_lib teamtask_io teamtask_model)
 
 # The presets' method filters against the exact methods' acceptance rules.
 if(TARGET teamtask_exact)

@@ -83,7 +83,7 @@ TEST(CampaignResults, StatisticsColumnsCarryTheSolversStats) {
   cbba.extra = {{"repairs", 2}, {"decisions", 17}};
   const std::string csv = results_csv({exact, cbba});
   EXPECT_EQ(lines(csv).at(0).substr(lines(csv).at(0).find(",score")),
-            ",score,lp_bound,cg_rounds,labels,repairs,stats,reason,format,teamtask_version");
+            ",score,lp_bound,cg_rounds,labels,repairs,stats,reason,moving_tasks,format,teamtask_version");
   EXPECT_EQ(field(csv, 1, "lp_bound"), "10.5");
   EXPECT_EQ(field(csv, 1, "cg_rounds"), "3");
   EXPECT_EQ(field(csv, 1, "labels"), "538");
@@ -99,9 +99,17 @@ TEST(CampaignResults, EveryRowNamesTheFormatAndTheVersion) {
   // docs/campaign.md: a results.csv without its campaign.json still says what it is.
   const std::string csv = results_csv({make(0, "a", "exact", 10.0), make(1, "a", "sga", 9.0)});
   for (const std::size_t row : {1u, 2u}) {
-    EXPECT_EQ(field(csv, row, "format"), "teamtask-results/3");
+    EXPECT_EQ(field(csv, row, "format"), "teamtask-results/4");
     EXPECT_EQ(field(csv, row, "teamtask_version"), kVersion);
   }
+}
+
+TEST(CampaignResults, MovingTasksColumnCountsTheInstancesMovingTasks) {
+  Row moving = make(1, "a-mv0.5", "sga", 9.0);
+  moving.moving_tasks = 2;
+  const std::string csv = results_csv({make(0, "a", "sga", 10.0), moving});
+  EXPECT_EQ(field(csv, 1, "moving_tasks"), "0");
+  EXPECT_EQ(field(csv, 2, "moving_tasks"), "2");
 }
 
 TEST(CampaignSummary, UnverifiedRowsEnterNoMean) {
@@ -124,7 +132,7 @@ TEST(CampaignSummary, WorstGapOfNegativeGapsIsTheLargestOfThem) {
   std::string csv = header + "\n";
   for (const char* gap : {"-0.2", "-0.1"}) {
     csv += std::string("a,uniform,2,4,2,1,constant,full,1,sga,,converged,11,,10,optimum,") + gap +
-           ",0.25,,,,yes,exponential,,,,,,,teamtask-results/3,0.1.0\n";
+           ",0.25,,,,yes,exponential,,,,,,,0,teamtask-results/4,0.1.0\n";
   }
   const std::string table = summary_table(csv, "results.csv");
   EXPECT_THAT(table, HasSubstr("-15.00%    -10.00%"));

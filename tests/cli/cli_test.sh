@@ -692,6 +692,82 @@ PY
     /usr/bin/time -f "%M" -o "$work/rss" "$TEAMTASK" import --format toptw "$BENCHMARKS/optw_toptw/c_r_rc_100_100/c101.txt" --vehicles 10000 --out "$work/c.json" >/dev/null || fail import
     [ "$(cat "$work/rss")" -lt 200000 ] || fail "import --vehicles 10000 peaked at $(cat "$work/rss") kB"
     expect 0 "$TEAMTASK" solve "$work/c.json" --method sga --out "$work/s.json" ;;
+  generate_moving_targets)
+    # --moving F --target-speed LO:HI (docs/instances.md "Moving targets"): own stream, so
+    # the static part is the --moving 0 instance; reproducible; bad values are one message, exit 2.
+    for f in uniform clustered tight-windows heterogeneous return tethered; do
+      tasks=12; [ "$f" = tethered ] && tasks=4
+      "$TEAMTASK" generate --family "$f" --agents 4 --tasks $tasks --seed 5 --out "$work/s.json" >/dev/null || fail "generate $f"
+      "$TEAMTASK" generate --family "$f" --agents 4 --tasks $tasks --seed 5 --moving 0 --out "$work/z.json" >/dev/null || fail "generate $f --moving 0"
+      cmp -s "$work/s.json" "$work/z.json" || fail "$f: --moving 0 changed the file"
+      "$TEAMTASK" generate --family "$f" --agents 4 --tasks $tasks --seed 5 --moving 0.5 --out "$work/m.json" >/dev/null || fail "generate $f --moving"
+      "$TEAMTASK" generate --family "$f" --agents 4 --tasks $tasks --seed 5 --moving 0.5 --out "$work/m2.json" >/dev/null || fail "generate $f --moving"
+      cmp -s "$work/m.json" "$work/m2.json" || fail "$f: two --moving runs differ"
+      python3 - "$work/s.json" "$work/m.json" "$f-a4-t$tasks-s5-mv0.5" <<'PY' || fail "$f: moving instance content"
+import json, sys
+s, m = (json.load(open(f)) for f in sys.argv[1:3])
+assert m["name"] == sys.argv[3], m["name"]
+moving = [t for t in m["tasks"] if "vx" in t]
+assert len(moving) == len(m["tasks"]) // 2, len(moving)
+assert all(t["vz"] == 0 for t in moving)
+assert m["x-generator"]["moving"] == 0.5
+for t in m["tasks"]:
+    for k in ("vx", "vy", "vz"):
+        t.pop(k, None)
+for d in (s, m):
+    d.pop("name"); d.pop("x-generator")
+assert s == m, "the static part differs"
+PY
+    done
+    "$TEAMTASK" generate --agents 3 --tasks 10 --moving 1 --target-speed 2.5:3 --out "$work/r.json" >/dev/null || fail "--target-speed"
+    python3 - "$work/r.json" <<'PY' || fail "speeds out of range"
+import json, math, sys
+d = json.load(open(sys.argv[1]))
+assert d["name"] == "uniform-a3-t10-s1-mv1-ts2.5-3", d["name"]
+for t in d["tasks"]:
+    s = math.hypot(t["vx"], t["vy"])
+    assert 2.5 - 1e-3 <= s <= 3 + 1e-3, s
+PY
+    for bad in "--moving 1.5" "--moving=-0.1" "--moving abc" "--moving nan" "--moving inf" \
+               "--moving 0.5 --target-speed 5:2" "--moving 0.5 --target-speed 2" "--moving 0.5 --target-speed a:b" \
+               "--moving 0.5 --target-speed=-1:2" "--target-speed 1:2" "--moving 0.5 --distance-round floor"; do
+      # shellcheck disable=SC2086
+      expect 2 "$TEAMTASK" generate --agents 3 --tasks 6 $bad --out "$work/x.json"
+      [ "$(wc -l <"$work/out")" -eq 1 ] || { cat "$work/out"; fail "$bad: expected one message line"; }
+      grep -q -- "--moving\|--target-speed" "$work/out" || { cat "$work/out"; fail "$bad: flag not named"; }
+      [ ! -e "$work/x.json" ] || fail "$bad: output written despite the error"
+    done
+    grep -q "distance-round floor" "$work/out" || { cat "$work/out"; fail "rounding conflict not explained"; } ;;
+  campaign_moving_block)
+    # A config's `moving` block: instances with moving targets, results.csv moving_tasks
+    # (teamtask-results/4); bad blocks exit 2 naming file and JSON path, writing nothing.
+    # The methods' acceptance of moving targets is not assumed (exit 0 or 1).
+    cat >"$work/m.json" <<'EOF2'
+{"format": "teamtask-campaign/1", "name": "m",
+ "instances": [{"family": "uniform", "agents": 2, "tasks": 4, "max_bundle": 2, "seeds": [1],
+                "moving": {"fraction": [0, 0.5], "target_speed": [1, 3]}}],
+ "methods": [{"method": "sga"}]}
+EOF2
+    "$TEAMTASK" campaign "$work/m.json" --out "$work/c" --quiet >"$work/out" 2>&1
+    status=$?
+    [ "$status" -le 1 ] || { cat "$work/out"; fail "campaign exited $status"; }
+    python3 - "$work/c" <<'PY' || fail "results.csv moving_tasks"
+import csv, json, sys
+rows = list(csv.DictReader(open(sys.argv[1] + "/results.csv")))
+assert json.load(open(sys.argv[1] + "/campaign.json"))["format"] == "teamtask-results/4"
+by_name = {r["instance"]: r for r in rows}
+assert set(by_name) == {"uniform-a2-t4-s1-L2-constant-full", "uniform-a2-t4-s1-mv0.5-ts1-3-L2-constant-full"}, set(by_name)
+assert by_name["uniform-a2-t4-s1-L2-constant-full"]["moving_tasks"] == "0"
+assert by_name["uniform-a2-t4-s1-mv0.5-ts1-3-L2-constant-full"]["moving_tasks"] == "2"
+assert all(r["format"] == "teamtask-results/4" for r in rows)
+PY
+    sed 's/\[0, 0.5\]/[0, 1.5]/' "$work/m.json" >"$work/bad.json"
+    expect 2 "$TEAMTASK" campaign "$work/bad.json" --out "$work/x"
+    grep -q "bad.json: instances\[0\].moving.fraction\[1\]: expected a fraction of moving tasks in \[0, 1\], got 1.5" "$work/out" || { cat "$work/out"; fail "bad fraction not named"; }
+    sed 's/\[1, 3\]/[3, 1]/' "$work/m.json" >"$work/bad.json"
+    expect 2 "$TEAMTASK" campaign "$work/bad.json" --out "$work/x"
+    grep -q "bad.json: instances\[0\].moving.target_speed: expected \[LO, HI\]" "$work/out" || { cat "$work/out"; fail "bad speed range not named"; }
+    [ ! -e "$work/x" ] || fail "output written for a bad campaign file" ;;
   bad_fixture)
     fixture=$1; json_path=$2
     expect 2 "$TEAMTASK" solve "$TEST_DATA/bad/$fixture" --method sga --out "$work/s.json"

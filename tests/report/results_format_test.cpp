@@ -58,13 +58,47 @@ TEST(ResultsFormat, Version3RequiresItsFormatOnEveryRow) {
   }
 }
 
+TEST(ResultsFormat, Version4RequiresAndReadsMovingTasks) {
+  const std::string v3 = kV1Header + ",score,lp_bound,cg_rounds,labels,repairs,stats,reason";
+  const std::string row = kV1Row + ",exponential,10.5,3,538,,,";
+  // A format-3 file is not format 4: moving_tasks is missing.
+  EXPECT_THROW(parse_results(v3 + ",format,teamtask_version\n" + row + ",teamtask-results/3,0.1.0\n",
+                             "r.csv", ResultsFormat::v4),
+               InputError);
+  // Format 3 reads as no moving task (its campaigns could not generate any).
+  const auto old = parse_results(v3 + ",format,teamtask_version\n" + row + ",teamtask-results/3,0.1.0\n",
+                                 "r.csv", ResultsFormat::v3);
+  ASSERT_EQ(old.size(), 1u);
+  EXPECT_EQ(old[0].moving_tasks, 0);
+  const std::string v4 = v3 + ",moving_tasks,format,teamtask_version\n";
+  const auto rows = parse_results(v4 + row + ",3,teamtask-results/4,0.1.0\n", "r.csv", ResultsFormat::v4);
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].moving_tasks, 3);
+  for (const char* bad : {",,teamtask-results/4", ",-1,teamtask-results/4", ",5,teamtask-results/4",
+                          ",2,teamtask-results/3"}) {
+    try {
+      parse_results(v4 + row + bad + ",0.1.0\n", "r.csv", ResultsFormat::v4);
+      ADD_FAILURE() << "accepted " << bad;
+    } catch (const InputError& e) {
+      EXPECT_THAT(e.what(), HasSubstr("r.csv:2:")) << bad;
+    }
+  }
+  try {
+    parse_results(v4 + row + ",5,teamtask-results/4,0.1.0\n", "r.csv", ResultsFormat::v4);
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("at most the row's 4 tasks, got 5"));
+  }
+}
+
 TEST(ResultsFormat, CampaignJsonMustNameAKnownFormat) {
   EXPECT_EQ(parse_results_format(R"({"format": "teamtask-results/1"})", "c.json"), ResultsFormat::v1);
   EXPECT_EQ(parse_results_format(R"({"format": "teamtask-results/2", "runs": []})", "c.json"),
             ResultsFormat::v2);
   EXPECT_EQ(parse_results_format(R"({"format": "teamtask-results/3", "runs": []})", "c.json"),
             ResultsFormat::v3);
-  for (const char* bad : {R"({"format": "teamtask-results/4"})", "{}", "[1]", "not json"}) {
+  EXPECT_EQ(parse_results_format(R"({"format": "teamtask-results/4", "runs": []})", "c.json"),
+            ResultsFormat::v4);
+  for (const char* bad : {R"({"format": "teamtask-results/5"})", "{}", "[1]", "not json"}) {
     try {
       parse_results_format(bad, "c.json");
       ADD_FAILURE() << "accepted " << bad;
