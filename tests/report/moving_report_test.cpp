@@ -41,6 +41,7 @@ std::string percent(double gap) {
 
 struct Gaps {
   std::vector<double> still, moving;
+  std::map<int, double> still_by_seed, moving_by_seed;
   int moving_errors = 0;
 };
 
@@ -85,6 +86,7 @@ class MovingReportTest : public ::testing::Test {
                           instance.c_str(), seed, method.c_str(), reference, method.c_str(), moving);
           } else {
             (moving ? gaps_[method].moving : gaps_[method].still).push_back(gap);
+            (moving ? gaps_[method].moving_by_seed : gaps_[method].still_by_seed)[seed] = gap;
             std::snprintf(line, sizeof line,
                           "%s,uniform,4,12,3,%d,constant,full,1,%s,,%s,%.12g,%s,%.12g,optimum,%.12g,"
                           "0.01,,,,yes,exponential,,,,,,,%d,teamtask-results/4,0.1.0\n",
@@ -125,10 +127,13 @@ TEST_F(MovingReportTest, SectionShowsEachMethodsGapsWithAndWithoutMovingTargets)
                       std::to_string(g.still.size()) + " / 0) | " + percent(mean_of(g.still)) + " | " +
                       percent(worst_of(g.still)) + " | ";
     if (g.moving.empty()) {
-      row += "0 (0 / 0) | – | – | ";
+      row += "0 (0 / 0) | – | – | 0 | – | ";
     } else {
+      std::vector<double> changes;
+      for (const auto& [seed, gap] : g.moving_by_seed) changes.push_back(gap - g.still_by_seed.at(seed));
       row += std::to_string(g.moving.size()) + " (" + std::to_string(g.moving.size()) + " / 0) | " +
-             percent(mean_of(g.moving)) + " | " + percent(worst_of(g.moving)) + " | ";
+             percent(mean_of(g.moving)) + " | " + percent(worst_of(g.moving)) + " | " +
+             std::to_string(changes.size()) + " | " + percent(mean_of(changes)) + " | ";
     }
     row += std::to_string(g.moving_errors) + " |";
     EXPECT_THAT(md, HasSubstr(row)) << method;
@@ -150,6 +155,14 @@ TEST_F(MovingReportTest, NoSectionWithoutMovingTargets) {
   EXPECT_THAT(md, Not(HasSubstr("gap_moving")));
   EXPECT_EQ(files.plots, 3u);
   EXPECT_FALSE(fs::exists(dir_ / "report_plots" / "gap_moving.svg"));
+}
+
+TEST(MovingTable, StaticTwinIsTheNameWithoutTheMovingPart) {
+  EXPECT_EQ(static_twin_name("uniform-a4-t12-s1-mv0.5-L3-constant-full"), "uniform-a4-t12-s1-L3-constant-full");
+  EXPECT_EQ(static_twin_name("uniform-a4-t12-s1-mv1-ts1.5-4-L3-path-range_3000"),
+            "uniform-a4-t12-s1-L3-path-range_3000");
+  EXPECT_EQ(static_twin_name("uniform-a4-t12-s1-mit-linear-mv0.25"), "uniform-a4-t12-s1-mit-linear");
+  EXPECT_EQ(static_twin_name("uniform-a4-t12-s1-L3-constant-full"), "uniform-a4-t12-s1-L3-constant-full");
 }
 
 TEST(MovingTable, NulloptWithoutMovingRows) {
