@@ -39,7 +39,8 @@ def test_campaign_equals_the_cli_campaign_and_reads_typed(cli, tmp_path):
     expected = {"instance": object, "method": object, "status": object, "options": object,
                 "agents": "int64", "tasks": "int64", "max_bundle": "int64", "seed": "uint64",
                 "objective": "float64", "bound": "float64", "gap": "float64", "runtime_s": "float64",
-                "rounds": "Int64", "messages": "Int64", "labels": "Int64", "verified": bool}
+                "rounds": "Int64", "messages": "Int64", "labels": "Int64", "verified": bool,
+                "moving_tasks": "int64"}
     for column, dtype in expected.items():
         assert df[column].dtype == dtype, (column, df[column].dtype)
     assert df.verified.all()
