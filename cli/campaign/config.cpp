@@ -208,9 +208,10 @@ class Reader {
       const std::string at = path + ".when";
       if (!w.is_object()) fail(at, "an object");
       for (const auto& [key, value] : w.items()) {
-        static const std::vector<std::string> known{"max_agents", "max_tasks", "max_bundle", "families", "scores"};
+        static const std::vector<std::string> known{"max_agents", "max_tasks", "max_bundle", "families",
+                                                    "scores",     "moving"};
         if (std::find(known.begin(), known.end(), key) == known.end()) {
-          fail(at + "." + key, "one of max_agents, max_tasks, max_bundle, families, scores (unknown key)");
+          fail(at + "." + key, "one of max_agents, max_tasks, max_bundle, families, scores, moving (unknown key)");
         }
       }
       auto limit = [&](const char* key) -> std::optional<int> {
@@ -224,6 +225,10 @@ class Reader {
       out.when.max_bundle = limit("max_bundle");
       out.when.families = list<std::string>(w, at, "families", false);
       if (w.contains("scores")) out.when.scores = list<std::string>(w, at, "scores", false);
+      if (w.contains("moving")) {
+        if (!w.at("moving").is_boolean()) fail(at + ".moving", "true (only instances with moving targets) or false");
+        out.when.moving = w.at("moving").get<bool>();
+      }
     }
     return out;
   }

@@ -37,6 +37,8 @@ struct MethodFilter {
   std::optional<int> max_bundle;
   std::vector<std::string> families;  ///< empty: every family
   std::vector<std::string> scores;    ///< score modes admitted; empty: every mode
+  /// true: only instances with moving targets; false: only static ones; absent: both.
+  std::optional<bool> moving;
 };
 
 struct MethodSpec {

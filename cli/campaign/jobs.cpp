@@ -26,6 +26,7 @@ bool admits(const MethodFilter& f, const InstanceEntry& e) {
   if (f.max_tasks && p.num_tasks() > *f.max_tasks) return false;
   if (f.max_bundle && p.max_bundle() > *f.max_bundle) return false;
   if (!f.scores.empty() && std::find(f.scores.begin(), f.scores.end(), e.score) == f.scores.end()) return false;
+  if (f.moving && *f.moving != (e.moving_tasks > 0)) return false;
   return f.families.empty() ||
          std::find(f.families.begin(), f.families.end(), e.family) != f.families.end();
 }

@@ -107,6 +107,30 @@ TEST(CampaignMoving, BadBlocksNameTheFileAndThePath) {
   }
 }
 
+TEST(CampaignMoving, WhenMovingSelectsStaticOrMovingInstances) {
+  const std::string text = R"({"format": "teamtask-campaign/1",
+      "instances": [{"family": "uniform", "agents": 2, "tasks": 4, "seeds": 1,
+                     "moving": {"fraction": [0, 0.5]}}],
+      "methods": [{"method": "sga"}, {"method": "cbba", "when": {"moving": false}},
+                  {"method": "cnp", "when": {"moving": true}}]})";
+  const Config config = parse_config(text, "c.json");
+  const std::vector<InstanceEntry> instances = expand_instances(config, "out");
+  std::vector<std::string> skipped;
+  const std::vector<MethodEntry> methods = resolve_methods(config, false, skipped);
+  std::multiset<std::string> pairs;
+  for (const Job& job : expand_jobs(instances, methods, "out")) {
+    pairs.insert(methods[job.method].spec.method + (instances[job.instance].moving_tasks > 0 ? "/moving" : "/static"));
+  }
+  EXPECT_EQ(pairs, (std::multiset<std::string>{"sga/static", "sga/moving", "cbba/static", "cnp/moving"}));
+  try {
+    parse_config(R"({"format": "teamtask-campaign/1", "instances": [{"family": "uniform", "agents": 2,
+        "tasks": 4, "seeds": 1}], "methods": [{"method": "sga", "when": {"moving": "yes"}}]})", "c.json");
+    ADD_FAILURE() << "accepted when.moving \"yes\"";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("c.json: methods[0].when.moving: expected true"));
+  }
+}
+
 TEST(CampaignMoving, DefaultPresetHasAFewMovingInstances) {
   const Config config = preset("default");
   const std::vector<InstanceEntry> instances = expand_instances(config, "unused");
