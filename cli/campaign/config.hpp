@@ -23,6 +23,11 @@ struct InstanceBlock {
   std::vector<std::string> networks{"full"};  ///< full | line | ring | star | tree | range:R
   instances::Profile profile = instances::Profile::teamtask;
   std::vector<instances::ScoreMode> scores{instances::ScoreMode::exponential};  ///< generate --score
+  /// Fractions of moving tasks (generate --moving; block "moving" of
+  /// docs/campaign.md), one instance per fraction; {0}: static instances only.
+  std::vector<double> moving{0.0};
+  /// Speed range of the moving tasks (generate --target-speed); nullopt: the family's default.
+  std::optional<instances::SpeedRange> target_speed;
 };
 
 /// Which instances a method runs on (all limits inclusive; absent: no limit).
@@ -32,6 +37,8 @@ struct MethodFilter {
   std::optional<int> max_bundle;
   std::vector<std::string> families;  ///< empty: every family
   std::vector<std::string> scores;    ///< score modes admitted; empty: every mode
+  /// true: only instances with moving targets; false: only static ones; absent: both.
+  std::optional<bool> moving;
 };
 
 struct MethodSpec {
