@@ -10,6 +10,7 @@
 #include "scoring/insertion.hpp"
 #include "scoring/path_score.hpp"
 #include "scoring/repair.hpp"
+#include "scoring/retime_plans.hpp"
 #include "tests/scoring/moving_reference.hpp"
 #include "tests/scoring/random_problem.hpp"
 
@@ -135,6 +136,37 @@ TEST(MovingInsertion, ZeroVelocityIsBitIdenticalToStatic) {
           b.insert(j, y.position, y.time);
         }
       }
+    }
+  }
+}
+
+
+// `path` fuel with a moving target: a later start costs shadowing fuel, so
+// --retime (which maximises the reward) keeps its times only when the full
+// score rises (docs/timing.md, "Moving targets").
+TEST(MovingRetimePlans, KeepsNewTimesOnlyWhenTheScoreRises) {
+  for (const double fuel : {0.01, 0.0001}) {
+    Problem::Data d{.name = "shadow", .max_bundle = 1, .fuel_model = FuelModel::path};
+    d.agents.push_back(Agent{.id = 0, .type = "u", .velocity = 10, .fuel = fuel});
+    d.tasks.push_back(Task{.id = 0, .type = "t", .value = 10, .start = 0, .end = 1000, .pos = {100, 0, 0},
+                           .vel = Point{5, 0, 0},
+                           .score = {.kind = ScoreFunction::Kind::linear, .slope = -0.01}});
+    const Problem p(std::move(d));
+    const auto earliest = earliest_times(p, 0, std::vector<TaskIndex>{0});
+    ASSERT_TRUE(earliest.has_value());
+    EXPECT_NEAR((*earliest)[0], 20.0, 1e-9);  // 100 m ahead, closing at 5 m/s
+    std::vector<AgentPlan> plans{AgentPlan{.path = {0}, .times = *earliest}};
+    const double before = objective(p, plans);
+    const double gain = retime_plans(p, plans);
+    const double after = objective(p, plans);
+    // Waiting 980 s gains 9.8 in reward and flies 4900 m more in the shadow.
+    if (fuel == 0.01) {
+      EXPECT_EQ(plans[0].times, *earliest);
+      EXPECT_EQ(gain, 0.0);
+    } else {
+      EXPECT_NEAR(plans[0].times[0], 1000.0, 1e-6);
+      EXPECT_NEAR(gain, after - before, 1e-9);
+      EXPECT_GT(after, before);
     }
   }
 }
