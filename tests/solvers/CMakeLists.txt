@@ -7,5 +7,10 @@ endforeach()
 if("cbba" IN_LIST TEAMTASK_SOLVERS AND "cnp" IN_LIST TEAMTASK_SOLVERS)
   add_subdirectory(scores)
 endif()
+# Moving targets across every method.
+if("sga" IN_LIST TEAMTASK_SOLVERS AND "cbba" IN_LIST TEAMTASK_SOLVERS AND "cnp" IN_LIST TEAMTASK_SOLVERS
+   AND "exact" IN_LIST TEAMTASK_SOLVERS)
+  add_subdirectory(moving)
+endif()
 # The method registry over every registered method.
 add_subdirectory(registry)
