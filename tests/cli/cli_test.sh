@@ -378,7 +378,7 @@ PY
   campaign_records_format_and_runs)
     # campaign.json names the format, the build and every run; results.csv has
     # the statistics columns and, on every row, the format and the version;
-    # report reads format 3 and the format-1 baselines.
+    # report reads format 4 and the format-1 baselines.
     config="$TEST_DATA/campaign/tiny.json"
     expect 0 "$TEAMTASK" campaign "$config" --out "$work/c" --quiet
     expect 0 "$TEAMTASK" campaign "$config" --out "$work/c" --quiet
@@ -386,7 +386,7 @@ PY
     python3 - "$work/c/campaign.json" "$version" <<'PY' || fail "campaign.json content"
 import json, re, sys
 d = json.load(open(sys.argv[1]))
-assert d["format"] == "teamtask-results/3", d["format"]
+assert d["format"] == "teamtask-results/4", d["format"]
 assert d["campaign"] == "tiny" and d["preset"] is None, d
 assert d["config"]["format"] == "teamtask-campaign/1", d["config"]
 assert len(d["runs"]) == 2, d["runs"]
@@ -397,11 +397,11 @@ for run in d["runs"]:
     assert run["ended"] and run["failed"] == 0 and run["findings"] == 0 and run["jobs"] == 9, run
 assert d["runs"][0]["pending"] == 9 and d["runs"][1]["pending"] == 0, d["runs"]
 PY
-    head -1 "$work/c/results.csv" | grep -q ",verified,score,lp_bound,cg_rounds,labels,repairs,stats,reason,format,teamtask_version$" || fail "header"
-    [ "$(tail -n +2 "$work/c/results.csv" | grep -vc ",teamtask-results/3,$version\$")" = 0 ] || fail "a row without the format and version"
+    head -1 "$work/c/results.csv" | grep -q ",verified,score,lp_bound,cg_rounds,labels,repairs,stats,reason,moving_tasks,format,teamtask_version$" || fail "header"
+    [ "$(tail -n +2 "$work/c/results.csv" | grep -vc ",0,teamtask-results/4,$version\$")" = 0 ] || fail "a row without the format and version"
     grep -q "assignments=" "$work/c/results.csv" || fail "sga's stats not carried"
     expect 0 "$TEAMTASK" report "$work/c" --quiet
-    grep -q "format teamtask-results/3).* Run by teamtask $version" "$work/c/report.md" || fail "report names no format or run"
+    grep -q "format teamtask-results/4).* Run by teamtask $version" "$work/c/report.md" || fail "report names no format or run"
     # Every committed baseline (format 1, some without the score column) still reads.
     for base in "$TEAMTASK_SOURCE"/reports/*/; do
       [ -e "$base/results.csv" ] || continue
@@ -409,11 +409,11 @@ PY
       expect 0 "$TEAMTASK" report "$work/old" --quiet
       grep -q "format teamtask-results/1" "$work/old/report.md" || fail "$base: not read as format 1"
     done
-    # Format 3 requires its columns; an unknown format is refused.
+    # Format 4 requires its columns; an unknown format is refused.
     cp "$work/c/campaign.json" "$work/old/"
     expect 2 "$TEAMTASK" report "$work/old"
-    grep -q "expected a column" "$work/out" || fail "a format-1 file passed as format 3"
-    sed -i 's#teamtask-results/3#teamtask-results/9#' "$work/old/campaign.json"
+    grep -q "expected a column" "$work/out" || fail "a format-1 file passed as format 4"
+    sed -i 's#teamtask-results/4#teamtask-results/9#' "$work/old/campaign.json"
     expect 2 "$TEAMTASK" report "$work/old"
     grep -q "campaign.json: format: expected" "$work/out" || fail "unknown format not named"
     mkdir "$work/foreign"; echo '{"runs": 3}' >"$work/foreign/campaign.json"
