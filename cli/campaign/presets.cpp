@@ -39,7 +39,7 @@ constexpr const char* kSmoke = R"({
 // The README's main job: every family and method at sizes where `exact`
 // proves optima, plus larger sizes held against `lp-bound`, and a few small
 // instances with half of the tasks moving (docs/spec.md §4) next to their
-// static versions (the first block's seeds 1-3). About 10 minutes on 2 cores.
+// static versions (the first block's seeds 1-3). 590 jobs, about 30 s on 2 cores.
 constexpr const char* kDefault = R"({
   "format": "teamtask-campaign/1",
   "name": "default",
