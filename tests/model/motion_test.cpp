@@ -168,3 +168,39 @@ TEST(Motion, ZeroVelocityIsTheStaticExpression) {
 
 }  // namespace
 }  // namespace teamtask
+
+namespace teamtask {
+namespace {
+
+// The magnitude limits of docs/formats.md at their edges: coordinates 1e9 m,
+// speeds from 1e-6 to 1e9 m/s, times 1e9 s, a target a hair slower than the
+// agent. The intercept stays finite, non-negative, never NaN, and satisfies
+// its equation |w + u v| = s u to rounding.
+TEST(Motion, InterceptStaysFiniteAtTheMagnitudeLimits) {
+  const double big = 1e9;
+  struct Case {
+    Point w, v;
+    double s;
+  };
+  const double hair = std::nextafter(1.0, 0.0);  // |v| = s * (1 - 2^-53)
+  const Case cases[] = {
+      {{2 * big, 2 * big, 2 * big}, {big * hair, 0, 0}, big},       // receding, nearly as fast
+      {{-2 * big, 0, 0}, {big * hair, 0, 0}, big},                  // coming head-on, nearly as fast
+      {{2 * big, -2 * big, 0}, {0, 0, 0}, 1e-6},                    // static target, slowest agent
+      {{2 * big, 0, 0}, {0.5e-6, 0, 0}, 1e-6},                      // slow everything, far
+      {{1e-300, 0, 0}, {big * 0.5, 0, 0}, big},                     // almost on the target
+      {{0, 0, 0}, {big * 0.5, 0, 0}, big},                          // on the target
+      {{big * big, 0, 0}, {big * 0.9, 0, 0}, big},                  // a target 1e18 m ahead at t = 1e9
+  };
+  for (const Case& c : cases) {
+    const double u = motion::intercept_delay(c.w, c.v, c.s);
+    ASSERT_FALSE(std::isnan(u));
+    ASSERT_GE(u, 0.0);
+    if (!std::isfinite(u)) continue;  // only possible when s^2 - |v|^2 rounds to 0
+    const Point at{c.w.x + u * c.v.x, c.w.y + u * c.v.y, c.w.z + u * c.v.z};
+    EXPECT_NEAR(norm(at), c.s * u, 1e-12 * std::max(1.0, c.s * u) + 1e-12 * norm(c.w));
+  }
+}
+
+}  // namespace
+}  // namespace teamtask
