@@ -1,7 +1,8 @@
-// `teamtask bench scaling [--out DIR] [--quick]`
+// `teamtask bench scaling [--out DIR] [--quick] [--time-limit S] [--moving F]`
 
 #include <memory>
 
+#include "cli/arguments.hpp"
 #include "cli/bench/scaling.hpp"
 #include "cli/commands.hpp"
 #include "solvers/method.hpp"
@@ -21,7 +22,15 @@ void add_bench(CLI::App& app) {
   scaling->add_flag("--quick", options->quick, "A small grid that runs in seconds");
   scaling->add_option("--time-limit", options->time_limit_s, "Limit of exact points (s)")
       ->default_val(60.0);
+  scaling->add_option("--moving", options->moving,
+                      "Also run every point on the instance with this fraction of moving targets "
+                      "(generate --moving); rows 'moving=F' in the options column")
+      ->default_val(0.0);
   scaling->callback([options] {
+    if (!(options->moving >= 0.0 && options->moving <= 1.0)) {
+      throw InputError("--moving: expected a fraction of moving tasks in [0, 1], got " +
+                       shortest_number(options->moving));
+    }
     if (!(options->time_limit_s > 0.0 && options->time_limit_s <= methods::kMaxTimeLimit)) {
       throw InputError("--time-limit must be > 0 and at most 1e9 s");
     }

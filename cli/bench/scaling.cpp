@@ -26,6 +26,7 @@ struct Point {
   int tasks;
   int max_bundle;
   int threads;
+  double moving = 0.0;  ///< fraction of moving targets (0: the static instance)
 };
 
 struct Measured {
@@ -60,6 +61,19 @@ std::vector<Point> grid(bool quick) {
             : std::vector<std::pair<int, int>>{{2, 8}, {3, 12}, {4, 16}, {6, 24}, {8, 32}};
   for (const auto& [na, nt] : small) points.push_back({"exact", na, nt, 3, 1});
   return points;
+}
+
+/// Each point followed by its twin with `moving` targets (none when 0).
+std::vector<Point> with_moving_twins(const std::vector<Point>& points, double moving) {
+  if (moving <= 0.0) return points;
+  std::vector<Point> out;
+  for (const Point& p : points) {
+    out.push_back(p);
+    Point twin = p;
+    twin.moving = moving;
+    out.push_back(twin);
+  }
+  return out;
 }
 
 // Solves in a child; the child reports "runtime objective status rounds" on a pipe.
@@ -119,7 +133,7 @@ int run_scaling(const ScalingOptions& options) {
   std::string csv =
       "method,options,agents,tasks,max_bundle,threads,seed,runtime_s,peak_rss_kb,objective,"
       "status,rounds\n";
-  const std::vector<Point> points = grid(options.quick);
+  const std::vector<Point> points = with_moving_twins(grid(options.quick), options.moving);
   int failed = 0;
   std::size_t k = 0;
   for (const Point& point : points) {
@@ -130,7 +144,8 @@ int run_scaling(const ScalingOptions& options) {
                                                  .agents = point.agents,
                                                  .tasks = point.tasks,
                                                  .seed = seed,
-                                                 .max_bundle = point.max_bundle});
+                                                 .max_bundle = point.max_bundle,
+                                                 .moving = point.moving});
     // --threads and --time-limit for the methods that take them.
     std::map<std::string, std::string> mo;
     for (const methods::MethodInfo& info : methods::list()) {
@@ -141,8 +156,10 @@ int run_scaling(const ScalingOptions& options) {
       }
     }
     const auto m = measure(point.method, problem, mo);
-    std::fprintf(stderr, "[%zu/%zu] %-9s Na=%-4d Nt=%-5d Lt=%-3d T=%d  ", k, points.size(),
-                 point.method.c_str(), point.agents, point.tasks, point.max_bundle, point.threads);
+    const std::string label = point.moving > 0.0 ? "moving=" + shortest_number(point.moving) : "";
+    std::fprintf(stderr, "[%zu/%zu] %-9s Na=%-4d Nt=%-5d Lt=%-3d T=%d %s ", k, points.size(),
+                 point.method.c_str(), point.agents, point.tasks, point.max_bundle, point.threads,
+                 label.c_str());
     if (!m) {
       ++failed;
       std::fprintf(stderr, "FAILED\n");
@@ -150,7 +167,7 @@ int run_scaling(const ScalingOptions& options) {
     }
     std::fprintf(stderr, "%10.4f s  %8ld KiB  %s\n", m->runtime_s, m->peak_rss_kb,
                  m->status.c_str());
-    csv += point.method + ",," + std::to_string(point.agents) + "," + std::to_string(point.tasks) +
+    csv += point.method + "," + label + "," + std::to_string(point.agents) + "," + std::to_string(point.tasks) +
            "," + std::to_string(point.max_bundle) + "," + std::to_string(point.threads) + "," +
            std::to_string(seed) + "," + shortest_number(m->runtime_s) + "," +
            std::to_string(m->peak_rss_kb) + "," + shortest_number(m->objective) + "," + m->status + "," +

@@ -434,7 +434,14 @@ PY
     # The folder holds scaling.csv alone: `report` gives the scaling section and its plots.
     expect 0 "$TEAMTASK" report "$work/s"
     [ "$(grep -c "<svg" "$work/s/report.html")" -ge 2 ] || fail "scaling report has too few plots"
-    grep -q "## Scaling" "$work/s/report.md" || fail "scaling section missing" ;;
+    grep -q "## Scaling" "$work/s/report.md" || fail "scaling section missing"
+    # --moving F: every point twice, the twin's rows labelled moving=F (their own series).
+    expect 2 "$TEAMTASK" bench scaling --quick --moving 1.5 --out "$work/m"
+    grep -q -- "--moving: expected a fraction of moving tasks in \[0, 1\], got 1.5" "$work/out" || { cat "$work/out"; fail "bad --moving not named"; }
+    expect 0 "$TEAMTASK" bench scaling --quick --moving 0.5 --out "$work/m"
+    [ "$(grep -c "^sga,moving=0.5," "$work/m/scaling.csv")" = "$(grep -c "^sga,," "$work/m/scaling.csv")" ] || { cat "$work/m/scaling.csv"; fail "moving twins missing"; }
+    expect 0 "$TEAMTASK" report "$work/m"
+    grep -q "sga\[moving=0.5\]" "$work/m/report.md" || fail "moving series not in the report" ;;
   compatibility_unused_types)
     # A table may list task types no task has: accepted; only a likely
     # misspelling draws a warning on stderr (one line, naming file and path).
