@@ -98,16 +98,9 @@ void throw_if_stopped(const Deadline& deadline, const std::string& method) {
   }
 }
 
-/// SGA's solution; on moving targets SGA does not accept (yet), the empty one:
-/// the start solution is a convenience, never part of a proof.
-Solution start_solution(const Problem& problem) {
-  try {
-    return sga::solve(problem);
-  } catch (const UnsupportedError&) {
-    if (!problem.has_moving_tasks()) throw;
-    return to_solution(problem, {}, "sga");
-  }
-}
+/// SGA's solution (static and moving targets alike): the start solution is a
+/// convenience, never part of a proof.
+Solution start_solution(const Problem& problem) { return sga::solve(problem); }
 
 Context start(const Problem& problem, const Options& /*options*/) {
   Context ctx;
