@@ -222,7 +222,6 @@ class Problem {
 
 /// Throws UnsupportedError naming `method`, the first moving task's
 /// "tasks[k].vx" and `why` when the problem has moving targets.
-void require_static_targets(const Problem& problem, const std::string& method,
-                            const std::string& why = "not supported yet");
+void require_static_targets(const Problem& problem, const std::string& method, const std::string& why);
 
 }  // namespace teamtask

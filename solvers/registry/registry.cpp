@@ -25,7 +25,9 @@ std::string option_names(const Method& m) {
 
 /// The method's declared rules (Accepts): throws UnsupportedError(path, reason).
 void check_accepts(const Method& m, const Problem& problem) {
-  if (!m.accepts.moving_targets) require_static_targets(problem, m.name);
+  if (!m.accepts.moving_targets) {
+    require_static_targets(problem, m.name, "its registration declares that it does not accept them (docs/methods.md)");
+  }
   if (m.accepts.needs_connected_network && !problem.network_connected()) {
     throw UnsupportedError("network", "method '" + m.name +
                                           "' needs a connected communication network; this "
