@@ -44,7 +44,7 @@ class MethodPlanner : public Planner {
   std::string name() const override { return name_; }
   Grouping grouping() const override { return grouping_; }
 
-  PlanDecision plan(const Scenario& s, const PlanRequest& r) const override {
+  PlanDecision plan(const Scenario& s, const PlanRequest& r) override {
     const bool decentralised = grouping_ == Grouping::radio;
     const Problem problem = request_problem(s, r, !decentralised);
     std::map<std::string, std::string> options;
@@ -90,7 +90,8 @@ std::vector<std::string> planner_names() { return {"static", "cbba", "acbba", "c
 std::unique_ptr<Planner> make_planner(const std::string& name) {
   if (name == "static") return std::make_unique<MethodPlanner>("static", "sga", Grouping::once);
   if (name == "central") return std::make_unique<MethodPlanner>("central", "sga", Grouping::station);
-  if (name == "cbba" || name == "acbba" || name == "cnp")
+  if (name == "acbba") return make_continuous_acbba();
+  if (name == "cbba" || name == "cnp")
     return std::make_unique<MethodPlanner>(name, name, Grouping::radio);
   std::string all;
   for (const std::string& n : planner_names()) all += (all.empty() ? "" : ", ") + n;

@@ -6,6 +6,7 @@
 // positions and times), and `central` (SGA at the ground station for the
 // UAVs within its range).
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -47,7 +48,18 @@ class Planner {
   virtual ~Planner() = default;
   virtual std::string name() const = 0;
   virtual Grouping grouping() const = 0;
-  virtual PlanDecision plan(const Scenario& scenario, const PlanRequest& request) const = 0;
+  /// A planner may keep state from one replan to the next (`acbba` keeps
+  /// every UAV's consensus view, docs/scenario.md "Continuous ACBBA").
+  virtual PlanDecision plan(const Scenario& scenario, const PlanRequest& request) = 0;
+  /// The UAVs `noticed_by`, linked to UAV `failed` when it failed at `time`,
+  /// noticed the failure (docs/scenario.md "Replanning").
+  virtual void failure_noticed(AgentIndex /*failed*/, const std::vector<AgentIndex>& /*noticed_by*/,
+                               double /*time*/) {}
+  /// A hash of what the planner holds for UAV i beyond its Knowledge
+  /// (0: nothing). Two UAVs whose hashes differ have something to agree on:
+  /// a link-up between them is an epoch, and a group whose members differ
+  /// replans.
+  virtual std::uint64_t view_hash(AgentIndex /*i*/) const { return 0; }
 };
 
 /// Planner names make_planner accepts, in the docs' order.
@@ -61,5 +73,9 @@ std::unique_ptr<Planner> make_planner(const std::string& name);
 /// ready time (home kept), the open targets, the group's radio links as the
 /// network (`edges`, or `full` when `full_network`). Exposed for tests.
 Problem request_problem(const Scenario& scenario, const PlanRequest& request, bool full_network);
+
+/// The `acbba` planner (planner_acbba.cpp): one consensus carried through the
+/// mission (docs/scenario.md "Continuous ACBBA").
+std::unique_ptr<Planner> make_continuous_acbba();
 
 }  // namespace teamtask::mission

@@ -79,6 +79,10 @@ class Mission {
   std::size_t nt() const { return static_cast<std::size_t>(p_.num_tasks()); }
   Uav& uav(AgentIndex i) { return uavs_[static_cast<std::size_t>(i)]; }
   bool silenced(AgentIndex i, double t) const;
+  /// What UAV i knows and what its planner holds for it (Planner::view_hash).
+  std::uint64_t node_hash(AgentIndex i) const {
+    return uavs_[static_cast<std::size_t>(i)].know.hash ^ planner_->view_hash(i);
+  }
   bool station_on(double t) const {
     return s_.data().station && !(s_.data().station->fails_at && t >= *s_.data().station->fails_at);
   }
@@ -248,7 +252,8 @@ double Mission::next_link_up(double t) {
     }
     for (std::size_t b = a + 1; b < na(); ++b) {
       const Uav& ub = uavs_[b];
-      if (ub.state != Uav::State::active || ua.know.hash == ub.know.hash) continue;
+      if (ub.state != Uav::State::active || node_hash(static_cast<AgentIndex>(a)) == node_hash(static_cast<AgentIndex>(b)))
+        continue;
       consider(a, b, ua.line.flight().segments, ub.line.flight().segments, ua.line.version(),
                ub.line.version(),
                link_range(s_.comm_range(static_cast<AgentIndex>(a)),
@@ -432,6 +437,8 @@ void Mission::merge_and_replan(double t, const std::string& cause) {
       dirty |= news(uav(i), all);
       uav(i).know.merge(all);
     }
+    // Members whose planner views differ have something to agree on.
+    for (const AgentIndex i : team) dirty |= planner_->view_hash(i) != planner_->view_hash(team.front());
     if (!dirty) continue;
     std::vector<std::pair<AgentIndex, AgentIndex>> inside;
     for (const auto& [a, b] : links(radio, team)) inside.emplace_back(a, b);
@@ -527,14 +534,17 @@ void Mission::notice_failure(AgentIndex i, double t) {
     return;
   }
   const std::vector<int> group = groups(std::vector<Radio>(radio.begin(), radio.begin() + static_cast<long>(na())));
+  std::vector<AgentIndex> noticed;
   for (AgentIndex k = 0; k < p_.num_agents(); ++k) {
     if (k == i || group[static_cast<std::size_t>(k)] < 0 ||
         group[static_cast<std::size_t>(k)] != group[static_cast<std::size_t>(i)])
       continue;
+    noticed.push_back(k);
     if (news(uav(k), uav(i).know)) uav(k).dirty = true;
     uav(k).know.merge(uav(i).know);
     if (plans_left) uav(k).dirty = true;
   }
+  if (!noticed.empty()) planner_->failure_noticed(i, noticed, t);
 }
 
 void Mission::happen(double t, std::size_t& e, const std::vector<std::pair<TaskIndex, AgentIndex>>& found,

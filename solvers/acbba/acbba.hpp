@@ -13,6 +13,7 @@
 #include "model/problem.hpp"
 #include "model/solution.hpp"
 #include "net/network.hpp"
+#include "solvers/acbba/decide.hpp"
 
 namespace teamtask::acbba {
 
@@ -43,6 +44,22 @@ struct Options {
   std::function<bool(const net::Envelope&, AgentIndex from, AgentIndex to)> drop;
   /// When set (by another thread), the run ends and throws teamtask::Interrupted.
   const std::atomic<bool>* stop = nullptr;
+  /// Continuing an earlier run (docs/acbba.md "Continuing a run"; the
+  /// mission's `acbba` planner). Bids are stamped clock_start + the
+  /// network's simulated time, so that stamps of successive runs on one
+  /// clock stay ordered.
+  double clock_start = 0.0;
+  /// Per agent (empty: every view empty): its view at the start, one entry
+  /// per task (a winner, its bid and stamp, or no winner with the stamp of
+  /// the last release). The agent's own claims in it are withdrawn (stamped
+  /// clock_start) and its bundle is built afresh; every entry is broadcast
+  /// with its first update.
+  std::vector<std::vector<Entry>> initial;
+  /// Per agent (empty: none): 1 = passive, an agent of another radio group
+  /// that appears only as the winner of claims in the views. Passive agents
+  /// have no links, build no bundle and send nothing; convergence and the
+  /// connectivity requirement concern the other agents.
+  std::vector<char> passive;
   /// Every problem with the options, one sentence each (empty: valid).
   std::vector<std::string> validate() const;
 };
@@ -74,6 +91,9 @@ double hold_time(const net::Latency& latency, double heartbeat);
 /// simulated_time_s (last change), quiescent_at_s, rebuilds, heartbeats,
 /// decisions and per-kind counters. Throws std::invalid_argument when
 /// options.validate() is not empty.
-Solution solve(const Problem& problem, const Options& options = {});
+/// When `views` is given it receives every agent's final view (per agent,
+/// per task), as Options::initial takes it.
+Solution solve(const Problem& problem, const Options& options = {},
+               std::vector<std::vector<Entry>>* views = nullptr);
 
 }  // namespace teamtask::acbba

@@ -116,6 +116,20 @@ bool Agent::flush(double now, std::vector<WireEntry>& out) {
   return changed;
 }
 
+void Agent::seed(std::span<const Entry> view, double now) {
+  for (TaskIndex j = 0; j < state_.num_tasks(); ++j) {
+    const Entry& e = view[static_cast<std::size_t>(j)];
+    const auto t = static_cast<std::size_t>(j);
+    if (e.winner == self()) {
+      stamp_[t] = now;  // withdrawn: the first build re-bids from the agent's new state
+    } else {
+      if (e.winner != kNone) state_.set_belief(j, e.winner, e.bid);
+      stamp_[t] = e.time;
+    }
+    if (state_.z()[j] != kNone || stamp_[t] > 0.0) enqueue(j, Rebroadcast::own, now);
+  }
+}
+
 void Agent::heartbeat(std::vector<WireEntry>& out) const {
   for (TaskIndex j = 0; j < state_.num_tasks(); ++j) {
     if (state_.z()[j] != kNone || stamp_[static_cast<std::size_t>(j)] > 0.0) out.push_back({j, entry(j)});

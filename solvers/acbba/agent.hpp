@@ -42,6 +42,11 @@ class Agent {
   /// entries and every entry that changed; returns true when the bundle or
   /// an entry changed.
   bool flush(double now, std::vector<WireEntry>& out);
+  /// Starts from `view` (one entry per task; Options::initial): entries
+  /// won by this agent are withdrawn, stamped `now` (its first build bids
+  /// afresh), the others are taken as if received; every entry with a
+  /// winner or a stamp is queued for the first broadcast.
+  void seed(std::span<const Entry> view, double now);
   /// Appends every entry with a winner, stamps unchanged (the heartbeat,
   /// docs/acbba.md "Heartbeat"): the agent's own bids and those it relays.
   void heartbeat(std::vector<WireEntry>& out) const;

@@ -60,11 +60,25 @@ struct InOrder {
   double give_up = net::kForever;
 };
 
-/// Do all agents hold the same winner and bid for every task?
-bool agree(const std::vector<Agent>& agents, int num_tasks) {
-  const cbba::AgentState& first = agents.front().state();
-  for (std::size_t a = 1; a < agents.size(); ++a) {
-    const cbba::AgentState& other = agents[a].state();
+/// Is agent a passive (Options::passive)?
+bool is_passive(const Options& options, std::size_t a) {
+  return !options.passive.empty() && options.passive[a] != 0;
+}
+
+/// The agents that take part (not passive), in index order.
+std::vector<std::size_t> active_agents(const Options& options, std::size_t na) {
+  std::vector<std::size_t> out;
+  for (std::size_t a = 0; a < na; ++a) {
+    if (!is_passive(options, a)) out.push_back(a);
+  }
+  return out;
+}
+
+/// Do all active agents hold the same winner and bid for every task?
+bool agree(const std::vector<Agent>& agents, const std::vector<std::size_t>& active, int num_tasks) {
+  const cbba::AgentState& first = agents[active.front()].state();
+  for (std::size_t n = 1; n < active.size(); ++n) {
+    const cbba::AgentState& other = agents[active[n]].state();
     for (TaskIndex j = 0; j < num_tasks; ++j) {
       if (other.z()[j] != first.z()[j] || other.y()[j] != first.y()[j]) return false;
     }
@@ -72,12 +86,14 @@ bool agree(const std::vector<Agent>& agents, int num_tasks) {
   return true;
 }
 
-/// Tasks on whose winner or bid some agent differs from agent 0.
-int disagreements(const std::vector<Agent>& agents, int num_tasks) {
+/// Tasks on whose winner or bid some active agent differs from the first.
+int disagreements(const std::vector<Agent>& agents, const std::vector<std::size_t>& active, int num_tasks) {
   int count = 0;
+  const cbba::AgentState& first = agents[active.front()].state();
   for (TaskIndex j = 0; j < num_tasks; ++j) {
-    for (const Agent& a : agents) {
-      if (a.state().z()[j] != agents.front().state().z()[j] || a.state().y()[j] != agents.front().state().y()[j]) {
+    for (const std::size_t n : active) {
+      const cbba::AgentState& a = agents[n].state();
+      if (a.z()[j] != first.z()[j] || a.y()[j] != first.y()[j]) {
         ++count;
         break;
       }
@@ -85,7 +101,6 @@ int disagreements(const std::vector<Agent>& agents, int num_tasks) {
   }
   return count;
 }
-
 
 }  // namespace
 
@@ -106,12 +121,45 @@ double hold_time(const net::Latency& latency, double heartbeat) {
   return mean > 0.0 ? 3.0 * mean : 0.1 * heartbeat;
 }
 
-Solution solve(const Problem& problem, const Options& options) {
+namespace {
+
+/// Are the active agents connected (passive ones have no links)?
+bool active_connected(const net::Graph& graph, const std::vector<std::size_t>& active) {
+  const std::vector<int> hops = graph.hops_from(static_cast<AgentIndex>(active.front()));
+  for (const std::size_t a : active) {
+    if (hops[a] < 0) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+Solution solve(const Problem& problem, const Options& options, std::vector<std::vector<Entry>>* views) {
   if (const auto problems = options.validate(); !problems.empty()) {
     throw std::invalid_argument(problems.front());
   }
+  const auto n_agents = static_cast<std::size_t>(problem.num_agents());
+  const auto n_tasks = static_cast<std::size_t>(problem.num_tasks());
+  if (!options.passive.empty() && options.passive.size() != n_agents)
+    throw std::invalid_argument("acbba: passive has " + std::to_string(options.passive.size()) +
+                                " entries, expected one per agent (" + std::to_string(n_agents) + ")");
+  if (!options.initial.empty() && options.initial.size() != n_agents)
+    throw std::invalid_argument("acbba: initial has " + std::to_string(options.initial.size()) +
+                                " views, expected one per agent (" + std::to_string(n_agents) + ")");
+  for (const std::vector<Entry>& view : options.initial) {
+    if (!view.empty() && view.size() != n_tasks)
+      throw std::invalid_argument("acbba: an initial view has " + std::to_string(view.size()) +
+                                  " entries, expected one per task (" + std::to_string(n_tasks) + ")");
+  }
+  const std::vector<std::size_t> active = active_agents(options, n_agents);
+  if (active.empty()) throw std::invalid_argument("acbba: every agent is passive");
   net::Graph graph = net::Graph::of(problem);
-  if (!graph.connected()) {
+  for (std::size_t a = 0; a < n_agents; ++a) {
+    if (is_passive(options, a) && !graph.neighbours(static_cast<AgentIndex>(a)).empty())
+      throw std::invalid_argument("acbba: passive agent " + std::to_string(problem.agent(static_cast<AgentIndex>(a)).id) +
+                                  " has links; passive agents take no part in the network");
+  }
+  if (!active_connected(graph, active)) {
     throw UnsupportedError("network", "acbba: the communication network of instance '" + problem.name() +
                            "' is disconnected; ACBBA needs a connected network (docs/acbba.md)");
   }
@@ -125,6 +173,10 @@ Solution solve(const Problem& problem, const Options& options) {
   std::vector<Agent> agents;
   agents.reserve(static_cast<std::size_t>(na));
   for (AgentIndex i = 0; i < na; ++i) agents.emplace_back(problem, i, options.release_stale);
+  const double clock = options.clock_start;  // stamps: clock + network time (exact when clock = 0)
+  for (std::size_t a = 0; a < options.initial.size(); ++a) {
+    if (!options.initial[a].empty()) agents[a].seed(options.initial[a], clock);
+  }
 
   // Message bodies by payload handle (every copy of a broadcast reads the same body).
   // Freed once every copy has ended (HopRecord::arrived), after the event
@@ -137,10 +189,14 @@ Solution solve(const Problem& problem, const Options& options) {
     if (r.kind == net::HopRecord::Kind::sent || r.kind == net::HopRecord::Kind::duplicated) ++copies[b];
     if (r.arrived && --copies[b] == 0) finished.push_back(r.envelope.payload);
   });
-  std::vector<char> flush_pending(static_cast<std::size_t>(na), 1);
-  int pending = na;
-  for (AgentIndex i = 0; i < na; ++i) network.set_timer(i, 0.0, kFlush);
-  for (AgentIndex i = 0; i < na; ++i) network.set_timer(i, period, kBeat);
+  std::vector<char> flush_pending(static_cast<std::size_t>(na), 0);
+  int pending = 0;
+  for (const std::size_t a : active) {
+    flush_pending[a] = 1;
+    ++pending;
+    network.set_timer(static_cast<AgentIndex>(a), 0.0, kFlush);
+  }
+  for (const std::size_t a : active) network.set_timer(static_cast<AgentIndex>(a), period, kBeat);
 
   long long heartbeats = 0;
   double last_change = 0.0;
@@ -194,7 +250,7 @@ Solution solve(const Problem& problem, const Options& options) {
     bool changed = false;
     while (!link.ahead.empty() && link.ahead.begin()->first == link.expected) {
       const std::size_t b = link.ahead.begin()->second;
-      changed = agent.receive(from, bodies[b], now) || changed;
+      changed = agent.receive(from, bodies[b], clock + now) || changed;
       if (--copies[b] == 0) finished.push_back(b);
       link.ahead.erase(link.ahead.begin());
       ++link.expected;
@@ -238,7 +294,7 @@ Solution solve(const Problem& problem, const Options& options) {
         ++copies[payload];  // held: the body stays until drain() applies it
         if (link.give_up == net::kForever) open_gap(link, at, from, now);
       } else {
-        if (agent.receive(from, bodies[payload], now)) changed_at(now);
+        if (agent.receive(from, bodies[payload], clock + now)) changed_at(now);
         ++link.expected;
         if (drain(agent, from, link, now)) changed_at(now);
         link.give_up = net::kForever;
@@ -249,7 +305,7 @@ Solution solve(const Problem& problem, const Options& options) {
       flush_pending[static_cast<std::size_t>(at)] = 0;
       --pending;
       out.clear();
-      if (agent.flush(now, out)) changed_at(now);
+      if (agent.flush(clock + now, out)) changed_at(now);
       broadcast(at, kUpdate);
     } else if (event->kind == net::Event::Kind::timer && event->tag >= kGap) {
       // A hold expired: if its gap is still open, give it up and apply what waits behind it.
@@ -275,7 +331,7 @@ Solution solve(const Problem& problem, const Options& options) {
     if (pending == 0 && network.idle()) {
       if (!checked) {
         checked = true;
-        if (agree(agents, problem.num_tasks())) {
+        if (agree(agents, active, problem.num_tasks())) {
           converged = true;
           break;
         }
@@ -283,7 +339,7 @@ Solution solve(const Problem& problem, const Options& options) {
       // Quiet only on a connected topology that has not changed for the
       // whole quiet time (docs/acbba.md "Quiescence").
       if (now - std::max(last_change, last_topology_change) >= options.quiet_periods * period &&
-          network.graph().connected()) {
+          active_connected(network.graph(), active)) {
         quiet = true;
         break;
       }
@@ -324,7 +380,7 @@ Solution solve(const Problem& problem, const Options& options) {
   extra["simulated_time_s"] = last_change;
   extra["quiescent_at_s"] = stopped_at;
   extra["quiet_disagreeing"] = quiet ? 1.0 : 0.0;
-  extra["disagreements"] = converged ? 0.0 : static_cast<double>(disagreements(agents, problem.num_tasks()));
+  extra["disagreements"] = converged ? 0.0 : static_cast<double>(disagreements(agents, active, problem.num_tasks()));
   extra["rebuilds"] = static_cast<double>(rebuilds);
   extra["heartbeats"] = static_cast<double>(heartbeats);
   extra["decisions"] = static_cast<double>(decisions);
@@ -346,6 +402,12 @@ Solution solve(const Problem& problem, const Options& options) {
   solution.options["max_time"] = std::to_string(max_time);
   solution.options["latency"] = net::to_string(options.network.latency);
   solution.options["release_stale"] = options.release_stale ? "true" : "false";
+  if (views != nullptr) {
+    views->assign(n_agents, std::vector<Entry>(n_tasks));
+    for (std::size_t a = 0; a < n_agents; ++a) {
+      for (TaskIndex j = 0; j < problem.num_tasks(); ++j) (*views)[a][static_cast<std::size_t>(j)] = agents[a].entry(j);
+    }
+  }
   solution.stats.runtime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return solution;
 }

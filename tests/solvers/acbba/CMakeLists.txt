@@ -2,6 +2,6 @@
 # (conflict-free and verified at quiescence on every network shape, with
 # jitter, loss and link flaps; determinism); comparison with SGA.
 teamtask_test(test_acbba
-  SOURCES decide_test.cpp acbba_test.cpp recovery_test.cpp
+  SOURCES decide_test.cpp acbba_test.cpp recovery_test.cpp continuation_test.cpp
   LIBS teamtask_acbba teamtask_cbba teamtask_sga teamtask_scoring teamtask_instances teamtask_verify
        teamtask_model teamtask_net)
