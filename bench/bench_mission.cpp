@@ -1,7 +1,7 @@
 // The mission simulator on the search-rescue family (docs/scenario.md
 // "Performance"): half the targets hidden, a fifth moving, one failure per
-// five UAVs, the family's horizon (about an hour), planners static and
-// cbba. The scenario is generated once, outside the timing loop.
+// five UAVs, the family's horizon (about an hour), planners static,
+// cbba and acbba. The scenario is generated once, outside the timing loop.
 
 #include <map>
 #include <string>
@@ -35,10 +35,11 @@ const Scenario& scenario(int agents, int tasks) {
   return it->second;
 }
 
-/// range(0) agents, range(1) targets, range(2): 0 static, 1 cbba.
+/// range(0) agents, range(1) targets, range(2): 0 static, 1 cbba, 2 acbba.
 void BM_Mission(benchmark::State& state) {
   const Scenario& s = scenario(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
-  const std::string planner = state.range(2) == 0 ? "static" : "cbba";
+  const char* const planners[] = {"static", "cbba", "acbba"};
+  const std::string planner = planners[state.range(2)];
   teamtask::mission::Metrics m;
   for (auto _ : state) {
     m = teamtask::mission::simulate(s, {.planner = planner}).metrics;
@@ -55,5 +56,7 @@ BENCHMARK(BM_Mission)
     ->ArgsProduct({{10, 25, 50, 100}, {100, 500}, {1}})
     ->Args({50, 1000, 1})
     ->Args({50, 500, 0})
+    ->Args({10, 100, 2})
+    ->Args({50, 500, 2})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
