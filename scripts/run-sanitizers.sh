@@ -26,7 +26,9 @@ for kind in "${kinds[@]}"; do
     asan)
       dir="$BUILD_ROOT/build-asan"
       configure "$dir" address,undefined
+      began=$SECONDS
       cmake --build "$dir" --parallel "$JOBS"
+      echo "== asan build took $((SECONDS - began)) s"
       # Leaks inside MPI, hwloc and MUMPS' run-time are theirs: scripts/lsan.supp.
       export ASAN_OPTIONS="abort_on_error=0:halt_on_error=1:detect_stack_use_after_return=0:strict_string_checks=1"
       export LSAN_OPTIONS="suppressions=$ROOT/scripts/lsan.supp:print_suppressions=0"

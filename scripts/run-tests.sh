@@ -4,15 +4,24 @@
 # TEAMTASK_TESTS=quick runs the Release suite only.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+began=$SECONDS
 scripts/install-deps.sh
+echo "== dependencies took $((SECONDS - began)) s"
+began=$SECONDS
 scripts/build.sh
+echo "== build took $((SECONDS - began)) s"
 logs=$(mktemp -d)
 trap 'rm -rf "$logs"' EXIT
 
 step() {  # step NAME COMMAND...: runs it, keeps its output for the closing count
   local name=$1; shift
+  local began=$SECONDS
   echo "== $name: $*"
   "$@" 2>&1 | tee "$logs/$name.log"
+  echo "== $name took $((SECONDS - began)) s; its slowest tests:"
+  # CTest's result lines end in "<seconds> sec".
+  grep -E 'Test +#[0-9]+: .* sec$' "$logs/$name.log" | sed -E 's/^.*Test +#[0-9]+: ([^ ]+).* ([0-9.]+) sec$/\2 \1/' |
+    sort -rn | head -5 | sed 's/^/   /' || true
 }
 
 step suite bash -c "cd '${BUILD_DIR:-build}' && ctest --output-on-failure --parallel $(nproc) --timeout 600"
