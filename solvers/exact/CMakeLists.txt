@@ -12,6 +12,8 @@ add_library(teamtask_exact
   master_lp.cpp
   master_cbc.cpp
   column_generation.cpp
+  branching.cpp
+  branch_and_price.cpp
   solution_build.cpp
   tolerance.cpp
   exact.cpp

@@ -82,6 +82,9 @@ RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& gra
   for (const Column& c : initial) {
     if (known.insert(key_of(c)).second) fresh.push_back(c);
   }
+  for (std::size_t j = 0; j < options.forced.size(); ++j) {
+    if (options.forced[j] != 0) lp.force_task(static_cast<int>(j), options.forced_penalty);
+  }
   lp.add(fresh);
   lp.set_iteration_limit(options.lp_iteration_limit);
   // Heuristic (beam) pricing while it finds columns, exact pricing otherwise.
@@ -101,6 +104,8 @@ RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& gra
       break;
     }
     result.lp_value = lp.objective();
+    result.values = lp.values();
+    result.artificial = lp.artificial_sum();
     const std::vector<double> pi = lp.task_duals();
     const std::vector<double> mu = lp.agent_duals();
     std::vector<AgentPricing> priced(static_cast<std::size_t>(na));
@@ -182,6 +187,9 @@ RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& gra
   }
   if (!ended) result.work_limited = true;  // max_rounds
   result.columns = lp.columns();
+  if (!result.values.empty() || (result.lp_status == 0 && result.rounds > 0)) {
+    result.values.resize(result.columns.size(), 0.0);
+  }
   return result;
 }
 

@@ -34,6 +34,12 @@ struct RootOptions {
   /// Clp simplex iterations per master solve (0: no cap). A master LP that
   /// stops short of optimality stops the generation (see RootResult::lp_status).
   int lp_iteration_limit = 0;
+  /// Branch-and-price (branching.hpp): per task, is its row an equality
+  /// (== 1)? Empty: none. Each forced row gets an artificial column of score
+  /// -forced_penalty (MasterLp::force_task); the bound stays valid for any
+  /// penalty, duals of forced rows have either sign.
+  std::vector<char> forced;
+  double forced_penalty = 1.0;
 };
 
 struct RootResult {
@@ -51,6 +57,10 @@ struct RootResult {
   int lp_status = 0;
   bool work_limited = false;     ///< max_rounds, max_labels or max_columns stopped it
   bool timed_out = false;        ///< the deadline stopped it (or a pricing call)
+  /// x of `columns` in the last optimal master LP (0 for columns added after
+  /// it); empty when no master LP was optimal. Used for branching.
+  std::vector<double> values;
+  double artificial = 0.0;       ///< artificial columns' total value in that LP
 };
 
 /// Column generation from `initial` columns. `pool`, when given, holds every

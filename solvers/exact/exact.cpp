@@ -7,7 +7,9 @@
 //      adjusted score >= z - (L - term_i) (Lagrangian argument, see
 //      column_generation.hpp), from the pool or by gap-restricted enumeration;
 //   5. master MIP over them: its optimum, or z, is the optimum when step 4
-//      was complete.
+//      was complete;
+//   6. otherwise (or right after step 3 with Options::branching, steps 1
+//      and 4-5 skipped) branch-and-price from the root (branch_and_price.hpp).
 
 #include "solvers/exact/exact.hpp"
 
@@ -19,6 +21,7 @@
 #include <string>
 
 #include "model/error.hpp"
+#include "solvers/exact/branch_and_price.hpp"
 #include "solvers/exact/column_generation.hpp"
 #include "solvers/exact/labeling.hpp"
 #include "solvers/exact/master.hpp"
@@ -39,6 +42,7 @@ std::vector<std::string> Options::validate() const {
   if (max_nodes < 0) problems.emplace_back("--max-nodes must be >= 0");
   if (max_columns < 0) problems.emplace_back("--max-columns must be >= 0");
   if (max_cg_rounds < 0) problems.emplace_back("--max-cg-rounds must be >= 0");
+  if (max_bp_nodes < 0) problems.emplace_back("--max-bp-nodes must be >= 0");
   for (const auto& [id, t] : latest_start) {
     if (!std::isfinite(t)) problems.push_back("--latest-start " + std::to_string(id) + ": the time must be finite");
   }
@@ -70,6 +74,8 @@ namespace {
 constexpr double kMinMipSeconds = 0.02;
 /// Columns kept for the final MIP when the gap enumeration was cut short.
 constexpr std::size_t kIncompleteMipColumns = 20'000;
+/// Share of the time left for that MIP; branch-and-price gets the rest.
+constexpr double kIncompleteMipShare = 0.3;
 /// The full enumeration is tried only when the task sets up to L_t number at
 /// most this many per label of budget (windows cut most of them).
 constexpr double kPoolSetsPerLabel = 4.0;
@@ -239,6 +245,8 @@ void record_limits(Solution& out, const Options& options, const Context& ctx) {
   if (options.max_nodes > 0) out.options["max_nodes"] = std::to_string(options.max_nodes);
   if (options.max_columns > 0) out.options["max_columns"] = std::to_string(options.max_columns);
   if (options.max_cg_rounds > 0) out.options["max_cg_rounds"] = std::to_string(options.max_cg_rounds);
+  if (options.max_bp_nodes > 0) out.options["max_bp_nodes"] = std::to_string(options.max_bp_nodes);
+  if (options.branching) out.options["branching"] = "true";
 }
 
 }  // namespace detail
@@ -251,7 +259,7 @@ Solution solve(const Problem& problem, const Options& options) {
   detail::Context ctx = detail::start(problem, options);
   const int na = problem.num_agents();
 
-  detail::enumerate_pool(ctx, options, deadline);
+  if (!options.branching) detail::enumerate_pool(ctx, options, deadline);
   detail::throw_if_stopped(deadline, "exact");
   const double t_pool = deadline.elapsed();
   const RootResult root = detail::root(problem, ctx, options, deadline.share(0.5));
@@ -274,7 +282,14 @@ Solution solve(const Problem& problem, const Options& options) {
   long long gap_columns = 0;
   const double z = ctx.incumbent.objective;
   if (!proves_optimal(bound, z) && deadline.expired()) ctx.time_limited = true;
-  if (!proves_optimal(bound, z) && !deadline.expired()) {
+  detail::BranchAndPriceResult bp;
+  bool ran_bp = false;
+  double t_bp = t_mip;
+  if (!proves_optimal(bound, z) && !deadline.expired() && options.branching) {
+    t_gap = t_bp = deadline.elapsed();
+    bp = detail::branch_and_price(problem, ctx, options, root, deadline);
+    ran_bp = true;
+  } else if (!proves_optimal(bound, z) && !deadline.expired()) {
     // Columns that can still appear in a solution better than z.
     std::vector<Column> candidates;
     bool complete = true;
@@ -321,7 +336,10 @@ Solution solve(const Problem& problem, const Options& options) {
     gap_columns = static_cast<long long>(candidates.size());
     t_gap = deadline.elapsed();
     if (deadline.remaining() > kMinMipSeconds) {
-      detail::improve(problem, ctx, options, candidates, deadline.remaining(), "exact");
+      // Incomplete: a share of the time for a better incumbent, the rest for
+      // branch-and-price (docs/exact.md "Branch-and-price").
+      detail::improve(problem, ctx, options, candidates,
+                      complete ? deadline.remaining() : deadline.share(kIncompleteMipShare).remaining(), "exact");
       // Every solution better than z uses candidate columns only when the
       // enumeration was complete: then the MIP's proved bound bounds the
       // optimum (the MIP holds z's columns, so its bound is >= z).
@@ -333,6 +351,15 @@ Solution solve(const Problem& problem, const Options& options) {
     } else {
       ctx.time_limited = true;
     }
+    if (!complete && !deadline.expired()) {
+      t_bp = deadline.elapsed();
+      bp = detail::branch_and_price(problem, ctx, options, root, deadline);
+      ran_bp = true;
+    }
+  }
+  if (ran_bp) {
+    // Closed: every node pruned against the incumbent or solved to it.
+    bound = std::min(bound, bp.closed ? ctx.incumbent.objective : bp.bound);
   }
 
   detail::throw_if_stopped(deadline, "exact");
@@ -351,7 +378,19 @@ Solution solve(const Problem& problem, const Options& options) {
   out.stats.extra["time_root_s"] = t_root - t_pool;
   out.stats.extra["time_first_mip_s"] = t_mip - t_root;
   out.stats.extra["time_gap_enumeration_s"] = t_gap - t_mip;
-  out.stats.extra["time_final_mip_s"] = deadline.elapsed() - t_gap;
+  out.stats.extra["time_final_mip_s"] = (ran_bp ? t_bp : deadline.elapsed()) - t_gap;
+  if (ran_bp) {
+    out.stats.extra["time_bp_s"] = deadline.elapsed() - t_bp;
+    out.stats.extra["time_bp_nodes_s"] = bp.time_nodes_s;
+    out.stats.extra["time_bp_heuristic_s"] = bp.time_heuristic_s;
+    out.stats.extra["bp_nodes"] = static_cast<double>(bp.nodes);
+    out.stats.extra["bp_open_nodes"] = static_cast<double>(bp.open_nodes);
+    out.stats.extra["bp_stuck_nodes"] = static_cast<double>(bp.stuck_nodes);
+    out.stats.extra["bp_depth_max"] = bp.depth_max;
+    out.stats.extra["bp_task_visit_branches"] = static_cast<double>(bp.task_visit_branches);
+    out.stats.extra["bp_agent_task_branches"] = static_cast<double>(bp.agent_task_branches);
+    out.stats.extra["bp_heuristic_mips"] = static_cast<double>(bp.heuristic_mips);
+  }
   out.stats.extra["lp_bound"] = root.bound;
   out.stats.extra["cg_rounds"] = root.rounds;
   out.stats.extra["root_columns"] = static_cast<double>(root.columns.size());

@@ -33,7 +33,14 @@ struct Options {
   long long max_labels = 0;   ///< labels of all labeling phases together
   int max_nodes = 0;          ///< CBC branch-and-bound nodes per master MIP
   long long max_columns = 0;  ///< columns of the restricted master LP and of each master MIP
-  int max_cg_rounds = 0;      ///< column-generation rounds
+  int max_cg_rounds = 0;      ///< column-generation rounds (per node of branch-and-price)
+  /// Branch-and-price nodes (docs/exact.md "Branch-and-price"; 0: none), a
+  /// deterministic work limit.
+  long long max_bp_nodes = 0;
+  /// Branch-and-price only: no full or gap-restricted enumeration, the tree
+  /// runs right after the root and its master MIP (`--branching`). Otherwise
+  /// branch-and-price runs when the gap-restricted enumeration does not complete.
+  bool branching = false;
   /// When set (by another thread), every deadline check sees an expired
   /// deadline and the solve throws teamtask::Interrupted between phases
   /// (methods::SolveContext::stop). A running CBC master MIP is not cut short.

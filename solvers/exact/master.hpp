@@ -21,6 +21,13 @@ class MasterLp {
   MasterLp(const MasterLp&) = delete;
   MasterLp& operator=(const MasterLp&) = delete;
 
+  /// Makes task j's row an equality (== 1, a branch-and-price decision,
+  /// branching.hpp) with an artificial column of score -penalty on that row
+  /// only, so the restricted master stays feasible (big-M phase I). Call
+  /// before the first add(). The row's dual is then not clipped (free sign).
+  void force_task(int task, double penalty);
+  /// Sum of the artificial columns' values after solve() (0 without forced rows).
+  double artificial_sum() const;
   /// Appends a column (x_k in [0, 1]).
   void add(const Column& column);
   /// Appends columns in one batch.
@@ -37,7 +44,7 @@ class MasterLp {
   const std::vector<Column>& columns() const { return columns_; }
   /// Value of the LP (maximisation) after solve().
   double objective() const;
-  /// Duals of the task rows (>= 0, clipped) after solve().
+  /// Duals of the task rows (>= 0, clipped; forced rows unclipped) after solve().
   std::vector<double> task_duals() const;
   /// Duals of the agent rows (>= 0, clipped) after solve().
   std::vector<double> agent_duals() const;
@@ -50,6 +57,8 @@ class MasterLp {
   int num_tasks_;
   int num_agents_;
   std::vector<Column> columns_;
+  std::vector<char> forced_;  ///< per task: row == 1 (force_task)
+  int artificial_ = 0;        ///< artificial columns, Clp's first columns
 };
 
 /// Result of the master MIP.

@@ -10,7 +10,8 @@ struct MasterLp::Impl {
 };
 
 MasterLp::MasterLp(int num_tasks, int num_agents)
-    : impl_(std::make_unique<Impl>()), num_tasks_(num_tasks), num_agents_(num_agents) {
+    : impl_(std::make_unique<Impl>()), num_tasks_(num_tasks), num_agents_(num_agents),
+      forced_(static_cast<std::size_t>(num_tasks), 0) {
   ClpSimplex& lp = impl_->lp;
   lp.setLogLevel(0);
   lp.messageHandler()->setLogLevel(0);
@@ -23,6 +24,25 @@ MasterLp::MasterLp(int num_tasks, int num_agents)
 }
 
 MasterLp::~MasterLp() = default;
+
+void MasterLp::force_task(int task, double penalty) {
+  if (forced_[static_cast<std::size_t>(task)] != 0) return;
+  forced_[static_cast<std::size_t>(task)] = 1;
+  impl_->lp.setRowLower(task, 1.0);
+  const CoinBigIndex starts[2] = {0, 1};
+  const int rows[1] = {task};
+  const double one[1] = {1.0}, lower[1] = {0.0}, upper[1] = {1.0}, obj[1] = {penalty};
+  impl_->lp.addColumns(1, lower, upper, obj, starts, rows, one);  // minimises -score: +penalty
+  ++artificial_;
+}
+
+double MasterLp::artificial_sum() const {
+  if (artificial_ == 0) return 0.0;
+  const double* x = impl_->lp.primalColumnSolution();
+  double sum = 0.0;
+  for (int k = 0; k < artificial_; ++k) sum += x[k];
+  return sum;
+}
 
 void MasterLp::add(const Column& column) { add(std::vector<Column>{column}); }
 
@@ -45,31 +65,36 @@ void MasterLp::add(const std::vector<Column>& columns) {
 
 bool MasterLp::solve() {
   ClpSimplex& lp = impl_->lp;
-  if (columns_.empty()) return true;
+  if (columns_.empty() && artificial_ == 0) return true;
   lp.primal(1);  // warm start from the current basis
   if (lp.status() != 0 && lp.status() != 3) lp.dual();
   return lp.status() == 0;
 }
 
-int MasterLp::status() const { return columns_.empty() ? 0 : impl_->lp.status(); }
+int MasterLp::status() const { return columns_.empty() && artificial_ == 0 ? 0 : impl_->lp.status(); }
 
 void MasterLp::set_iteration_limit(int iterations) {
   impl_->lp.setMaximumIterations(iterations > 0 ? iterations : 2'147'483'647);
 }
 
-double MasterLp::objective() const { return columns_.empty() ? 0.0 : -impl_->lp.objectiveValue(); }
+double MasterLp::objective() const {
+  return columns_.empty() && artificial_ == 0 ? 0.0 : -impl_->lp.objectiveValue();
+}
 
 std::vector<double> MasterLp::task_duals() const {
   std::vector<double> pi(static_cast<std::size_t>(num_tasks_), 0.0);
-  if (columns_.empty()) return pi;
+  if (columns_.empty() && artificial_ == 0) return pi;
   const double* dual = impl_->lp.dualRowSolution();
-  for (int j = 0; j < num_tasks_; ++j) pi[static_cast<std::size_t>(j)] = std::max(0.0, -dual[j]);
+  for (int j = 0; j < num_tasks_; ++j) {
+    // An equality row's dual has either sign (the Lagrangian bound holds for any).
+    pi[static_cast<std::size_t>(j)] = forced_[static_cast<std::size_t>(j)] != 0 ? -dual[j] : std::max(0.0, -dual[j]);
+  }
   return pi;
 }
 
 std::vector<double> MasterLp::agent_duals() const {
   std::vector<double> mu(static_cast<std::size_t>(num_agents_), 0.0);
-  if (columns_.empty()) return mu;
+  if (columns_.empty() && artificial_ == 0) return mu;
   const double* dual = impl_->lp.dualRowSolution();
   for (int i = 0; i < num_agents_; ++i) {
     mu[static_cast<std::size_t>(i)] = std::max(0.0, -dual[num_tasks_ + i]);
@@ -78,7 +103,8 @@ std::vector<double> MasterLp::agent_duals() const {
 }
 
 std::vector<double> MasterLp::values() const {
-  const double* x = impl_->lp.primalColumnSolution();
+  if (columns_.empty()) return {};
+  const double* x = impl_->lp.primalColumnSolution() + artificial_;
   return std::vector<double>(x, x + columns_.size());
 }
 

@@ -20,6 +20,8 @@ struct ExactOptions {
   int max_nodes = 0;
   long long max_columns = 0;
   int max_cg_rounds = 0;
+  long long max_bp_nodes = 0;
+  bool branching = false;
   std::vector<std::string> latest_start;
 };
 
@@ -42,7 +44,12 @@ std::shared_ptr<const OptionSet<ExactOptions>> exact_option_set() {
   set->integer("max-columns", &ExactOptions::max_columns, 0, kLongMax,
                "Columns of the restricted master LP and of each master MIP (0: none)");
   set->integer("max-cg-rounds", &ExactOptions::max_cg_rounds, 0, kIntMax,
-               "Column-generation rounds (0: none)");
+               "Column-generation rounds (per branch-and-price node; 0: none)");
+  set->integer("max-bp-nodes", &ExactOptions::max_bp_nodes, 0, kLongMax,
+               "Branch-and-price nodes, a deterministic work limit (0: none; docs/exact.md)");
+  set->flag("branching", &ExactOptions::branching,
+            "Branch-and-price right after the root (no column enumeration; docs/exact.md "
+            "\"Branch-and-price\")");
   set->list("latest-start", &ExactOptions::latest_start,
             [](const std::string& item) { (void)exact::parse_latest_start(item); },
             "ID@T: agent ID starts no service after T; the status and bound are those of the "
@@ -57,6 +64,8 @@ exact::Options to_exact(const ExactOptions& o, const RunContext& context) {
                      .max_nodes = o.max_nodes,
                      .max_columns = o.max_columns,
                      .max_cg_rounds = o.max_cg_rounds,
+                     .max_bp_nodes = o.max_bp_nodes,
+                     .branching = o.branching,
                      .stop = context.stop};
   for (const std::string& item : o.latest_start) {
     const auto [id, t] = exact::parse_latest_start(item);
