@@ -47,20 +47,34 @@ std::vector<Column> node_columns(const Node& node, const Context& ctx) {
   return out;
 }
 
-/// Is the LP solution integral (no artificial, every column at 0 or 1)?
-bool integral(const RootResult& r) {
-  if (r.values.empty() || r.artificial > kIntegralTolerance) return false;
-  return std::all_of(r.values.begin(), r.values.end(), [](double v) {
-    return std::abs(v) <= kIntegralTolerance || std::abs(1.0 - v) <= kIntegralTolerance;
-  });
-}
-
-/// Keeps the solution of the columns at 1 when it beats the incumbent
-/// (re-scored by to_solution). Returns its verified objective.
+/// The solution of an LP solution whose every y_ij is integral (branching.hpp):
+/// agent i performs S_i = {j : y_ij > 1/2} by its best-scoring column of that
+/// set, re-scored by to_solution; kept when it beats the incumbent. Returns
+/// its verified objective.
 double take_integral(const Problem& problem, Context& ctx, const RootResult& r) {
-  std::vector<Column> chosen;
+  const auto na = static_cast<std::size_t>(problem.num_agents());
+  const auto nt = static_cast<std::size_t>(problem.num_tasks());
+  std::vector<double> y(na * nt, 0.0);
   for (std::size_t k = 0; k < r.columns.size(); ++k) {
-    if (r.values[k] > 0.5) chosen.push_back(r.columns[k]);
+    for (const TaskIndex j : r.columns[k].order) {
+      y[static_cast<std::size_t>(r.columns[k].agent) * nt + static_cast<std::size_t>(j)] += r.values[k];
+    }
+  }
+  std::vector<const Column*> best(na, nullptr);
+  for (std::size_t k = 0; k < r.columns.size(); ++k) {
+    const Column& c = r.columns[k];
+    const auto i = static_cast<std::size_t>(c.agent);
+    if (r.values[k] <= 0.0) continue;
+    std::size_t in_set = 0;
+    for (std::size_t j = 0; j < nt; ++j) in_set += y[i * nt + j] > 0.5 ? 1 : 0;
+    const bool same_set = in_set == c.order.size() && std::all_of(c.order.begin(), c.order.end(), [&](TaskIndex j) {
+                            return y[i * nt + static_cast<std::size_t>(j)] > 0.5;
+                          });
+    if (same_set && (best[i] == nullptr || c.score > best[i]->score)) best[i] = &c;
+  }
+  std::vector<Column> chosen;
+  for (const Column* c : best) {
+    if (c != nullptr) chosen.push_back(*c);
   }
   Solution s = to_solution(problem, chosen, "exact");
   const double objective = s.objective;
@@ -104,32 +118,34 @@ BranchAndPriceResult branch_and_price(const Problem& problem, Context& ctx, cons
     Node node = open.top();
     open.pop();
     const double t0 = deadline.elapsed();
-    RootResult r;
-    if (node.id == 0 && root.lp_status == 0 && root.values.size() == root.columns.size() && !root.values.empty()) {
-      r = root;  // the root node is the root column generation
-    } else {
-      RootOptions ro{.threads = options.threads};
-      if (options.max_labels > 0) {
-        ro.max_labels = std::max(1LL, options.max_labels - ctx.labels);
-        ro.label_budget = std::min(ro.label_budget, ro.max_labels);
-      }
-      if (options.max_cg_rounds > 0) ro.max_rounds = options.max_cg_rounds;
-      ro.max_columns = options.max_columns;
-      ro.forced = node.decisions.forced;
-      ro.forced_penalty = penalty;
-      r = solve_root(problem, restrict_graphs(ctx.graphs, node.decisions), node_columns(node, ctx), nullptr,
-                     deadline, ro);
-      ctx.labels += r.labels;
-      if (r.work_limited) ctx.work_limited = true;
-      if (r.timed_out) ctx.time_limited = true;
+    // The root node goes on from the root's columns (with every set's best
+    // order, RootOptions::keep_better_orders).
+    RootOptions ro{.threads = options.threads};
+    if (options.max_labels > 0) {
+      ro.max_labels = std::max(1LL, options.max_labels - ctx.labels);
+      ro.label_budget = std::min(ro.label_budget, ro.max_labels);
     }
+    if (options.max_cg_rounds > 0) ro.max_rounds = options.max_cg_rounds;
+    ro.max_columns = options.max_columns;
+    ro.forced = node.decisions.forced;
+    ro.forced_penalty = penalty;
+    ro.keep_better_orders = true;
+    const RootResult r = solve_root(problem, restrict_graphs(ctx.graphs, node.decisions), node_columns(node, ctx),
+                                    nullptr, deadline, ro);
+    ctx.labels += r.labels;
+    if (r.work_limited) ctx.work_limited = true;
+    if (r.timed_out) ctx.time_limited = true;
     out.time_nodes_s += deadline.elapsed() - t0;
     ++out.nodes;
     out.depth_max = std::max(out.depth_max, node.depth);
     node.bound = std::min(node.bound, r.bound);
     auto columns = std::make_shared<const std::vector<Column>>(r.columns);
     if (proves_optimal(node.bound, ctx.incumbent.objective)) continue;
-    if (integral(r)) {
+    // Branching applies to any LP solution; with no artificial column in it
+    // and no rule applicable, every y_ij is integral: a solution (branching.hpp).
+    const std::optional<Branch> branch =
+        r.values.empty() ? std::nullopt : choose_branch(node.decisions, na, r.columns, r.values);
+    if (!branch && !r.values.empty() && r.artificial <= kIntegralTolerance) {
       const double value = take_integral(problem, ctx, r);
       if (proves_optimal(node.bound, value)) continue;  // the node's optimum is known
     }
@@ -147,12 +163,11 @@ BranchAndPriceResult branch_and_price(const Problem& problem, Context& ctx, cons
       out.time_heuristic_s += deadline.elapsed() - t1;
       if (proves_optimal(node.bound, ctx.incumbent.objective)) continue;
     }
-    const std::optional<Branch> branch =
-        r.values.empty() ? std::nullopt : choose_branch(node.decisions, na, r.columns, r.values);
     if (!branch) {
       // Integral but not within tolerance of its own bound (an optimistic
-      // score above the true one, column.hpp), an artificial column left in
-      // the LP, or no optimal LP: no rule applies, the bound stays open.
+      // score above the true one, column.hpp, or pricing cut short by a work
+      // limit), an artificial column left in the LP, or no optimal LP: no
+      // rule applies, the bound stays open.
       stuck.push_back(node.bound);
       continue;
     }

@@ -11,11 +11,12 @@
 //      (0 < y_ij < 1, y_ij the sum of x over i's columns containing j):
 //      "j forbidden for i" removes j from i's graph; "j only for i" removes j
 //      from every other agent's graph.
-// Completeness: when every y_ij is 0 or 1 the LP solution is integral,
-// because the master holds one column per (agent, task set) (solve_root
-// deduplicates them): an agent with some y_ij = 1 has all its positive
-// columns containing j, so all of them have the set {j : y_ij = 1}, i.e. one
-// column at 1 (so arc branching is never needed). Each child adds a decision
+// Completeness: when every y_ij is 0 or 1 the LP solution is integral in
+// task sets: an agent with some y_ij = 1 has a total of at most 1 over its
+// columns, so all its positive columns contain j, hence all of them have the
+// set S_i = {j : y_ij = 1} (only orders may differ, RootOptions::
+// keep_better_orders), and the best of them is a solution at least as good
+// as the LP's (so arc branching is never needed). Each child adds a decision
 // the parent did not have (a removal or an equality), from finitely many, so
 // the tree is finite.
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <set>
+#include <map>
 #include <thread>
 
 #include "solvers/exact/labeling.hpp"
@@ -77,10 +77,17 @@ RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& gra
   RootResult result;
   result.bound = std::numeric_limits<double>::infinity();
   MasterLp lp(nt, na);
-  std::set<std::pair<int, std::vector<TaskIndex>>> known;
+  std::map<std::pair<int, std::vector<TaskIndex>>, double> known;  // -> best optimistic score
+  const auto is_new = [&](const Column& c) {
+    const auto [it, added] = known.emplace(key_of(c), c.optimistic);
+    if (added) return true;
+    if (!options.keep_better_orders || c.optimistic <= it->second + kReducedCostTolerance) return false;
+    it->second = c.optimistic;
+    return true;
+  };
   std::vector<Column> fresh;
   for (const Column& c : initial) {
-    if (known.insert(key_of(c)).second) fresh.push_back(c);
+    if (is_new(c)) fresh.push_back(c);
   }
   for (std::size_t j = 0; j < options.forced.size(); ++j) {
     if (options.forced[j] != 0) lp.force_task(static_cast<int>(j), options.forced_penalty);
@@ -156,7 +163,7 @@ RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& gra
     fresh.clear();
     for (AgentPricing& p : priced) {
       for (Column& c : p.columns) {
-        if (known.insert(key_of(c)).second) fresh.push_back(std::move(c));
+        if (is_new(c)) fresh.push_back(std::move(c));
       }
     }
     lp.add(fresh);

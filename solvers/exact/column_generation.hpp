@@ -40,6 +40,12 @@ struct RootOptions {
   /// penalty, duals of forced rows have either sign.
   std::vector<char> forced;
   double forced_penalty = 1.0;
+  /// Also add a column whose (agent, task set) is already in the master when
+  /// its optimistic score is higher (a better order; the incumbent's columns
+  /// keep their heuristic orders). Off: one column per (agent, set), the
+  /// first seen. Branch-and-price sets it, so that a converged node's LP
+  /// holds every set's best order and its bound equals its LP value.
+  bool keep_better_orders = false;
 };
 
 struct RootResult {
