@@ -98,20 +98,27 @@ TEST(ExactBranchAndPrice, RisingRewardsKeepTheCertificate) {
 }
 
 TEST(ExactBranchAndPrice, EqualsExactOnGeneratedInstances) {
-  for (const std::string& name : {std::string("uniform"), std::string("clustered")}) {
-    const auto family = instances::parse_family(name);
-    if (!family) continue;
-    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
-      const Problem p = family_problem(*family, 3, 14 + static_cast<int>(seed), seed, FuelModel::constant, 4);
-      SCOPED_TRACE(p.name());
-      const Solution today = exact::solve(p, {.time_limit_s = 60.0});
-      const Solution bp = exact::solve(p, {.time_limit_s = 60.0, .branching = true});
-      ASSERT_EQ(today.status, Status::optimal);
-      ASSERT_EQ(bp.status, Status::optimal);
-      EXPECT_NEAR(bp.objective, today.objective, tol(today.objective));
-      EXPECT_EQ(violation(p, bp), "");
-    }
+  // 6 agents, 30 tasks, path fuel (LP gaps of 0.1-1%, docs/exact.md): trees
+  // of a few to about 50 nodes, both rules used.
+  const std::vector<std::pair<instances::Family, std::uint64_t>> cases{
+      {instances::Family::uniform, 2}, {instances::Family::uniform, 3},
+      {instances::Family::clustered, 3}, {instances::Family::return_deadline, 3},
+      {instances::Family::tight_windows, 1}, {instances::Family::tight_windows, 3}};
+  double task_visit = 0.0, agent_task = 0.0;
+  for (const auto& [family, seed] : cases) {
+    const Problem p = family_problem(family, 6, 30, seed, FuelModel::path);
+    SCOPED_TRACE(p.name());
+    const Solution today = exact::solve(p, {.time_limit_s = 60.0});
+    const Solution bp = exact::solve(p, {.time_limit_s = 60.0, .branching = true});
+    ASSERT_EQ(today.status, Status::optimal);
+    ASSERT_EQ(bp.status, Status::optimal);
+    EXPECT_NEAR(bp.objective, today.objective, tol(today.objective));
+    EXPECT_EQ(violation(p, bp), "");
+    task_visit += extra(bp, "bp_task_visit_branches");
+    agent_task += extra(bp, "bp_agent_task_branches");
   }
+  EXPECT_GT(task_visit, 0.0);
+  EXPECT_GT(agent_task, 0.0);
 }
 
 /// A tiny instance whose tree branches (bp_nodes > 2) and its optimum.
@@ -133,11 +140,29 @@ TEST(ExactBranchAndPrice, NodeLimitedRunKeepsTheCertificate) {
   ASSERT_TRUE(s.bound.has_value());
   EXPECT_GE(*s.bound, optimum - tol(optimum));
   EXPECT_EQ(violation(p, s), "");
-  if (s.status != Status::optimal) {
-    EXPECT_EQ(s.status, Status::feasible);
-    EXPECT_EQ(extra(s, "work_limited"), 1.0);
-    EXPECT_GT(extra(s, "bp_open_nodes"), 0.0);
+  // The full tree needs more than one node: one node leaves it open.
+  EXPECT_EQ(s.status, Status::feasible);
+  EXPECT_EQ(extra(s, "work_limited"), 1.0);
+  EXPECT_EQ(extra(s, "bp_nodes"), 1.0);
+  EXPECT_GT(extra(s, "bp_open_nodes"), 0.0);
+}
+
+TEST(ExactBranchAndPrice, TakesOverWhenTheGapEnumerationIsIncomplete) {
+  // A one-label gap enumeration never completes: the default `exact` then
+  // proves the optimum by branch-and-price (without full enumeration).
+  long long used = 0;
+  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+    const Problem p = tiny_problem(seed * 7919 + 5, {});
+    SCOPED_TRACE(p.name());
+    const double optimum = brute_force(p).objective;
+    const Solution s =
+        exact::solve(p, {.time_limit_s = 30.0, .enumeration_budget = 0, .gap_enumeration_budget = 1});
+    ASSERT_EQ(s.status, Status::optimal);
+    EXPECT_NEAR(s.objective, optimum, tol(optimum));
+    EXPECT_GE(*s.bound, optimum - tol(optimum));
+    used += extra(s, "bp_nodes") > 0 ? 1 : 0;
   }
+  EXPECT_GT(used, 0);
 }
 
 TEST(ExactBranchAndPrice, SameResultForOneAndTwoThreads) {
