@@ -18,6 +18,16 @@ constexpr long long kHeuristicEvery = 16;
 /// Share of the time left a heuristic CBC run may take (and at most kHeuristicSeconds).
 constexpr double kHeuristicShare = 0.05;
 constexpr double kHeuristicSeconds = 2.0;
+/// Nodes allowed when the caller set a work limit but not max_bp_nodes
+/// (docs/exact.md "Work limits"): a work-limited run must stop on work, not
+/// on the clock, and a tree's labels per node can be few.
+constexpr long long kWorkLimitedNodes = 500;
+
+long long node_limit(const Options& o) {
+  if (o.max_bp_nodes > 0) return o.max_bp_nodes;
+  const bool work_limited = o.max_labels > 0 || o.max_nodes > 0 || o.max_columns > 0 || o.max_cg_rounds > 0;
+  return work_limited ? kWorkLimitedNodes : 0;
+}
 
 struct Node {
   long long id = 0;
@@ -95,6 +105,7 @@ BranchAndPriceResult branch_and_price(const Problem& problem, Context& ctx, cons
   std::priority_queue<Node, std::vector<Node>, WorseNode> open;
   std::vector<double> stuck;  // bounds of open nodes no rule can branch
   long long next_id = 0;
+  const long long max_nodes = node_limit(options);
   open.push(Node{.id = next_id++, .depth = 0, .bound = root.bound, .decisions = no_decisions(na, nt),
                  .columns = std::make_shared<const std::vector<Column>>(root.columns)});
   // Any penalty gives valid bounds; one above every solution's value makes
@@ -110,7 +121,7 @@ BranchAndPriceResult branch_and_price(const Problem& problem, Context& ctx, cons
       ctx.time_limited = true;
       break;
     }
-    if ((options.max_bp_nodes > 0 && out.nodes >= options.max_bp_nodes) ||
+    if ((max_nodes > 0 && out.nodes >= max_nodes) ||
         (options.max_labels > 0 && ctx.labels >= options.max_labels)) {
       ctx.work_limited = true;
       break;
