@@ -8,7 +8,8 @@
 // docs/exact.md "Score kinds". Columns come from a full enumeration when it is small, else
 // from column generation with labeling pricing followed by an enumeration of
 // the columns whose reduced cost leaves them a chance to beat the incumbent;
-// the master MIP is solved by CBC.
+// the master MIP is solved by CBC. When that enumeration does not complete,
+// branch-and-price (branch_and_price.hpp) takes over.
 
 #include <atomic>
 #include <map>
