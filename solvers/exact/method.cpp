@@ -30,7 +30,12 @@ struct AssignmentOptions {
   int threads = 1;
 };
 
-std::shared_ptr<const OptionSet<ExactOptions>> exact_option_set() {
+constexpr const char* kLatestStartHelp =
+    "ID@T: agent ID starts no service after T; the status and bound are those of the "
+    "instance with these deadlines (docs/exact.md \"Latest starts\"); repeatable";
+
+/// `branch_and_price`: with exact's --max-bp-nodes and --branching (not lp-bound's).
+std::shared_ptr<const OptionSet<ExactOptions>> exact_option_set(bool branch_and_price) {
   auto set = std::make_shared<OptionSet<ExactOptions>>();
   add_time_limit(*set);
   add_threads(*set);
@@ -44,16 +49,19 @@ std::shared_ptr<const OptionSet<ExactOptions>> exact_option_set() {
   set->integer("max-columns", &ExactOptions::max_columns, 0, kLongMax,
                "Columns of the restricted master LP and of each master MIP (0: none)");
   set->integer("max-cg-rounds", &ExactOptions::max_cg_rounds, 0, kIntMax,
-               "Column-generation rounds (per branch-and-price node; 0: none)");
+               "Column-generation rounds (0: none)");
+  if (!branch_and_price) {
+    set->list("latest-start", &ExactOptions::latest_start,
+              [](const std::string& item) { (void)exact::parse_latest_start(item); }, kLatestStartHelp);
+    return set;
+  }
   set->integer("max-bp-nodes", &ExactOptions::max_bp_nodes, 0, kLongMax,
                "Branch-and-price nodes, a deterministic work limit (0: none; docs/exact.md)");
   set->flag("branching", &ExactOptions::branching,
             "Branch-and-price right after the root (no column enumeration; docs/exact.md "
             "\"Branch-and-price\")");
   set->list("latest-start", &ExactOptions::latest_start,
-            [](const std::string& item) { (void)exact::parse_latest_start(item); },
-            "ID@T: agent ID starts no service after T; the status and bound are those of the "
-            "instance with these deadlines (docs/exact.md \"Latest starts\"); repeatable");
+            [](const std::string& item) { (void)exact::parse_latest_start(item); }, kLatestStartHelp);
   return set;
 }
 
@@ -91,7 +99,8 @@ Accepts exact_accepts() {
 }  // namespace
 
 std::vector<Method> register_exact() {
-  const auto exact_set = exact_option_set();
+  const auto exact_set = exact_option_set(true);
+  const auto lp_bound_set = exact_option_set(false);
   auto assignment_set = std::make_shared<OptionSet<AssignmentOptions>>();
   add_time_limit(*assignment_set);
   add_threads(*assignment_set);
@@ -114,7 +123,7 @@ std::vector<Method> register_exact() {
           "lp-bound",
           "upper bound from the LP relaxation of the column formulation (status bound_only) with "
           "a feasible solution",
-          exact_accepts(), exact_set,
+          exact_accepts(), lp_bound_set,
           [](const Problem& p, const ExactOptions& o, const RunContext& context) {
             return exact::lp_bound(p, to_exact(o, context));
           }),
