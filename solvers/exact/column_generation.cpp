@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <set>
+#include <map>
 #include <thread>
 
 #include "solvers/exact/labeling.hpp"
@@ -77,10 +77,20 @@ RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& gra
   RootResult result;
   result.bound = std::numeric_limits<double>::infinity();
   MasterLp lp(nt, na);
-  std::set<std::pair<int, std::vector<TaskIndex>>> known;
+  std::map<std::pair<int, std::vector<TaskIndex>>, double> known;  // -> best optimistic score
+  const auto is_new = [&](const Column& c) {
+    const auto [it, added] = known.emplace(key_of(c), c.optimistic);
+    if (added) return true;
+    if (!options.keep_better_orders || c.optimistic <= it->second + kReducedCostTolerance) return false;
+    it->second = c.optimistic;
+    return true;
+  };
   std::vector<Column> fresh;
   for (const Column& c : initial) {
-    if (known.insert(key_of(c)).second) fresh.push_back(c);
+    if (is_new(c)) fresh.push_back(c);
+  }
+  for (std::size_t j = 0; j < options.forced.size(); ++j) {
+    if (options.forced[j] != 0) lp.force_task(static_cast<int>(j), options.forced_penalty);
   }
   lp.add(fresh);
   lp.set_iteration_limit(options.lp_iteration_limit);
@@ -101,6 +111,8 @@ RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& gra
       break;
     }
     result.lp_value = lp.objective();
+    result.values = lp.values();
+    result.artificial = lp.artificial_sum();
     const std::vector<double> pi = lp.task_duals();
     const std::vector<double> mu = lp.agent_duals();
     std::vector<AgentPricing> priced(static_cast<std::size_t>(na));
@@ -151,7 +163,7 @@ RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& gra
     fresh.clear();
     for (AgentPricing& p : priced) {
       for (Column& c : p.columns) {
-        if (known.insert(key_of(c)).second) fresh.push_back(std::move(c));
+        if (is_new(c)) fresh.push_back(std::move(c));
       }
     }
     lp.add(fresh);
@@ -182,6 +194,9 @@ RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& gra
   }
   if (!ended) result.work_limited = true;  // max_rounds
   result.columns = lp.columns();
+  if (!result.values.empty() || (result.lp_status == 0 && result.rounds > 0)) {
+    result.values.resize(result.columns.size(), 0.0);
+  }
   return result;
 }
 
