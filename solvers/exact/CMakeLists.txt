@@ -8,6 +8,7 @@ pkg_check_modules(LEMON IMPORTED_TARGET lemon)
 add_library(teamtask_exact
   agent_graph.cpp
   labeling_price.cpp
+  labeling_dssr.cpp
   labeling_enumerate.cpp
   master_lp.cpp
   master_cbc.cpp

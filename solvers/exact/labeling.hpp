@@ -4,9 +4,14 @@
 // adjusted score of a path is its score minus the sum of pi over its tasks.
 //
 // - price(): the best adjusted paths (pricing of the column generation, an
-//   elementary longest path with time windows). Dominance on (tasks visited or
-//   unreachable, count, finish time, adjusted score) per last task, as in
-//   Feillet, Dejax, Gendreau & Gueguen (2004); completion bounds prune labels.
+//   elementary longest path with time windows) by decremental state-space
+//   relaxation (Righini & Salani 2009, labeling_dssr.cpp): passes of a
+//   labeling that enforces elementarity on a growing critical set only.
+//   Dominance on (critical tasks visited or unreachable, count, finish time,
+//   adjusted score) per last task, as in Feillet, Dejax, Gendreau & Gueguen
+//   (2004); completion bounds prune labels.
+// - price_elementary(): one pass with every task critical (the Feillet et al.
+//   labeling itself; the test oracle of price()).
 // - enumerate(): every task set whose best order reaches a threshold, each with
 //   its best order and earliest times (dominance only among labels with the
 //   same set and last task, on finish time and score). When g.retime, labels
@@ -34,6 +39,8 @@ struct PricingResult {
   bool complete = true;  ///< false when the deadline or the label budget stopped it
   bool timed_out = false;  ///< the deadline stopped it
   long long labels = 0;  ///< labels created
+  int relaxation_passes = 1;  ///< labeling passes (price(): one per critical set tried)
+  int critical_tasks = 0;     ///< tasks of the last critical set
 };
 
 /// At most `max_columns` best paths of agent g.agent with adjusted score
@@ -43,6 +50,12 @@ struct PricingResult {
 PricingResult price(const AgentGraph& g, std::span<const double> pi, double floor,
                     int max_columns, const Deadline& deadline, long long label_budget,
                     int beam = 0);
+
+/// The same contract as price(), by one elementary labeling pass (every
+/// task critical): slower, kept as the oracle of the relaxation's tests.
+PricingResult price_elementary(const AgentGraph& g, std::span<const double> pi, double floor,
+                               int max_columns, const Deadline& deadline, long long label_budget,
+                               int beam = 0);
 
 struct EnumerationResult {
   std::vector<Column> columns;  ///< one per task set: best order, exact score

@@ -27,6 +27,9 @@ struct Label {
   double bound = 0.0;       ///< adjusted + completion bound
   bool alive = true;        ///< not dominated
   bool extended = false;    ///< children generated (or pruned by bound)
+  /// No task twice on the path (price()'s relaxation may repeat tasks
+  /// outside its critical set, labeling_relaxed.hpp).
+  bool elementary = true;
 };
 
 /// Fixed-width bit sets stored back to back, one per label.

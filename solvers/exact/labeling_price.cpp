@@ -1,39 +1,75 @@
-// price(): best adjusted elementary paths of one agent (the pricing problem
-// of the column generation). Labels are extended level by level (by number of
-// tasks). A label's set holds the tasks it visited and those it can no longer
-// reach (Feillet et al. 2004), so M dominates L at the same last task when
-// set(M) is a subset of set(L), count(M) <= count(L), ready(M) <= ready(L) and
-// adjusted(M) >= adjusted(L): the labeling's rewards never increase with time
-// (the rewards themselves, or their non-increasing envelopes when the agent
-// re-times, agent_graph.hpp), so every completion of L is a completion of M
-// that scores at least as much.
+// One pass of the pricing labeling (labeling_relaxed.hpp): best adjusted
+// paths of one agent with elementarity enforced on a critical set Theta.
+// Labels are extended level by level (by number of tasks). A label's set
+// holds the Theta tasks it visited and those it can no longer reach (Feillet
+// et al. 2004, restricted to Theta as in Righini & Salani 2009), so M
+// dominates L at the same last task when set(M) is a subset of set(L),
+// count(M) <= count(L), ready(M) <= ready(L) and adjusted(M) >= adjusted(L):
+// the labeling's rewards never increase with time (the rewards themselves,
+// or their non-increasing envelopes when the agent re-times,
+// agent_graph.hpp), so every elementary completion of L (its tasks outside
+// set(L), none of them L's last) is a completion of M that scores at least
+// as much. With Theta = every task, every path is elementary.
 
 #include <algorithm>
 #include <functional>
 #include <optional>
 #include <queue>
 
-#include "solvers/exact/labeling.hpp"
 #include "solvers/exact/labeling_detail.hpp"
+#include "solvers/exact/labeling_relaxed.hpp"
 
-namespace teamtask::exact {
+namespace teamtask::exact::detail {
 
-using detail::BitStore;
-using detail::Label;
+CriticalSet CriticalSet::all(const AgentGraph& g) {
+  CriticalSet c;
+  c.slot.resize(static_cast<std::size_t>(g.num_tasks));
+  for (int k = 0; k < g.num_tasks; ++k) c.slot[static_cast<std::size_t>(k)] = k;
+  c.size = g.num_tasks;
+  return c;
+}
+
+CriticalSet CriticalSet::none(const AgentGraph& g) {
+  CriticalSet c;
+  c.slot.assign(static_cast<std::size_t>(g.num_tasks), -1);
+  return c;
+}
+
+void CriticalSet::add(TaskIndex k) {
+  if (contains(k)) return;
+  slot[static_cast<std::size_t>(k)] = size++;
+}
 
 namespace {
 
 constexpr int kClockEvery = 256;  ///< labels between deadline checks
 
+using Heap = std::priority_queue<std::pair<double, int>, std::vector<std::pair<double, int>>,
+                                 std::greater<>>;
+
+/// Heap entries best first (ties: lower label index first).
+std::vector<std::pair<double, int>> drain(Heap& heap) {
+  std::vector<std::pair<double, int>> found;
+  while (!heap.empty()) {
+    found.push_back(heap.top());
+    heap.pop();
+  }
+  std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) {
+    return a.first > b.first || (a.first == b.first && a.second < b.second);
+  });
+  return found;
+}
+
 class Pricer {
  public:
   Pricer(const AgentGraph& g, std::span<const double> pi, double floor, int max_columns,
-         const Deadline& deadline, long long budget, int beam)
+         const Deadline& deadline, long long budget, int beam, const CriticalSet& critical)
       : g_(g), pi_(pi), floor_(floor), max_columns_(std::max(1, max_columns)), beam_(beam),
-        deadline_(deadline), budget_(budget), bits_(g.num_tasks),
+        deadline_(deadline), budget_(budget), critical_(critical), bits_(std::max(1, critical.size)),
         buckets_(static_cast<std::size_t>(g.num_tasks)) {}
 
-  PricingResult run() {
+  RelaxedPricing run() {
+    set_.assign(static_cast<std::size_t>(bits_.words()), 0);
     std::vector<int> level;
     for (const TaskIndex k : g_.tasks) {
       if (stopped_) break;
@@ -76,17 +112,34 @@ class Pricer {
                                                          : std::max(floor_, best_.top().first);
   }
 
+  int slot(TaskIndex k) const { return critical_.slot[static_cast<std::size_t>(k)]; }
+
+  /// Is task k on the path ending at label `id`?
+  bool on_path(int id, TaskIndex k) const {
+    for (int l = id; l != kNone; l = labels_[static_cast<std::size_t>(l)].parent) {
+      if (labels_[static_cast<std::size_t>(l)].last == k) return true;
+    }
+    return false;
+  }
+
   void extend_label(int id, std::vector<int>& next) {
-    const std::uint64_t* set = bits_.at(id);
     // Copy: labels_ may reallocate while children are added.
     const Label parent = labels_[static_cast<std::size_t>(id)];
-    std::vector<TaskIndex> candidates;
-    for (const TaskIndex k : g_.tasks) {
-      if (!BitStore::test(set, k)) candidates.push_back(k);
+    candidates_.clear();
+    {
+      const std::uint64_t* set = bits_.at(id);
+      for (const TaskIndex k : g_.tasks) {
+        if (k == parent.last) continue;
+        const int s = slot(k);
+        if (s >= 0 && BitStore::test(set, s)) continue;
+        candidates_.push_back(k);
+      }
     }
-    for (const TaskIndex k : candidates) {
+    for (const TaskIndex k : candidates_) {
       Label child;
       if (!detail::extend(g_, pi_, &parent, id, k, child)) continue;
+      // A Theta task outside the set was never visited; others may repeat.
+      child.elementary = parent.elementary && (slot(k) >= 0 || !on_path(id, k));
       add(child, bits_.at(id), next);
       if (stopped_) return;
     }
@@ -96,16 +149,24 @@ class Pricer {
   /// Completes `l` (set, bound), records it as a path, files it in its bucket
   /// unless dominated, and queues it for extension.
   void add(Label l, const std::uint64_t* parent_set, std::vector<int>& queue) {
-    // The set: parent's tasks, the new task, tasks out of reach from here.
-    std::vector<std::uint64_t> set(static_cast<std::size_t>(bits_.words()), 0);
-    if (parent_set != nullptr) std::copy(parent_set, parent_set + bits_.words(), set.begin());
-    BitStore::set(set.data(), l.last);
+    // The set: parent's Theta tasks, the new task if in Theta, Theta tasks
+    // out of reach from here. The completion bound: the best gains of the
+    // reachable tasks outside the set other than the last one (an
+    // elementary completion visits each at most once).
+    std::uint64_t* set = set_.data();
+    if (parent_set != nullptr) {
+      std::copy(parent_set, parent_set + bits_.words(), set);
+    } else {
+      std::fill(set_.begin(), set_.end(), 0);
+    }
+    if (slot(l.last) >= 0) BitStore::set(set, slot(l.last));
     gains_.clear();
     for (const TaskIndex m : g_.tasks) {
-      if (BitStore::test(set.data(), m)) continue;
+      const int s = slot(m);
+      if (m == l.last || (s >= 0 && BitStore::test(set, s))) continue;
       const double t = detail::earliest_next(g_, l, m);
       if (l.count >= g_.max_bundle || detail::unreachable(g_, l, m, t)) {
-        BitStore::set(set.data(), m);
+        if (s >= 0) BitStore::set(set, s);
         continue;
       }
       const double gain = detail::gain_bound(g_, pi_, m, t);
@@ -113,14 +174,12 @@ class Pricer {
     }
     l.bound = l.adjusted + detail::top_sum(gains_, g_.max_bundle - l.count);
     ++created_;
+    std::optional<double> record;
     if (detail::can_close(g_, l)) {
       const double closed = l.adjusted - detail::closing_fuel(g_, l);
-      if (closed > prune_floor()) record_pending_ = closed;
-      else record_pending_.reset();
-    } else {
-      record_pending_.reset();
+      if (closed > prune_floor()) record = closed;
     }
-    if (!record_pending_ && l.bound <= prune_floor()) {
+    if (!record && l.bound <= prune_floor()) {
       check_clock();
       return;  // neither a useful path nor a useful prefix
     }
@@ -130,12 +189,12 @@ class Pricer {
       const int other = bucket[b];
       const Label& m = labels_[static_cast<std::size_t>(other)];
       if (m.count <= l.count && m.ready <= l.ready && m.adjusted >= l.adjusted &&
-          bits_.subset(bits_.at(other), set.data())) {
+          bits_.subset(bits_.at(other), set)) {
         check_clock();
         return;  // dominated (its closing is no better than m's either)
       }
       if (l.count <= m.count && l.ready <= m.ready && l.adjusted >= m.adjusted &&
-          bits_.subset(set.data(), bits_.at(other))) {
+          bits_.subset(set, bits_.at(other))) {
         labels_[static_cast<std::size_t>(other)].alive = false;
         bucket[b] = bucket.back();
         bucket.pop_back();
@@ -145,11 +204,15 @@ class Pricer {
     }
     const int id = static_cast<int>(labels_.size());
     labels_.push_back(l);
-    std::copy(set.begin(), set.end(), bits_.add());
+    std::copy(set, set + bits_.words(), bits_.add());
     bucket.push_back(id);
-    if (record_pending_) {
-      best_.emplace(*record_pending_, id);
+    if (record) {
+      best_.emplace(*record, id);
       if (static_cast<int>(best_.size()) > max_columns_) best_.pop();
+      if (l.elementary) {
+        elementary_.emplace(*record, id);
+        if (static_cast<int>(elementary_.size()) > max_columns_) elementary_.pop();
+      }
     }
     queue.push_back(id);
     check_clock();
@@ -164,24 +227,26 @@ class Pricer {
     }
   }
 
-  PricingResult finish() {
-    PricingResult r;
+  RelaxedPricing finish() {
+    RelaxedPricing out;
+    out.stopped = stopped_;
+    PricingResult& r = out.result;
     r.labels = created_;
     r.timed_out = timed_out_;
     r.complete = !stopped_ && !truncated_;
-    std::vector<std::pair<double, int>> found;
-    while (!best_.empty()) {
-      found.push_back(best_.top());
-      best_.pop();
-    }
-    std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) {
-      return a.first > b.first || (a.first == b.first && a.second < b.second);
-    });
-    for (const auto& [adjusted, id] : found) {
+    const std::vector<std::pair<double, int>> found = drain(best_);
+    for (const auto& [adjusted, id] : drain(elementary_)) {
       r.columns.push_back(detail::make_column(g_, labels_, id));
       r.adjusted.push_back(adjusted);
     }
+    // The best recorded path (repeating or not) bounds every elementary one.
     if (!found.empty()) r.upper_bound = found.front().first;
+    const double best_elementary = r.adjusted.empty() ? -std::numeric_limits<double>::infinity()
+                                                      : r.adjusted.front();
+    for (const auto& [adjusted, id] : found) {
+      if (adjusted <= best_elementary) break;
+      if (!labels_[static_cast<std::size_t>(id)].elementary) add_repeated(id, out.repeated);
+    }
     if (!r.complete) {
       // Any path not found extends a label that was never extended.
       for (const Label& l : labels_) {
@@ -200,7 +265,21 @@ class Pricer {
         r.upper_bound = std::max(r.upper_bound, detail::top_sum(gains, g_.max_bundle));
       }
     }
-    return r;
+    return out;
+  }
+
+  /// Adds to `out` the tasks that occur twice on the path ending at `id`.
+  void add_repeated(int id, std::vector<TaskIndex>& out) const {
+    std::vector<TaskIndex> path;
+    for (int l = id; l != kNone; l = labels_[static_cast<std::size_t>(l)].parent) {
+      path.push_back(labels_[static_cast<std::size_t>(l)].last);
+    }
+    std::sort(path.begin(), path.end());
+    for (std::size_t q = 1; q < path.size(); ++q) {
+      if (path[q] == path[q - 1] && std::find(out.begin(), out.end(), path[q]) == out.end()) {
+        out.push_back(path[q]);
+      }
+    }
   }
 
   const AgentGraph& g_;
@@ -212,13 +291,16 @@ class Pricer {
   bool first_level_done_ = false;  ///< every one-task label was created
   const Deadline& deadline_;
   long long budget_;
+  const CriticalSet& critical_;
   BitStore bits_;
   std::vector<Label> labels_;
   std::vector<std::vector<int>> buckets_;  ///< per last task: alive labels
-  /// min-heap of (closed adjusted score, label) of the best paths found
-  std::priority_queue<std::pair<double, int>, std::vector<std::pair<double, int>>, std::greater<>>
-      best_;
-  std::optional<double> record_pending_;
+  /// min-heaps of (closed adjusted score, label) of the best paths found,
+  /// all of them and the elementary ones
+  Heap best_;
+  Heap elementary_;
+  std::vector<std::uint64_t> set_;   ///< scratch: the set of the label being added
+  std::vector<TaskIndex> candidates_;  ///< scratch: tasks a label may extend to
   std::vector<double> gains_;
   long long created_ = 0;
   bool stopped_ = false;
@@ -227,9 +309,10 @@ class Pricer {
 
 }  // namespace
 
-PricingResult price(const AgentGraph& g, std::span<const double> pi, double floor,
-                    int max_columns, const Deadline& deadline, long long label_budget, int beam) {
-  return Pricer(g, pi, floor, max_columns, deadline, label_budget, beam).run();
+RelaxedPricing price_relaxed(const AgentGraph& g, std::span<const double> pi, double floor,
+                             int max_columns, const Deadline& deadline, long long label_budget,
+                             int beam, const CriticalSet& critical) {
+  return Pricer(g, pi, floor, max_columns, deadline, label_budget, beam, critical).run();
 }
 
-}  // namespace teamtask::exact
+}  // namespace teamtask::exact::detail
