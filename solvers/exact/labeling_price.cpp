@@ -70,6 +70,16 @@ class Pricer {
 
   RelaxedPricing run() {
     set_.assign(static_cast<std::size_t>(bits_.words()), 0);
+    for (const TaskIndex m : g_.tasks) {
+      if (slot(m) >= 0) critical_tasks_.push_back(m);
+      // A bound on m's gain anywhere after a first task: its reward at its
+      // earliest start on any path, the least fuel into it, its price.
+      const double fuel = g_.path_fuel ? g_.min_in_fuel[m] : g_.task_fuel[m];
+      const double gain = g_.reward(m, g_.earliest[static_cast<std::size_t>(m)]) - fuel - pi_[m];
+      if (gain > 0.0) static_gains_.emplace_back(gain, m);
+    }
+    std::sort(static_gains_.begin(), static_gains_.end(),
+              [](const auto& a, const auto& b) { return a.first > b.first || (a.first == b.first && a.second < b.second); });
     std::vector<int> level;
     for (const TaskIndex k : g_.tasks) {
       if (stopped_) break;
@@ -122,6 +132,56 @@ class Pricer {
     return false;
   }
 
+  /// May task m follow `l` in an elementary completion (not its last task,
+  /// not in its set, not out of reach)?
+  bool open_after(const Label& l, const std::uint64_t* set, TaskIndex m) const {
+    const int s = slot(m);
+    if (m == l.last) return false;
+    if (s >= 0) return !BitStore::test(set, s);  // Theta: reachability is in the set
+    return !detail::unreachable(g_, l, m, detail::earliest_next(g_, l, m));
+  }
+
+  /// l.adjusted + the L_t - count best gains of the tasks open after `l`
+  /// (each at most once: the completions that matter are elementary,
+  /// labeling_relaxed.hpp). First with each task's gain at its earliest
+  /// start on any path (sorted once per pass, so only the first few open
+  /// tasks are looked at); when that cannot prune, with the gains at the
+  /// earliest start after `l` (every open task).
+  double completion_bound(const Label& l, const std::uint64_t* set) {
+    const int slots = g_.max_bundle - l.count;
+    if (slots <= 0) return l.adjusted;
+    double quick = l.adjusted;
+    int taken = 0;
+    for (const auto& [gain, m] : static_gains_) {
+      if (taken == slots) break;
+      if (!open_after(l, set, m)) continue;
+      quick += gain;
+      ++taken;
+    }
+    if (quick <= prune_floor()) return quick;
+    gains_.clear();
+    // The gain of an open task is at most its static gain: only tasks whose
+    // static gain beats the smallest of the best `slots` found can matter.
+    for (const auto& [upper, m] : static_gains_) {
+      if (static_cast<int>(gains_.size()) >= slots && upper <= gains_.front()) break;
+      if (!open_after(l, set, m)) continue;
+      const double gain = detail::gain_bound(g_, pi_, m, detail::earliest_next(g_, l, m));
+      if (gain <= 0.0) continue;
+      // gains_: a min-heap of the best `slots` gains so far.
+      if (static_cast<int>(gains_.size()) < slots) {
+        gains_.push_back(gain);
+        std::push_heap(gains_.begin(), gains_.end(), std::greater<>());
+      } else if (gain > gains_.front()) {
+        std::pop_heap(gains_.begin(), gains_.end(), std::greater<>());
+        gains_.back() = gain;
+        std::push_heap(gains_.begin(), gains_.end(), std::greater<>());
+      }
+    }
+    double sum = l.adjusted;
+    for (const double gain : gains_) sum += gain;
+    return std::min(quick, sum);
+  }
+
   void extend_label(int id, std::vector<int>& next) {
     // Copy: labels_ may reallocate while children are added.
     const Label parent = labels_[static_cast<std::size_t>(id)];
@@ -150,9 +210,7 @@ class Pricer {
   /// unless dominated, and queues it for extension.
   void add(Label l, const std::uint64_t* parent_set, std::vector<int>& queue) {
     // The set: parent's Theta tasks, the new task if in Theta, Theta tasks
-    // out of reach from here. The completion bound: the best gains of the
-    // reachable tasks outside the set other than the last one (an
-    // elementary completion visits each at most once).
+    // out of reach from here.
     std::uint64_t* set = set_.data();
     if (parent_set != nullptr) {
       std::copy(parent_set, parent_set + bits_.words(), set);
@@ -160,19 +218,14 @@ class Pricer {
       std::fill(set_.begin(), set_.end(), 0);
     }
     if (slot(l.last) >= 0) BitStore::set(set, slot(l.last));
-    gains_.clear();
-    for (const TaskIndex m : g_.tasks) {
+    for (const TaskIndex m : critical_tasks_) {
       const int s = slot(m);
-      if (m == l.last || (s >= 0 && BitStore::test(set, s))) continue;
-      const double t = detail::earliest_next(g_, l, m);
-      if (l.count >= g_.max_bundle || detail::unreachable(g_, l, m, t)) {
-        if (s >= 0) BitStore::set(set, s);
-        continue;
+      if (BitStore::test(set, s)) continue;
+      if (l.count >= g_.max_bundle || detail::unreachable(g_, l, m, detail::earliest_next(g_, l, m))) {
+        BitStore::set(set, s);
       }
-      const double gain = detail::gain_bound(g_, pi_, m, t);
-      if (gain > 0.0) gains_.push_back(gain);
     }
-    l.bound = l.adjusted + detail::top_sum(gains_, g_.max_bundle - l.count);
+    l.bound = completion_bound(l, set);
     ++created_;
     std::optional<double> record;
     if (detail::can_close(g_, l)) {
@@ -243,8 +296,8 @@ class Pricer {
     if (!found.empty()) r.upper_bound = found.front().first;
     const double best_elementary = r.adjusted.empty() ? -std::numeric_limits<double>::infinity()
                                                       : r.adjusted.front();
+    (void)best_elementary;
     for (const auto& [adjusted, id] : found) {
-      if (adjusted <= best_elementary) break;
       if (!labels_[static_cast<std::size_t>(id)].elementary) add_repeated(id, out.repeated);
     }
     if (!r.complete) {
@@ -302,6 +355,8 @@ class Pricer {
   std::vector<std::uint64_t> set_;   ///< scratch: the set of the label being added
   std::vector<TaskIndex> candidates_;  ///< scratch: tasks a label may extend to
   std::vector<double> gains_;
+  std::vector<TaskIndex> critical_tasks_;  ///< usable tasks in Theta
+  std::vector<std::pair<double, TaskIndex>> static_gains_;  ///< positive gain bounds, best first
   long long created_ = 0;
   bool stopped_ = false;
   bool timed_out_ = false;  ///< the deadline (not the budget) stopped it
