@@ -1,9 +1,9 @@
 // price(): the pricing of the column generation by decremental state-space
 // relaxation (Righini & Salani 2009, Networks 51(3)). Theta starts empty;
 // each pass (labeling_price.cpp) enforces elementarity on Theta only, so
-// labels carry few bits and dominate far more. When the best recorded path
-// repeats tasks, they join Theta and the pass is repeated; when it is
-// elementary, it is the best elementary path. Only elementary paths are
+// labels carry few bits and dominate far more. When recorded paths repeat
+// tasks, those join Theta and the pass is repeated; when every recorded path
+// is elementary, the best is the best elementary path. Only elementary paths are
 // columns. Every pass's best recorded value bounds every elementary path
 // (labeling_relaxed.hpp), so a pass stopped by the deadline or the label
 // budget still gives a valid upper bound (docs/exact.md "Pricing: decremental
@@ -59,6 +59,7 @@ PricingResult price(const AgentGraph& g, std::span<const double> pi, double floo
   ColumnMerge merge(max_columns);
   PricingResult out;
   out.upper_bound = std::numeric_limits<double>::infinity();
+  out.relaxation_passes = 0;
   for (;;) {
     detail::RelaxedPricing pass = detail::price_relaxed(g, pi, floor, max_columns, deadline,
                                                         label_budget - out.labels, beam, critical);
@@ -73,7 +74,8 @@ PricingResult price(const AgentGraph& g, std::span<const double> pi, double floo
       break;
     }
     if (pass.repeated.empty()) {
-      // The best path of the pass is elementary (or no path beats the floor).
+      // Every recorded path of the pass is elementary, so its best is the
+      // best elementary path (or no path beats the floor).
       out.complete = pass.result.complete;
       break;
     }

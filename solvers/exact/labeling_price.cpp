@@ -294,9 +294,9 @@ class Pricer {
     }
     // The best recorded path (repeating or not) bounds every elementary one.
     if (!found.empty()) r.upper_bound = found.front().first;
-    const double best_elementary = r.adjusted.empty() ? -std::numeric_limits<double>::infinity()
-                                                      : r.adjusted.front();
-    (void)best_elementary;
+    // Tasks repeated on recorded paths: the next critical set. Asking that
+    // every recorded path, not only the best, be elementary costs passes but
+    // gives the master more columns per round.
     for (const auto& [adjusted, id] : found) {
       if (!labels_[static_cast<std::size_t>(id)].elementary) add_repeated(id, out.repeated);
     }

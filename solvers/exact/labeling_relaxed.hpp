@@ -38,8 +38,8 @@ struct RelaxedPricing {
   /// this pass (valid for every elementary path), labels, complete: the pass
   /// was neither stopped nor cut by the beam.
   PricingResult result;
-  /// Tasks repeated by recorded paths better than the best elementary one
-  /// (empty: the best recorded path is elementary, or none was recorded).
+  /// Tasks repeated by the recorded paths (the best max_columns closings of
+  /// the pass); empty: every recorded path is elementary, or none was recorded.
   std::vector<TaskIndex> repeated;
   bool stopped = false;  ///< the deadline or the label budget stopped the pass
 };

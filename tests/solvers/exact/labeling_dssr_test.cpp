@@ -14,6 +14,7 @@
 
 #include "solvers/exact/column_generation.hpp"
 #include "solvers/exact/labeling.hpp"
+#include "solvers/exact/labeling_relaxed.hpp"
 #include "tiny.hpp"
 
 namespace teamtask::testing {
@@ -51,14 +52,20 @@ void expect_proper_columns(const exact::AgentGraph& g, const std::vector<double>
     for (const TaskIndex j : r.columns[c].order) a -= pi[static_cast<std::size_t>(j)];
     EXPECT_NEAR(a, r.adjusted[c], 1e-6 * std::max(1.0, std::abs(a)));
     EXPECT_GT(r.adjusted[c], floor);
-    if (c > 0) EXPECT_GE(r.adjusted[c - 1], r.adjusted[c]);
+    if (c > 0) {
+      EXPECT_GE(r.adjusted[c - 1], r.adjusted[c]);
+    }
   }
 }
 
+struct Comparison {
+  int passes = 0;              ///< relaxation passes price() needed
+  bool cyclic_optimum = false;  ///< with no critical task the best path repeats a task and beats every elementary one
+};
+
 /// price() against price_elementary() and, when `oracle` is finite, the
-/// enumeration's best; cut-short variants keep a valid bound. Returns the
-/// relaxation passes price() needed.
-int compare(const exact::AgentGraph& g, const std::vector<double>& pi, double floor, double oracle) {
+/// enumeration's best; cut-short variants keep a valid bound.
+Comparison compare(const exact::AgentGraph& g, const std::vector<double>& pi, double floor, double oracle) {
   const exact::Deadline deadline(60.0);
   const exact::PricingResult old = exact::price_elementary(g, pi, floor, 4, deadline, 5'000'000);
   const exact::PricingResult r = exact::price(g, pi, floor, 4, deadline, 5'000'000);
@@ -70,7 +77,9 @@ int compare(const exact::AgentGraph& g, const std::vector<double>& pi, double fl
   EXPECT_NEAR(best_new, best_old, tol(best_old));
   // Complete: the bound is the best path (or no path beats the floor).
   EXPECT_NEAR(std::max(floor, r.upper_bound), best_new, tol(best_new));
-  if (std::isfinite(oracle)) EXPECT_NEAR(std::max(floor, best_new), std::max(floor, oracle), tol(oracle));
+  if (std::isfinite(oracle)) {
+    EXPECT_NEAR(std::max(floor, best_new), std::max(floor, oracle), tol(oracle));
+  }
   // Cut short by a beam of 2 labels per level or a small label budget: a
   // heuristic, with a bound that still holds.
   for (const exact::PricingResult& cut : {exact::price(g, pi, floor, 4, deadline, 5'000'000, 2),
@@ -78,14 +87,22 @@ int compare(const exact::AgentGraph& g, const std::vector<double>& pi, double fl
                                           exact::price(g, pi, floor, 4, deadline, 1)}) {
     expect_proper_columns(g, pi, floor, cut);
     EXPECT_GE(std::max(floor, cut.upper_bound), best_old - tol(best_old));
-    if (!cut.columns.empty()) EXPECT_LE(cut.adjusted.front(), best_old + tol(best_old));
+    if (!cut.columns.empty()) {
+      EXPECT_LE(cut.adjusted.front(), best_old + tol(best_old));
+    }
   }
-  return r.relaxation_passes;
+  // The first pass (no critical task) alone: its bound holds, and says
+  // whether the relaxed optimum was a cycle.
+  const exact::detail::RelaxedPricing first = exact::detail::price_relaxed(
+      g, pi, floor, 4, deadline, 5'000'000, 0, exact::detail::CriticalSet::none(g));
+  EXPECT_GE(std::max(floor, first.result.upper_bound), best_old - tol(best_old));
+  return {r.relaxation_passes, first.result.upper_bound > best_old + 1e-6 * std::max(1.0, std::abs(best_old))};
 }
 
 TEST(LabelingDssr, TinyInstancesMatchTheElementaryLabeling) {
   std::mt19937_64 rng(11);
   int relaxed = 0;
+  int cyclic = 0;
   int agents = 0;
   for (std::uint64_t seed = 1; seed <= 300; ++seed) {
     const Problem p = tiny_problem(seed * 29 + 7, {.max_agents = 2, .max_tasks = 8,
@@ -98,13 +115,16 @@ TEST(LabelingDssr, TinyInstancesMatchTheElementaryLabeling) {
     for (AgentIndex i = 0; i < p.num_agents(); ++i) {
       const exact::AgentGraph g = exact::build_agent_graph(p, i);
       const double floor = seed % 4 == 0 ? std::uniform_real_distribution<double>(0, 30)(rng) : 0.0;
-      const int passes = compare(g, pi, floor, enumerated_best(g, pi));
-      relaxed += passes > 1 ? 1 : 0;
+      const Comparison c = compare(g, pi, floor, enumerated_best(g, pi));
+      relaxed += c.passes > 1 ? 1 : 0;
+      cyclic += c.cyclic_optimum ? 1 : 0;
       ++agents;
     }
   }
-  // The relaxed optimum had a cycle (and was repaired) on a fair share of them.
+  // The relaxation needed more than one pass, and its first optimum was a
+  // cycle (repaired by the later passes), on a fair share of them.
   EXPECT_GT(relaxed, agents / 10);
+  EXPECT_GT(cyclic, agents / 20);
 }
 
 TEST(LabelingDssr, RetimedRewardsMatchTheElementaryLabeling) {
@@ -148,7 +168,7 @@ TEST(LabelingDssr, FamilyInstancesMatchTheElementaryLabeling) {
       for (double& v : pi) v = std::uniform_real_distribution<double>(0, share * top)(rng);
       for (AgentIndex i = 0; i < p.num_agents(); ++i) {
         const exact::AgentGraph g = exact::build_agent_graph(p, i);
-        relaxed += compare(g, pi, 0.0, std::numeric_limits<double>::quiet_NaN()) > 1 ? 1 : 0;
+        relaxed += compare(g, pi, 0.0, std::numeric_limits<double>::quiet_NaN()).cyclic_optimum ? 1 : 0;
       }
     }
   }
