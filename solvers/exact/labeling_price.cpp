@@ -146,7 +146,9 @@ class Pricer {
   /// labeling_relaxed.hpp). First with each task's gain at its earliest
   /// start on any path (sorted once per pass, so only the first few open
   /// tasks are looked at); when that cannot prune, with the gains at the
-  /// earliest start after `l` (every open task).
+  /// earliest start after `l`, walking the same list until no task left can
+  /// enter the best L_t - count (each task's true gain is at most both
+  /// values, so the smaller sum is a bound too).
   double completion_bound(const Label& l, const std::uint64_t* set) {
     const int slots = g_.max_bundle - l.count;
     if (slots <= 0) return l.adjusted;
