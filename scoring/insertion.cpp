@@ -18,10 +18,33 @@ bool PathState::contains(TaskIndex j) const {
   return std::find(tasks_.begin(), tasks_.end(), j) != tasks_.end();
 }
 
+namespace {
+
+/// The distance gap n flies from its previous stop to its next one (`path`
+/// fuel), 0 where no leg is flown: the one formula of rebuild_gaps, insert
+/// and remove, so that an incremental update gives the same bits as a rebuild.
+double replaced_leg(const Problem& problem, AgentIndex agent, std::span<const TaskIndex> tasks,
+                    const std::vector<double>& prev_finish, const std::vector<Point>& prev_pos,
+                    const std::vector<double>& next_time, const std::vector<Point>& next_pos,
+                    std::size_t n) {
+  const Agent& a = problem.agent(agent);
+  const std::size_t m = tasks.size();
+  // The last gap replaces the return leg only when a return is flown and
+  // the path is non-empty (an idle agent flies nothing, docs/spec.md §2).
+  const bool has_leg = n < m || (a.return_by.has_value() && m > 0);
+  if (!(problem.fuel_model() == FuelModel::path && has_leg)) return 0.0;
+  if (n < m && problem.moves(tasks[n])) {
+    // The leg to a moving stop: to its intercept, then shadowing it up to its start.
+    return flown_to(problem, agent, prev_pos[n], prev_finish[n], tasks[n], next_time[n]);
+  }
+  return problem.distance(prev_pos[n], next_pos[n]);
+}
+
+}  // namespace
+
 void PathState::rebuild_gaps() {
   const Agent& a = problem_->agent(agent_);
   const std::size_t m = tasks_.size();
-  const bool path_fuel = problem_->fuel_model() == FuelModel::path;
   prev_finish_.resize(m + 1);
   prev_pos_.resize(m + 1);
   next_time_.resize(m + 1);
@@ -41,17 +64,7 @@ void PathState::rebuild_gaps() {
   next_time_[m] = a.return_by.value_or(std::numeric_limits<double>::infinity());
   next_pos_[m] = a.home();
   for (std::size_t n = 0; n <= m; ++n) {
-    // The last gap replaces the return leg only when a return is flown and
-    // the path is non-empty (an idle agent flies nothing, docs/spec.md §2).
-    const bool has_leg = n < m || (a.return_by.has_value() && m > 0);
-    if (!(path_fuel && has_leg)) {
-      replaced_leg_[n] = 0.0;
-    } else if (n < m && problem_->moves(tasks_[n])) {
-      // The leg to a moving stop: to its intercept, then shadowing it up to its start.
-      replaced_leg_[n] = flown_to(*problem_, agent_, prev_pos_[n], prev_finish_[n], tasks_[n], next_time_[n]);
-    } else {
-      replaced_leg_[n] = problem_->distance(prev_pos_[n], next_pos_[n]);
-    }
+    replaced_leg_[n] = replaced_leg(*problem_, agent_, tasks_, prev_finish_, prev_pos_, next_time_, next_pos_, n);
   }
 }
 
@@ -194,15 +207,39 @@ void PathState::insert(TaskIndex j, int position, double time) {
   }
   tasks_.insert(tasks_.begin() + position, j);
   times_.insert(times_.begin() + position, time);
-  rebuild_gaps();
+  // What rebuild_gaps() would give, entry by entry: the new stop j adds the
+  // entry after gap `position` (prev_* at position + 1, next_* at
+  // position); every other entry moves with its stop. Only gaps position
+  // and position + 1 fly new legs, and the last gap's leg depends on the
+  // path being non-empty (position + 1 when it was empty).
+  const auto p = static_cast<std::ptrdiff_t>(position);
+  const Task& t = problem_->task(j);
+  prev_finish_.insert(prev_finish_.begin() + p + 1, time + t.duration);
+  prev_pos_.insert(prev_pos_.begin() + p + 1, departure_point(*problem_, j, time));
+  next_time_.insert(next_time_.begin() + p, time);
+  next_pos_.insert(next_pos_.begin() + p, task_position(*problem_, j, time));
+  replaced_leg_.insert(replaced_leg_.begin() + p, 0.0);
+  for (const std::size_t n : {static_cast<std::size_t>(p), static_cast<std::size_t>(p) + 1}) {
+    replaced_leg_[n] = replaced_leg(*problem_, agent_, tasks_, prev_finish_, prev_pos_, next_time_, next_pos_, n);
+  }
 }
 
 void PathState::remove(TaskIndex j) {
   const auto it = std::find(tasks_.begin(), tasks_.end(), j);
   if (it == tasks_.end()) return;
-  times_.erase(times_.begin() + (it - tasks_.begin()));
+  const std::ptrdiff_t p = it - tasks_.begin();
+  times_.erase(times_.begin() + p);
   tasks_.erase(it);
-  rebuild_gaps();
+  // What rebuild_gaps() would give (see insert): the entries of the removed
+  // stop go, gaps p and p + 1 become gap p, which flies a new leg (also the
+  // last gap's when the path became empty: then p is it).
+  prev_finish_.erase(prev_finish_.begin() + p + 1);
+  prev_pos_.erase(prev_pos_.begin() + p + 1);
+  next_time_.erase(next_time_.begin() + p);
+  next_pos_.erase(next_pos_.begin() + p);
+  replaced_leg_.erase(replaced_leg_.begin() + p + 1);
+  replaced_leg_[static_cast<std::size_t>(p)] = replaced_leg(*problem_, agent_, tasks_, prev_finish_, prev_pos_,
+                                                            next_time_, next_pos_, static_cast<std::size_t>(p));
 }
 
 void PathState::clear() {

@@ -24,17 +24,6 @@ AgentState::AgentState(const Problem& problem, AgentIndex self)
   prefixes_.reserve(static_cast<std::size_t>(bundle_capacity(problem)) + 1);
 }
 
-void AgentState::set_belief(TaskIndex j, AgentIndex winner, double bid) {
-  if (z_[j] == winner && y_[j] == bid) return;
-  if (z_[j] != winner) {
-    won_.move(j, z_[j], winner);
-    z_[j] = winner;
-  }
-  y_[j] = bid;
-  log_.push_back(j);
-  if (lazy_bids) lazy_bids->belief_changed(j);
-}
-
 void AgentState::push_bundle(TaskIndex j, double score, double bid, int position, double time) {
   assert(static_cast<int>(bundle_.size()) < bundle_capacity(*problem_));
   bundle_.push_back(j);

@@ -73,7 +73,17 @@ class AgentState {
 
   /// Sets (z_ij, y_ij); when that changes the pair, appends j to the change
   /// log and keeps the per-winner index. Every write of z or y goes through here.
-  void set_belief(TaskIndex j, AgentIndex winner, double bid);
+  /// Inline: consensus calls it for every adopted row.
+  void set_belief(TaskIndex j, AgentIndex winner, double bid) {
+    if (z_[j] == winner && y_[j] == bid) return;
+    if (z_[j] != winner) {
+      won_.move(j, z_[j], winner);
+      z_[j] = winner;
+    }
+    y_[j] = bid;
+    log_.push_back(j);
+    if (lazy_bids) lazy_bids->belief_changed(j);
+  }
 
   /// Appends j to the bundle and inserts it into the path (eq. 2.5); the
   /// caller sets (z_ij, y_ij) = (i, bid).

@@ -120,23 +120,6 @@ void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Messa
   // Which task rows to decide. A row whose outcome cannot change the
   // receiver is skipped (docs/cbba.md, "Sparse consensus").
   const long long nt = receiver.num_tasks();
-  // [task] serial of the message that visited it: scratch of this thread
-  // (a receive() call never spans threads).
-  thread_local std::vector<std::uint32_t> visits;
-  thread_local std::uint32_t serials = 0;
-  if (visits.size() < static_cast<std::size_t>(nt)) visits.resize(static_cast<std::size_t>(nt), 0);
-  if (++serials == 0) {  // wrapped: forget every old serial
-    std::fill(visits.begin(), visits.end(), 0);
-    serials = 1;
-  }
-  std::uint32_t* const seen = visits.data();  // no thread-local lookups in the loops
-  const std::uint32_t serial = serials;
-  const long long prev_mark = memory.mark[static_cast<std::size_t>(slot)];
-  // Rows changed by either side since this neighbour's previous message.
-  const bool stable = msg.complete_since <= round - 2 && receiver.complete_since <= round - 2 &&
-                      prev_mark >= receiver.log_begin();
-  const long long changed_rows =
-      stable ? static_cast<long long>(msg.delta.size()) + (now - prev_mark) : nt;
   // Is k the only agent a (!= i) with s_ka > s_ia? Then every row that can
   // act has k as the sender's or the receiver's winner (docs/cbba.md).
   // nobody_else: every stamp of the sender about a third agent is at most
@@ -171,14 +154,10 @@ void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Messa
   }
   const long long winner_rows =
       only_k ? static_cast<long long>(msg.own.size()) + receiver.won_count(k) : nt;
-  // A dense pass over every row (equal rows skipped, as below) decides the
-  // same rows that change anything as the sparse lists; it is cheaper when
-  // those lists are long compared with N_t (sequential, no dedup).
   // The winner lists read the sender's compact own list and the receiver's
   // rows, and rarely the sender's full rows (each of those is a cache miss
   // when agents are many): preferred whenever they apply.
   const bool by_winner = only_k && winner_rows < nt;
-  const bool dense = scan == ConsensusScan::exhaustive || (!by_winner && changed_rows >= nt);
   const AgentIndex* zk = msg.z.data();
   const double* yk = msg.y.data();
   const AgentIndex* zi = receiver.z().data();  // set_belief never reallocates z, y
@@ -193,21 +172,9 @@ void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Messa
     }
   };
   // Equal rows (same z and y) never change anything (k/k, m/m update to the
-  // same value; i/i, none/none leave). Each listed row is decided at its
-  // first visit when not equal (a row only changes when it is decided, so an
-  // equal row stays equal; `seen` keeps a decided row from being decided
-  // again).
+  // same value; i/i, none/none leave).
   auto equal = [&](TaskIndex j) { return zk[j] == zi[j] && yk[j] == yi[j]; };
-  auto consider = [&](TaskIndex j) {
-    if (seen[j] == serial) return;
-    seen[j] = serial;
-    if (!equal(j)) apply(j);
-  };
-  if (dense) {
-    for (TaskIndex j = 0; j < static_cast<TaskIndex>(nt); ++j) {
-      if (!equal(j)) apply(j);
-    }
-  } else if (by_winner) {
+  if (by_winner) {
     // Every row of the table that can act names k or an agent a with
     // s_ka > s_ia as the sender's or the receiver's winner, and k is the
     // only such agent (docs/cbba.md, "Sparse consensus"). First the
@@ -217,27 +184,64 @@ void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Messa
     // holds here).
     for (const Message::OwnBid& own : msg.own) {
       const TaskIndex j = own.task;
-      seen[j] = serial;
       if (zi[j] == k && yi[j] == own.bid) continue;  // equal
       ++counters.decisions;
       const bool update = zi[j] == k || zi[j] == kNone || beats(own.bid, k, yi[j], zi[j]);
       assert(update == (decide_row(k, sender, i, mine, j) == Action::update));
       if (update) receiver.set_belief(j, k, own.bid);
     }
-    // Then the rows the receiver believes k wins (and k does not): deciding
-    // one only moves it to another winner's list, so the walk keeps its
-    // successor first.
+    // Then the rows the receiver believes k wins. Those the sender also
+    // gives k were own rows: k/k updates, so each is equal now and is
+    // skipped as such (no mark of visited rows is needed). Deciding one of
+    // the others (i/k, m/k, none/k) resets it or gives it the sender's
+    // winner, never k, so it leaves this list: the walk keeps its successor
+    // first and meets every row once.
     for (TaskIndex j = receiver.first_won(k); j != kNone;) {
       const TaskIndex after = receiver.next_won(j);
-      consider(j);
+      if (!equal(j)) apply(j);
       j = after;
     }
   } else {
-    // Timestamps are shift-invariant now: a row that neither side changed
-    // since this neighbour's previous message gives last round's outcome,
-    // which changed nothing.
-    for (const TaskIndex j : msg.delta) consider(j);
-    for (long long e = prev_mark; e < now; ++e) consider(receiver.logged(e));
+    // [task] serial of the message that visited it: scratch of this thread
+    // (a receive() call never spans threads).
+    thread_local std::vector<std::uint32_t> visits;
+    thread_local std::uint32_t serials = 0;
+    if (visits.size() < static_cast<std::size_t>(nt)) visits.resize(static_cast<std::size_t>(nt), 0);
+    if (++serials == 0) {  // wrapped: forget every old serial
+      std::fill(visits.begin(), visits.end(), 0);
+      serials = 1;
+    }
+    std::uint32_t* const seen = visits.data();  // no thread-local lookups in the loops
+    const std::uint32_t serial = serials;
+    const long long prev_mark = memory.mark[static_cast<std::size_t>(slot)];
+    // Rows changed by either side since this neighbour's previous message.
+    const bool stable = msg.complete_since <= round - 2 && receiver.complete_since <= round - 2 &&
+                        prev_mark >= receiver.log_begin();
+    const long long changed_rows =
+        stable ? static_cast<long long>(msg.delta.size()) + (now - prev_mark) : nt;
+    // A dense pass over every row (equal rows skipped) decides the same
+    // rows that change anything as the sparse lists; it is cheaper when
+    // those lists are long compared with N_t (sequential, no dedup).
+    const bool dense = scan == ConsensusScan::exhaustive || changed_rows >= nt;
+    if (dense) {
+      for (TaskIndex j = 0; j < static_cast<TaskIndex>(nt); ++j) {
+        if (!equal(j)) apply(j);
+      }
+    } else {
+      // Timestamps are shift-invariant now: a row that neither side changed
+      // since this neighbour's previous message gives last round's outcome,
+      // which changed nothing. Each listed row is decided at its first
+      // visit when not equal (a row only changes when it is decided, so an
+      // equal row stays equal; `seen` keeps a decided row from being
+      // decided again).
+      auto consider = [&](TaskIndex j) {
+        if (seen[j] == serial) return;
+        seen[j] = serial;
+        if (!equal(j)) apply(j);
+      };
+      for (const TaskIndex j : msg.delta) consider(j);
+      for (long long e = prev_mark; e < now; ++e) consider(receiver.logged(e));
+    }
   }
 
   // eq. 2.6 after the message: direct neighbour k -> this round; everyone
