@@ -124,7 +124,10 @@ Insertion PathState::gap_insertion(TaskIndex j, int n, double d_in, double arriv
   }
   double fuel = 0.0;
   if (problem_->fuel_model() == FuelModel::constant) {
-    fuel = a.fuel * problem_->distance(a.start, task.pos);
+    // A fuel rate of 0 (the Python port's model, docs/cbba.md "Scale")
+    // gives a.fuel * d = a.fuel * 0.0 for every finite d, sign included:
+    // the distance is not needed.
+    fuel = a.fuel == 0.0 ? a.fuel * 0.0 : a.fuel * problem_->distance(a.start, task.pos);
   } else if (!moving_j && !moving_next) {
     fuel = a.fuel * (d_in + (bounded_after ? d_out : 0.0) - replaced_leg_[n]);
   } else {
@@ -162,6 +165,12 @@ Insertion PathState::best_insertion(TaskIndex j) const {
     // prev_finish_ is non-decreasing along the path: once it passes the
     // window end no later gap can be feasible either.
     if (prev_finish_[n] > latest) break;
+    // Constant fuel and a static task (below): the earliest start at gap n
+    // is max(start, prev_finish_[n] + d_in / velocity) >= max(start,
+    // prev_finish_[n]) (d_in >= 0; a rounded sum with a term >= 0 is never
+    // smaller), so a gap that test rejects is rejected here without the
+    // square root of d_in.
+    if (constant_fuel && monotone && !moving && !(std::max(task.start, prev_finish_[n]) < best_lo)) continue;
     // A moving target's intercept costs a square root: reject first what
     // fails even without travel (may_fit; such a gap is infeasible anyway).
     if (moving && !may_fit(j, n)) continue;

@@ -182,24 +182,34 @@ void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Messa
     // k/m, k/none, which update when the pair differs and the receiver
     // thinks k or nobody, or when the sender's bid beats (s_km > s_im never
     // holds here).
+    int agreed = 0;  // own rows the receiver now gives k
     for (const Message::OwnBid& own : msg.own) {
       const TaskIndex j = own.task;
-      if (zi[j] == k && yi[j] == own.bid) continue;  // equal
+      if (zi[j] == k && yi[j] == own.bid) {  // equal
+        ++agreed;
+        continue;
+      }
       ++counters.decisions;
       const bool update = zi[j] == k || zi[j] == kNone || beats(own.bid, k, yi[j], zi[j]);
       assert(update == (decide_row(k, sender, i, mine, j) == Action::update));
-      if (update) receiver.set_belief(j, k, own.bid);
+      if (update) {
+        receiver.set_belief(j, k, own.bid);
+        ++agreed;
+      }
     }
     // Then the rows the receiver believes k wins. Those the sender also
     // gives k were own rows: k/k updates, so each is equal now and is
     // skipped as such (no mark of visited rows is needed). Deciding one of
     // the others (i/k, m/k, none/k) resets it or gives it the sender's
     // winner, never k, so it leaves this list: the walk keeps its successor
-    // first and meets every row once.
-    for (TaskIndex j = receiver.first_won(k); j != kNone;) {
-      const TaskIndex after = receiver.next_won(j);
-      if (!equal(j)) apply(j);
-      j = after;
+    // first and meets every row once. When the list holds only the `agreed`
+    // own rows (distinct tasks, all in it) there is nothing else to decide.
+    if (receiver.won_count(k) != agreed) {
+      for (TaskIndex j = receiver.first_won(k); j != kNone;) {
+        const TaskIndex after = receiver.next_won(j);
+        if (!equal(j)) apply(j);
+        j = after;
+      }
     }
   } else {
     // [task] serial of the message that visited it: scratch of this thread
