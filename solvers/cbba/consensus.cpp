@@ -109,7 +109,6 @@ void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Messa
   const AgentIndex i = receiver.self();
   const AgentIndex k = msg.sender;
   const long long now = receiver.events();
-  const BeliefView sender = msg.view();
   std::vector<Stamp>& s = receiver.s_mut();
   std::vector<AgentIndex>& raised = memory.raised[static_cast<std::size_t>(slot)];
   // In a static network, once the receiver's stamps have been complete since
@@ -162,10 +161,10 @@ void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Messa
   const double* yk = msg.y.data();
   const AgentIndex* zi = receiver.z().data();  // set_belief never reallocates z, y
   const double* yi = receiver.y().data();
-  const BeliefView mine = view_of(receiver);
   auto apply = [&](TaskIndex j) {
     ++counters.decisions;
-    switch (decide_row(k, sender, i, mine, j)) {
+    // The views are built here, not per message: most messages decide no row.
+    switch (decide_row(k, msg.view(), i, view_of(receiver), j)) {
       case Action::leave: break;
       case Action::update: receiver.set_belief(j, zk[j], yk[j]); break;
       case Action::reset: receiver.set_belief(j, kNone, 0.0); break;
@@ -191,7 +190,7 @@ void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Messa
       }
       ++counters.decisions;
       const bool update = zi[j] == k || zi[j] == kNone || beats(own.bid, k, yi[j], zi[j]);
-      assert(update == (decide_row(k, sender, i, mine, j) == Action::update));
+      assert(update == (decide_row(k, msg.view(), i, view_of(receiver), j) == Action::update));
       if (update) {
         receiver.set_belief(j, k, own.bid);
         ++agreed;

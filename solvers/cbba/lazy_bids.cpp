@@ -258,11 +258,6 @@ void LazyBids::history(TaskIndex j, std::vector<Record>& out) const {
 
 // --- indexed binary max-heap ---------------------------------------------
 
-void LazyBids::place(int n, const Entry& e) {
-  heap_[static_cast<std::size_t>(n)] = e;
-  heap_pos_[e.task] = n;
-}
-
 void LazyBids::sift_up(int n) {
   const Entry e = heap_[static_cast<std::size_t>(n)];
   while (n > 0) {

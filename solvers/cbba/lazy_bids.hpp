@@ -173,7 +173,11 @@ class LazyBids {
   void heap_remove(TaskIndex j);
   void sift_up(int n);
   void sift_down(int n);
-  void place(int n, const Entry& e);
+  /// Puts e at heap node n (inline: every sift step calls it).
+  void place(int n, const Entry& e) {
+    heap_[static_cast<std::size_t>(n)] = e;
+    heap_pos_[e.task] = n;
+  }
 
   const Problem* problem_;
   AgentIndex self_;
