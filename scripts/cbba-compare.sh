@@ -49,7 +49,10 @@ networks="full line ring star tree range:400"
 sizes="5:20 10:40 25:120"
 for f in $families; do
   for net in $networks; do
-    for size in $sizes; do
+    # tethered: one task per agent (the family's rule).
+    sz=$sizes
+    [ "$f" = tethered ] && sz="5:5 10:10 25:25"
+    for size in $sz; do
       na=${size%%:*}
       nt=${size##*:}
       tag="$f-${net/:/}-$na-$nt"
