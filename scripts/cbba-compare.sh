@@ -47,6 +47,8 @@ gen() {
 families="uniform clustered tight-windows heterogeneous return tethered"
 networks="full line ring star tree range:400"
 sizes="5:20 10:40 25:120"
+seeds=${SEEDS:-3}  # e.g. SEEDS="3 4 5" for more runs
+for seed in $seeds; do
 for f in $families; do
   for net in $networks; do
     # tethered: one task per agent (the family's rule).
@@ -55,9 +57,9 @@ for f in $families; do
     for size in $sz; do
       na=${size%%:*}
       nt=${size##*:}
-      tag="$f-${net/:/}-$na-$nt"
+      tag="$f-${net/:/}-$na-$nt-s$seed"
       # range networks may come out disconnected (cbba refuses them): skip those.
-      gen "$tag" --family "$f" --agents "$na" --tasks "$nt" --seed 3 --network "$net" || continue
+      gen "$tag" --family "$f" --agents "$na" --tasks "$nt" --seed "$seed" --network "$net" || continue
       if ! "$new" solve "$work/$tag.json" --method cbba --out /dev/null >/dev/null 2>&1; then
         continue
       fi
@@ -65,6 +67,7 @@ for f in $families; do
       solve "$work/$tag.json" "$tag-t2" --threads 2
     done
   done
+done
 done
 
 # Options and variants on a few shapes.
