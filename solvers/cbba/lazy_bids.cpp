@@ -1,6 +1,8 @@
 #include "solvers/cbba/lazy_bids.hpp"
 
+#include <bit>
 #include <cassert>
+#include <cstdint>
 
 #include "solvers/cbba/bid_rule.hpp"
 
@@ -15,6 +17,35 @@ LazyBids::LazyBids(const Problem& problem, AgentIndex self)
       flags_(static_cast<std::size_t>(problem.num_tasks()), 0) {}
 
 namespace {
+
+/// Below this many candidates std::sort is cheaper than the radix passes.
+constexpr std::size_t kRadixMin = 1024;
+
+/// The tasks of `entries` (pushed in ascending task order, every score
+/// > 0) in (score desc, task asc) order, into `out`: a stable LSD radix
+/// sort (8-bit digits) on the complemented bits of the score. For
+/// positive doubles the bit pattern read as an unsigned integer grows with
+/// the value, so ascending complemented bits is descending score, and
+/// stability keeps equal scores in ascending task order: the same strict
+/// order as std::sort with `ahead` (tasks are distinct), in linear time
+/// (Knuth, TAOCP vol. 3, 5.2.5). Digits that every key shares are skipped.
+void sort_by_key_impl(std::vector<std::uint64_t>& keys, std::vector<TaskIndex>& tasks,
+                      std::vector<std::uint64_t>& keys2, std::vector<TaskIndex>& tasks2) {
+  const std::size_t size = keys.size();
+  for (int shift = 0; shift < 64; shift += 8) {
+    std::size_t count[257] = {};
+    for (const std::uint64_t k : keys) ++count[((k >> shift) & 0xFF) + 1];
+    if (count[((keys[0] >> shift) & 0xFF) + 1] == size) continue;  // one digit: order kept
+    for (int d = 0; d < 256; ++d) count[d + 1] += count[d];
+    for (std::size_t n = 0; n < size; ++n) {
+      const std::size_t at = count[(keys[n] >> shift) & 0xFF]++;
+      keys2[at] = keys[n];
+      tasks2[at] = tasks[n];
+    }
+    keys.swap(keys2);
+    tasks.swap(tasks2);
+  }
+}
 
 /// Is `ins`, task j's insertion into the empty path, the highest c_ij any
 /// path can give j (lazy_bids.hpp, "The ceiling")? An exponential reward
@@ -44,10 +75,35 @@ void LazyBids::start(const scoring::PathState& path) {
     if (is_ceiling(*problem_, j, ins)) set(j, kCeiling);
     sorted.push_back({ins.marginal, j});
   }
-  std::sort(sorted.begin(), sorted.end(), [](const Entry& a, const Entry& b) { return ahead(a, b); });
   order_.resize(sorted.size());
-  for (std::size_t n = 0; n < sorted.size(); ++n) order_[n] = sorted[n].task;
+  if (sorted.size() < kRadixMin) {
+    std::sort(sorted.begin(), sorted.end(), [](const Entry& a, const Entry& b) { return ahead(a, b); });
+    for (std::size_t n = 0; n < sorted.size(); ++n) order_[n] = sorted[n].task;
+  } else {
+    sort_by_key(sorted, order_);
+  }
   cursor_ = 0;
+}
+
+void LazyBids::sort_by_key(const std::vector<Entry>& entries, std::vector<TaskIndex>& out) {
+  // Scratch of this thread (start() never spans threads).
+  thread_local std::vector<std::uint64_t> keys, keys2;
+  thread_local std::vector<TaskIndex> tasks2;
+  const std::size_t size = entries.size();
+  keys.resize(size);
+  keys2.resize(size);
+  tasks2.resize(size);
+  for (std::size_t n = 0; n < size; ++n) {
+    assert(entries[n].score > 0.0 && (n == 0 || entries[n - 1].task < entries[n].task));
+    keys[n] = ~std::bit_cast<std::uint64_t>(entries[n].score);
+    out[n] = entries[n].task;
+  }
+  sort_by_key_impl(keys, out, keys2, tasks2);
+#ifndef NDEBUG
+  for (std::size_t n = 1; n < size; ++n) {
+    assert(ahead({score0_[out[n - 1]], out[n - 1]}, {score0_[out[n]], out[n]}));
+  }
+#endif
 }
 
 LazyBids::Entry LazyBids::top() {

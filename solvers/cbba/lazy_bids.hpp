@@ -146,6 +146,9 @@ class LazyBids {
   }
   /// The best candidate by (key desc, task asc); task kNone when there is none.
   Entry top();
+  /// The tasks of `entries` (ascending task, scores > 0) by (score desc,
+  /// task asc) into `out` (sized), in linear time (lazy_bids.cpp).
+  void sort_by_key(const std::vector<Entry>& entries, std::vector<TaskIndex>& out);
   /// Takes candidate j out of the candidates (static or heap).
   void remove_candidate(TaskIndex j);
   void push_record(TaskIndex j, int depth, const scoring::Insertion& ins);
