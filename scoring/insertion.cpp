@@ -165,12 +165,6 @@ Insertion PathState::best_insertion(TaskIndex j) const {
     // prev_finish_ is non-decreasing along the path: once it passes the
     // window end no later gap can be feasible either.
     if (prev_finish_[n] > latest) break;
-    // Constant fuel and a static task (below): the earliest start at gap n
-    // is max(start, prev_finish_[n] + d_in / velocity) >= max(start,
-    // prev_finish_[n]) (d_in >= 0; a rounded sum with a term >= 0 is never
-    // smaller), so a gap that test rejects is rejected here without the
-    // square root of d_in.
-    if (constant_fuel && monotone && !moving && !(std::max(task.start, prev_finish_[n]) < best_lo)) continue;
     // A moving target's intercept costs a square root: reject first what
     // fails even without travel (may_fit; such a gap is infeasible anyway).
     if (moving && !may_fit(j, n)) continue;
