@@ -146,6 +146,9 @@ class LazyBids {
   }
   /// The best candidate by (key desc, task asc); task kNone when there is none.
   Entry top();
+  /// The tasks of `entries` (ascending task, scores > 0) by (score desc,
+  /// task asc) into `out` (sized), in linear time (lazy_bids.cpp).
+  void sort_by_key(const std::vector<Entry>& entries, std::vector<TaskIndex>& out);
   /// Takes candidate j out of the candidates (static or heap).
   void remove_candidate(TaskIndex j);
   void push_record(TaskIndex j, int depth, const scoring::Insertion& ins);
@@ -173,7 +176,11 @@ class LazyBids {
   void heap_remove(TaskIndex j);
   void sift_up(int n);
   void sift_down(int n);
-  void place(int n, const Entry& e);
+  /// Puts e at heap node n (inline: every sift step calls it).
+  void place(int n, const Entry& e) {
+    heap_[static_cast<std::size_t>(n)] = e;
+    heap_pos_[e.task] = n;
+  }
 
   const Problem* problem_;
   AgentIndex self_;
