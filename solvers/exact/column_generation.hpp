@@ -20,7 +20,7 @@ namespace teamtask::exact {
 
 struct RootOptions {
   int columns_per_agent = 8;          ///< columns added per agent and round
-  long long label_budget = 4'000'000;  ///< labels per pricing call
+  long long label_budget = 20'000'000;  ///< labels per pricing call (docs/exact.md "Work limits")
   int threads = 1;                     ///< agents priced in parallel (results do not depend on it)
   int max_rounds = 10'000;             ///< safety cap on rounds
   /// Beam width of the heuristic pricing tried before the exact one (0: none).
