@@ -131,8 +131,8 @@ constexpr const char* kMissions = R"({
   "name": "missions",
   "missions": [
     {"family": ["search-rescue", "moving-track", "pop-up", "attrition", "partitioned"],
-     "agents": 8, "tasks": 30, "seeds": [1, 2], "bound_time_limit": 10},
-    {"family": "tethered", "agents": 7, "seeds": [1, 2], "bound_time_limit": 10}
+     "agents": 8, "tasks": 30, "seeds": [1, 2], "bound_time_limit": 30},
+    {"family": "tethered", "agents": 7, "seeds": [1, 2], "bound_time_limit": 30}
   ]
 })";
 

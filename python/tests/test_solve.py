@@ -116,8 +116,9 @@ def test_methods_lists_the_registry():
 
 
 def long_instance():
-    # Exact on 8 agents x 80 tasks, L_t = 6 runs to its time limit (status feasible).
-    return teamtask.generate(family="uniform", agents=8, tasks=80, seed=2, max_bundle=6)
+    # Exact on 20 agents x 200 tasks, L_t = 6 runs to its time limit (status
+    # feasible; 8 x 80 is proved in 0.3 s since the relaxation pricing).
+    return teamtask.generate(family="uniform", agents=20, tasks=200, seed=2, max_bundle=6)
 
 
 def test_solve_releases_the_gil():
@@ -150,7 +151,7 @@ def test_ctrl_c_raises_keyboard_interrupt(tmp_path):
     script.write_text(textwrap.dedent("""
         import sys, time
         import teamtask
-        p = teamtask.generate(family="uniform", agents=8, tasks=80, seed=2, max_bundle=6)
+        p = teamtask.generate(family="uniform", agents=20, tasks=200, seed=2, max_bundle=6)
         print("solving", flush=True)
         start = time.monotonic()
         try:

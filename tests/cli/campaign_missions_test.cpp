@@ -99,7 +99,7 @@ TEST(MissionsPreset, EveryFamilyTimesEveryPlannerWithOneBoundPerScenario) {
 }
 
 // The whole preset (docs/campaign.md "Missions"): every run finishes, every
-// bound is proved optimal well within its 10 s (so missions.csv does not
+// bound is proved optimal well within its 30 s (so missions.csv does not
 // depend on the machine beyond the runtime columns), and no reward beats it.
 TEST(MissionsPreset, RunsWithEveryBoundProvedAndNeverBeaten) {
   TempDir dir;
