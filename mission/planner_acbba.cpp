@@ -10,7 +10,6 @@
 
 #include <algorithm>
 #include <cstring>
-#include <limits>
 
 #include "mission/knowledge.hpp"
 #include "mission/planner.hpp"
