@@ -30,12 +30,6 @@ PlanDecision decision_of(const Scenario& s, const PlanRequest& r, const Problem&
   return d;
 }
 
-/// Does the scenario's radio take time (a latency that is not exactly 0)?
-bool timed_radio(const Scenario& s) {
-  const net::Latency latency = net::parse_latency(s.data().network.latency);
-  return net::mean(latency) > 0.0;
-}
-
 /// A registered method run on the request's static instance.
 class MethodPlanner : public Planner {
  public:
@@ -84,6 +78,11 @@ class MethodPlanner : public Planner {
 };
 
 }  // namespace
+
+bool timed_radio(const Scenario& s) {
+  const net::Latency latency = net::parse_latency(s.data().network.latency);
+  return net::mean(latency) > 0.0;
+}
 
 std::vector<std::string> planner_names() { return {"static", "cbba", "acbba", "cnp", "central"}; }
 

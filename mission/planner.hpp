@@ -74,6 +74,11 @@ std::unique_ptr<Planner> make_planner(const std::string& name);
 /// network (`edges`, or `full` when `full_network`). Exposed for tests.
 Problem request_problem(const Scenario& scenario, const PlanRequest& request, bool full_network);
 
+/// Does the scenario's radio take time (a latency that is not exactly 0)?
+/// Otherwise the decentralised planners run on their methods' default
+/// latency and report an agreement time of 0 (docs/scenario.md "Radio").
+bool timed_radio(const Scenario& scenario);
+
 /// The `acbba` planner (planner_acbba.cpp): one consensus carried through the
 /// mission (docs/scenario.md "Continuous ACBBA").
 std::unique_ptr<Planner> make_continuous_acbba();

@@ -167,9 +167,6 @@ class ContinuousAcbba : public Planner {
     o.network.seed = 1;
     return o;
   }
-  static bool timed_radio(const Scenario& s) {
-    return net::mean(net::parse_latency(s.data().network.latency)) > 0.0;
-  }
 
   std::vector<std::vector<Entry>> views_;  ///< [UAV][target]
   std::vector<std::uint64_t> hashes_;      ///< [UAV] of its claims (task, winner, bid)
