@@ -22,7 +22,7 @@ add_library(teamtask_exact
   assignment.cpp)
 teamtask_target(teamtask_exact)
 target_link_libraries(teamtask_exact PUBLIC teamtask_model
-  PRIVATE teamtask_scoring teamtask_timing teamtask_sga PkgConfig::CBC)
+  PRIVATE teamtask_scoring teamtask_timing teamtask_sga teamtask_ils PkgConfig::CBC)
 if(LEMON_FOUND)
   target_sources(teamtask_exact PRIVATE assignment_flow.cpp)
   target_link_libraries(teamtask_exact PRIVATE PkgConfig::LEMON)

@@ -1,5 +1,5 @@
 // `exact`: the orchestration of the phases (docs/exact.md).
-//   0. incumbent from SGA;
+//   0. incumbent from SGA, improved by the ILS (Options::start);
 //   1. full enumeration of every agent's columns when it fits the budget;
 //   2. root column generation (pool scan or labeling pricing) -> bound L;
 //   3. master MIP over the generated columns -> better incumbent z;
@@ -28,6 +28,7 @@
 #include "solvers/exact/phases.hpp"
 #include "solvers/exact/solution_build.hpp"
 #include "solvers/exact/tolerance.hpp"
+#include "solvers/ils/ils.hpp"
 #include "solvers/sga/sga.hpp"
 
 namespace teamtask::exact {
@@ -76,6 +77,9 @@ constexpr double kMinMipSeconds = 0.02;
 constexpr std::size_t kIncompleteMipColumns = 20'000;
 /// Share of the time left for that MIP; branch-and-price gets the rest.
 constexpr double kIncompleteMipShare = 0.3;
+/// Share of the time limit the start's local search may take at most (it
+/// ordinarily stops earlier, on its own iteration rule: docs/ils.md).
+constexpr double kIlsTimeShare = 0.2;
 /// The full enumeration is tried only when the task sets up to L_t number at
 /// most this many per label of budget (windows cut most of them).
 constexpr double kPoolSetsPerLabel = 4.0;
@@ -128,27 +132,47 @@ void throw_if_stopped(const Deadline& deadline, const std::string& method) {
   }
 }
 
-/// SGA's solution (static and moving targets alike): the start solution is a
-/// convenience, never part of a proof.
-Solution start_solution(const Problem& problem) { return sga::solve(problem); }
+/// `start` as the incumbent: its plans that are columns of the model (a path
+/// can fall outside it, e.g. past a latest start: see to_columns), re-scored
+/// when some were dropped. `dropped` counts them.
+Solution as_incumbent(const Problem& problem, const std::vector<AgentGraph>& graphs, Solution start,
+                      std::vector<Column>& columns, int& dropped) {
+  columns = to_columns(problem, graphs, start);
+  std::size_t busy = 0;
+  for (const AgentPlan& plan : start.plans) busy += plan.path.empty() ? 0 : 1;
+  dropped = static_cast<int>(busy - columns.size());
+  if (dropped == 0) return start;
+  const std::string method = start.method;
+  return to_solution(problem, columns, method);
+}
 
-Context start(const Problem& problem, const Options& options) {
+Context start(const Problem& problem, const Options& options, PrimalStart primal) {
   Context ctx;
-  ctx.incumbent = start_solution(problem);
   ctx.graphs.reserve(static_cast<std::size_t>(problem.num_agents()));
   for (AgentIndex i = 0; i < problem.num_agents(); ++i) {
     const auto deadline = options.latest_start.find(problem.agent(i).id);
     ctx.graphs.push_back(build_agent_graph(
         problem, i, deadline == options.latest_start.end() ? std::numeric_limits<double>::infinity() : deadline->second));
   }
-  ctx.incumbent_columns = to_columns(problem, ctx.graphs, ctx.incumbent);
-  std::size_t busy = 0;
-  for (const AgentPlan& plan : ctx.incumbent.plans) busy += plan.path.empty() ? 0 : 1;
-  if (ctx.incumbent_columns.size() != busy) {
-    // Some SGA path is no column of the model (see to_columns): start from
-    // the paths that are.
-    ctx.incumbent_paths_dropped = static_cast<int>(busy - ctx.incumbent_columns.size());
-    ctx.incumbent = to_solution(problem, ctx.incumbent_columns, "sga");
+  // The start solution is a convenience, never part of a proof: SGA's
+  // (static and moving targets alike), or the better of SGA's and the ILS's
+  // (docs/exact.md "Start solution").
+  ctx.incumbent = as_incumbent(problem, ctx.graphs, sga::solve(problem), ctx.incumbent_columns,
+                               ctx.incumbent_paths_dropped);
+  ctx.start_objective = ctx.incumbent.objective;
+  if (primal == PrimalStart::ils) {
+    const Solution searched = ils::solve(
+        problem, {.time_limit_s = kIlsTimeShare * options.time_limit_s, .stop = options.stop});
+    std::vector<Column> columns;
+    int dropped = 0;
+    Solution candidate = as_incumbent(problem, ctx.graphs, searched, columns, dropped);
+    ctx.ils_objective = candidate.objective;
+    ctx.ils_time_limited = searched.status == Status::not_converged;
+    if (candidate.objective > ctx.incumbent.objective) {
+      ctx.incumbent = std::move(candidate);
+      ctx.incumbent_columns = std::move(columns);
+      ctx.incumbent_paths_dropped = dropped;
+    }
   }
   return ctx;
 }
@@ -238,6 +262,11 @@ void improve(const Problem& problem, Context& ctx, const Options& options,
 void record_limits(Solution& out, const Options& options, const Context& ctx) {
   out.stats.extra["work_limited"] = ctx.work_limited ? 1.0 : 0.0;
   out.stats.extra["incumbent_paths_dropped"] = ctx.incumbent_paths_dropped;
+  out.stats.extra["start_objective"] = ctx.start_objective;
+  if (ctx.ils_objective) {
+    out.stats.extra["ils_objective"] = *ctx.ils_objective;
+    out.stats.extra["ils_time_limited"] = ctx.ils_time_limited ? 1.0 : 0.0;
+  }
   out.stats.extra["time_limited"] = ctx.time_limited || ctx.mip_time_limited ? 1.0 : 0.0;
   out.options["time_limit_s"] = std::to_string(options.time_limit_s);
   out.options["threads"] = std::to_string(options.threads);
@@ -247,6 +276,7 @@ void record_limits(Solution& out, const Options& options, const Context& ctx) {
   if (options.max_cg_rounds > 0) out.options["max_cg_rounds"] = std::to_string(options.max_cg_rounds);
   if (options.max_bp_nodes > 0) out.options["max_bp_nodes"] = std::to_string(options.max_bp_nodes);
   if (options.branching) out.options["branching"] = "true";
+  out.options["start"] = options.start == PrimalStart::ils ? "ils" : "sga";
 }
 
 }  // namespace detail
@@ -256,7 +286,7 @@ Solution solve(const Problem& problem, const Options& options) {
   require_exact_scores(problem, "exact");
   detail::check(options);
   const Deadline deadline = detail::make_deadline(options);
-  detail::Context ctx = detail::start(problem, options);
+  detail::Context ctx = detail::start(problem, options, options.start);
   const int na = problem.num_agents();
 
   if (!options.branching) detail::enumerate_pool(ctx, options, deadline);

@@ -19,6 +19,13 @@
 
 namespace teamtask::exact {
 
+/// Where the incumbent comes from before any column is priced (docs/exact.md
+/// "Start solution"); it only prunes, never proves.
+enum class PrimalStart {
+  sga,  ///< SGA's solution
+  ils,  ///< the better of SGA's and the ILS's (docs/ils.md) from it
+};
+
 struct Options {
   double time_limit_s = 60.0;  ///< wall-clock limit of the whole solve (s), > 0
   int threads = 1;             ///< pricing threads (results do not depend on it), >= 1
@@ -42,6 +49,8 @@ struct Options {
   /// runs right after the root and its master MIP (`--branching`). Otherwise
   /// branch-and-price runs when the gap-restricted enumeration does not complete.
   bool branching = false;
+  /// The start incumbent (`--start`); lp-bound always starts from SGA's.
+  PrimalStart start = PrimalStart::ils;
   /// When set (by another thread), every deadline check sees an expired
   /// deadline and the solve throws teamtask::Interrupted between phases
   /// (methods::SolveContext::stop). A running CBC master MIP is not cut short.

@@ -15,7 +15,7 @@ Solution lp_bound(const Problem& problem, const Options& options) {
   require_exact_scores(problem, "lp-bound");
   detail::check(options);
   const Deadline deadline = detail::make_deadline(options);
-  detail::Context ctx = detail::start(problem, options);
+  detail::Context ctx = detail::start(problem, options, PrimalStart::sga);
   detail::enumerate_pool(ctx, options, deadline);
   detail::throw_if_stopped(deadline, "lp-bound");
   const RootResult root = detail::root(problem, ctx, options, deadline.share(0.85));

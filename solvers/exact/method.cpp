@@ -22,6 +22,7 @@ struct ExactOptions {
   int max_cg_rounds = 0;
   long long max_bp_nodes = 0;
   bool branching = false;
+  std::string start = "ils";
   std::vector<std::string> latest_start;
 };
 
@@ -60,6 +61,9 @@ std::shared_ptr<const OptionSet<ExactOptions>> exact_option_set(bool branch_and_
   set->flag("branching", &ExactOptions::branching,
             "Branch-and-price right after the root (no column enumeration; docs/exact.md "
             "\"Branch-and-price\")");
+  set->choice("start", &ExactOptions::start, {"ils", "sga"},
+              "Start incumbent: the better of SGA's and the ILS's (docs/ils.md), or SGA's alone "
+              "(docs/exact.md \"Start solution\")");
   set->list("latest-start", &ExactOptions::latest_start,
             [](const std::string& item) { (void)exact::parse_latest_start(item); }, kLatestStartHelp);
   return set;
@@ -74,6 +78,7 @@ exact::Options to_exact(const ExactOptions& o, const RunContext& context) {
                      .max_cg_rounds = o.max_cg_rounds,
                      .max_bp_nodes = o.max_bp_nodes,
                      .branching = o.branching,
+                     .start = o.start == "sga" ? exact::PrimalStart::sga : exact::PrimalStart::ils,
                      .stop = context.stop};
   for (const std::string& item : o.latest_start) {
     const auto [id, t] = exact::parse_latest_start(item);

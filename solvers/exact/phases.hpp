@@ -1,6 +1,7 @@
 #pragma once
 // Internal: the phases shared by `exact` and `lp-bound` (exact.cpp).
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,7 +28,10 @@ struct Context {
   bool work_limited = false;               ///< a work limit (Options) cut a phase short
   bool mip_time_limited = false;           ///< CBC or its root LP stopped at the clock
   bool time_limited = false;               ///< the clock cut a labeling phase short
-  int incumbent_paths_dropped = 0;         ///< SGA paths outside the model (to_columns)
+  int incumbent_paths_dropped = 0;         ///< start paths outside the model (to_columns)
+  double start_objective = 0.0;            ///< SGA's, as a start (its paths in the model)
+  std::optional<double> ils_objective;     ///< the ILS's, as a start, when it ran
+  bool ils_time_limited = false;           ///< the ILS stopped on its share of the time
 };
 
 /// `budget`, or less when options.max_labels leaves fewer labels.
@@ -44,8 +48,9 @@ void check(const Options& options);
 Deadline make_deadline(const Options& options);
 /// Throws Interrupted when the caller's stop flag (Options::stop) is set.
 void throw_if_stopped(const Deadline& deadline, const std::string& method);
-/// SGA incumbent and per-agent graphs.
-Context start(const Problem& problem, const Options& options);
+/// The start incumbent (SGA's, or with PrimalStart::ils the better of SGA's
+/// and the ILS's) and the per-agent graphs.
+Context start(const Problem& problem, const Options& options, PrimalStart primal);
 /// Enumerates every column of every agent within options.enumeration_budget
 /// labels and 30% of the time left; false (and no pool) when it does not fit.
 bool enumerate_pool(Context& ctx, const Options& options, const Deadline& deadline);

@@ -5,8 +5,8 @@ teamtask_test(test_exact
   SOURCES brute_force.cpp tiny.cpp oracle_test.cpp family_test.cpp assignment_test.cpp
           time_limit_test.cpp labeling_test.cpp labeling_dssr_test.cpp score_kinds_test.cpp soundness_test.cpp
           work_limits_test.cpp moving_oracle.cpp moving_test.cpp latest_start_test.cpp
-          top_oracle.cpp top_test.cpp branch_and_price_test.cpp
-  LIBS teamtask_exact teamtask_sga teamtask_scoring teamtask_timing teamtask_instances
+          top_oracle.cpp top_test.cpp branch_and_price_test.cpp start_test.cpp
+  LIBS teamtask_exact teamtask_ils teamtask_sga teamtask_scoring teamtask_timing teamtask_instances
        teamtask_verify teamtask_model)
 # The brute force's own timing (shares no code with timing/, scoring/, solvers/).
 target_sources(test_exact PRIVATE oracle_timing.cpp oracle_timing_test.cpp)

@@ -99,9 +99,9 @@ struct Checked {
 /// enumeration) == brute force (== compact MILP when every reward is its
 /// value), exact's bound and orders; lp-bound's bound and solution when asked.
 Checked compare_all(const std::string& where, const Problem& p, const BruteForce& brute, bool pricing,
-                    bool with_lp_bound, Disagreements& bad) {
+                    bool with_lp_bound, exact::PrimalStart start, Disagreements& bad) {
   const double z = brute.objective;
-  exact::Options options{.time_limit_s = 30.0};
+  exact::Options options{.time_limit_s = 30.0, .start = start};
   if (pricing) options.enumeration_budget = 0;  // labeling pricing, not the full enumeration
   const Solution s = exact::solve(p, options);
   if (s.status != Status::optimal) bad.add(where, p, std::string("exact's status is ") + to_string(s.status));
@@ -140,9 +140,9 @@ Checked compare_all(const std::string& where, const Problem& p, const BruteForce
 /// compare_all, with an exception (e.g. exact's internal error when a proof
 /// contradicts a solution) counted as a disagreement of this instance.
 Checked cross_check(const std::string& where, const Problem& p, const BruteForce& brute, bool pricing,
-                    bool with_lp_bound, Disagreements& bad) {
+                    bool with_lp_bound, exact::PrimalStart start, Disagreements& bad) {
   try {
-    return compare_all(where, p, brute, pricing, with_lp_bound, bad);
+    return compare_all(where, p, brute, pricing, with_lp_bound, start, bad);
   } catch (const std::exception& e) {
     bad.add(where, p, std::string("threw: ") + e.what() + " (brute force " + num(brute.objective) + ")");
     return {};
@@ -199,7 +199,11 @@ TEST(MicroCrossCheck, ExactEqualsCompactMilpAndBruteForce) {
     const BruteForce brute = brute_force(p);
     at_tolerance += uses_tolerance(p, brute) ? 1 : 0;
     broken_triangle += breaks_triangle(p) ? 1 : 0;
-    const Checked c = cross_check("seed " + std::to_string(seed), p, brute, seed % 2 == 1, seed % 3 == 0, bad);
+    // Both start incumbents (docs/exact.md "Start solution"): the start
+    // prunes, it never changes the optimum or the bound's validity.
+    const auto start = seed % 5 < 2 ? exact::PrimalStart::sga : exact::PrimalStart::ils;
+    const Checked c =
+        cross_check("seed " + std::to_string(seed), p, brute, seed % 2 == 1, seed % 3 == 0, start, bad);
     milp_checked += c.milp ? 1 : 0;
     milp_cuts += c.cuts;
   }
@@ -226,7 +230,9 @@ TEST(MicroCrossCheck, PinnedEdgeInstances) {
     const Problem p = io::read_problem(entry.path().string());
     const BruteForce brute = brute_force(p);
     for (const bool pricing : {false, true}) {
-      cross_check(entry.path().filename().string(), p, brute, pricing, pricing, bad);
+      for (const auto start : {exact::PrimalStart::sga, exact::PrimalStart::ils}) {
+        cross_check(entry.path().filename().string(), p, brute, pricing, pricing, start, bad);
+      }
     }
     ++files;
   }
