@@ -137,6 +137,10 @@ void throw_if_stopped(const Deadline& deadline, const std::string& method) {
 /// when some were dropped. `dropped` counts them.
 Solution as_incumbent(const Problem& problem, const std::vector<AgentGraph>& graphs, Solution start,
                       std::vector<Column>& columns, int& dropped) {
+  // The start method's statistics and options are not exact's.
+  start.stats = {};
+  start.options.clear();
+  start.insertions.clear();
   columns = to_columns(problem, graphs, start);
   std::size_t busy = 0;
   for (const AgentPlan& plan : start.plans) busy += plan.path.empty() ? 0 : 1;

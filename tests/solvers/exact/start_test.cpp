@@ -37,6 +37,8 @@ TEST(ExactStart, IlsStartIsKeptWhenTheSearchStopsEarly) {
   EXPECT_EQ(a.stats.extra.at("ils_objective"), ils);
   EXPECT_EQ(a.stats.extra.at("start_objective"), sga);
   EXPECT_EQ(b.stats.extra.count("ils_objective"), 0U);
+  EXPECT_EQ(a.stats.extra.count("iterations"), 0U) << "the ILS's own statistics are not exact's";
+  EXPECT_EQ(a.options.count("insert"), 0U) << "nor are its options";
   EXPECT_GE(a.objective, ils);
   EXPECT_GE(b.objective, sga);
   ASSERT_TRUE(a.bound && b.bound);
