@@ -62,10 +62,28 @@ void pack(const std::vector<Set>& sets, std::size_t from, std::uint32_t used, in
 }  // namespace
 
 TopOptimum top_optimum(const std::string& file) {
-  const Top t = read_top(file);
-  const int points = static_cast<int>(t.x.size());
-  const int n = points - 2;  // customers 1..n; 0 start, n + 1 end
-  if (n > 22) throw std::invalid_argument(file + ": too many customers for the oracle");
+  const Top all = read_top(file);
+  const int points = static_cast<int>(all.x.size());
+  const auto raw = [&](int a, int b) {
+    return std::hypot(all.x[static_cast<std::size_t>(a)] - all.x[static_cast<std::size_t>(b)],
+                      all.y[static_cast<std::size_t>(a)] - all.y[static_cast<std::size_t>(b)]);
+  };
+  // Customers no path can visit: any path through j is at least as long as
+  // start -> j -> end (triangle inequality; 1e-9 of slack for rounding).
+  Top t{.m = all.m, .tmax = all.tmax, .x = {all.x.front()}, .y = {all.y.front()}, .score = {0}};
+  std::vector<int> row{0};  // the file row of each kept point
+  for (int j = 1; j + 1 < points; ++j) {
+    if (raw(0, j) + raw(j, points - 1) > all.tmax + 1e-9) continue;
+    t.x.push_back(all.x[static_cast<std::size_t>(j)]);
+    t.y.push_back(all.y[static_cast<std::size_t>(j)]);
+    t.score.push_back(all.score[static_cast<std::size_t>(j)]);
+    row.push_back(j);
+  }
+  t.x.push_back(all.x.back());
+  t.y.push_back(all.y.back());
+  t.score.push_back(0);
+  const int n = static_cast<int>(t.x.size()) - 2;  // kept customers 1..n; 0 start, n + 1 end
+  if (n > 22) throw std::invalid_argument(file + ": too many reachable customers for the oracle");
   const auto dist = [&](int a, int b) {
     return std::hypot(t.x[static_cast<std::size_t>(a)] - t.x[static_cast<std::size_t>(b)],
                       t.y[static_cast<std::size_t>(a)] - t.y[static_cast<std::size_t>(b)]);
@@ -106,7 +124,7 @@ TopOptimum top_optimum(const std::string& file) {
   for (const std::size_t k : best_chosen) {
     std::vector<int> path;
     for (int j = 0; j < n; ++j) {
-      if ((sets[k].members >> j) & 1u) path.push_back(j + 1);
+      if ((sets[k].members >> j) & 1u) path.push_back(row[static_cast<std::size_t>(j + 1)]);
     }
     out.paths.push_back(path);
   }

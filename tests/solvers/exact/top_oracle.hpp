@@ -17,8 +17,10 @@ struct TopOptimum {
 
 /// The optimum of the TOP file: at most m paths from the first point to the
 /// last, each of Euclidean length <= tmax (unrounded; no tolerance), every
-/// customer's score counted once. Practical up to about 20 customers; throws
-/// std::invalid_argument for a bigger or unreadable file.
+/// customer's score counted once. Customers out of reach of every path (start
+/// -> customer -> end longer than tmax) are dropped first; practical up to
+/// about 20 reachable customers; throws std::invalid_argument for more or an
+/// unreadable file.
 TopOptimum top_optimum(const std::string& file);
 
 }  // namespace teamtask::testing

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "instances/import.hpp"
 #include "solvers/exact/exact.hpp"
@@ -49,6 +50,36 @@ TEST(Top, ExactEqualsAnIndependentOracleOnSetTwoThree) {
     }
   }
   EXPECT_EQ(disagreements, 1);
+}
+
+// Set 1 (32 points), m = 2, 3, 4: every file with at most 18 reachable
+// customers (p1.2.a-f, p1.3.a-h, p1.4.a-l), which the oracle enumerates. The
+// best-known file disagrees on p1.3.h: it lists 75, the optimum is 70.
+TEST(Top, ExactEqualsAnIndependentOracleOnSetOne) {
+  const std::map<std::string, int> bks = best_known();
+  std::vector<std::string> disagreements;
+  int compared = 0;
+  for (const auto& [m, last] : {std::pair{'2', 'f'}, std::pair{'3', 'h'}, std::pair{'4', 'l'}}) {
+    for (char letter = 'a'; letter <= last; ++letter) {
+      const std::string name = std::string("p1.") + m + "." + letter + ".txt";
+      const std::string file = kDir + "/Set_32_234/" + name;
+      const TopOptimum oracle = top_optimum(file);
+      const Problem p = instances::import_top(file, instances::kVehiclesFromFile);
+      const Solution s = exact::solve(p, {.time_limit_s = 60.0});
+      ASSERT_EQ(s.status, Status::optimal) << name;
+      EXPECT_NEAR(s.objective, oracle.score, 1e-9) << name;
+      EXPECT_TRUE(verify::check(p, to_record(p, s)).ok()) << name;
+      ASSERT_TRUE(bks.contains(name)) << name;
+      ++compared;
+      if (bks.at(name) != oracle.score) {
+        disagreements.push_back(name + ": best-known " + std::to_string(bks.at(name)) + ", optimum " +
+                                std::to_string(oracle.score));
+      }
+    }
+  }
+  EXPECT_EQ(compared, 26);
+  ASSERT_EQ(disagreements.size(), 1U) << ::testing::PrintToString(disagreements);
+  EXPECT_EQ(disagreements.front(), "p1.3.h.txt: best-known 75, optimum 70");
 }
 
 }  // namespace
