@@ -48,7 +48,15 @@ struct Item {
   std::shared_ptr<Broadcast> broadcast;
 };
 
-bool later(const Item& x, const Item& y) { return x.time > y.time || (x.time == y.time && x.seq > y.seq); }
+/// What the heap orders: an item's (time, sequence) and its slot. The items
+/// themselves (about 120 bytes) stay in their slots, so a heap step moves 24 bytes.
+struct Key {
+  Time time = 0.0;
+  std::uint64_t seq = 0;
+  std::uint32_t slot = 0;
+};
+
+bool later(const Key& x, const Key& y) { return x.time > y.time || (x.time == y.time && x.seq > y.seq); }
 
 }  // namespace
 
@@ -64,7 +72,9 @@ struct Network::Impl {
   std::unordered_map<std::uint64_t, Time> last_arrival;    ///< fifo_links: by directed link
   std::vector<char> node_up;
   Stream latency_rng, loss_rng, duplication_rng, flap_rng;
-  std::vector<Item> heap;
+  std::vector<Key> heap;                ///< pending items in (time, sequence) order
+  std::vector<Item> slots;              ///< the pending items, by Key::slot
+  std::vector<std::uint32_t> free_slots;
   std::uint64_t next_seq = 0;
   std::uint64_t next_id = 0;
   long long hops_in_flight = 0;
@@ -90,13 +100,25 @@ struct Network::Impl {
 
   void push(Item item) {
     item.seq = next_seq++;
-    heap.push_back(std::move(item));
+    std::uint32_t slot = 0;
+    if (free_slots.empty()) {
+      slot = static_cast<std::uint32_t>(slots.size());
+      slots.push_back(std::move(item));
+    } else {
+      slot = free_slots.back();
+      free_slots.pop_back();
+      slots[slot] = std::move(item);
+    }
+    const Item& stored = slots[slot];
+    heap.push_back({stored.time, stored.seq, slot});
     std::push_heap(heap.begin(), heap.end(), later);
   }
   Item pop() {
     std::pop_heap(heap.begin(), heap.end(), later);
-    Item item = std::move(heap.back());
+    const std::uint32_t slot = heap.back().slot;
     heap.pop_back();
+    Item item = std::move(slots[slot]);
+    free_slots.push_back(slot);
     return item;
   }
   void record(HopRecord::Kind kind, AgentIndex from, AgentIndex to, int hops, const Envelope& e,

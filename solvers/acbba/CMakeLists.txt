@@ -2,7 +2,6 @@
 # agents on the discrete-event network model (net/network.hpp), reusing the
 # CBBA agent state and bundle building. See docs/acbba.md.
 add_library(teamtask_acbba
-  decide.cpp
   agent.cpp
   runner.cpp)
 teamtask_target(teamtask_acbba)

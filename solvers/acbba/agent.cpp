@@ -13,10 +13,26 @@ Agent::Agent(const Problem& problem, AgentIndex self, bool release_stale)
     : problem_(&problem),
       state_(problem, self),
       release_stale_(release_stale),
-      stamp_(static_cast<std::size_t>(problem.num_tasks()), 0.0),
+      view_(static_cast<std::size_t>(problem.num_tasks()), Entry{kNone, 0.0, 0.0}),
       queued_(static_cast<std::size_t>(problem.num_tasks()), 0),
       empty_time_(static_cast<std::size_t>(problem.num_tasks()), 0.0),
       last_sent_(static_cast<std::size_t>(problem.num_tasks()), Entry{kNone, 0.0, -1.0}) {}
+
+void Agent::set_belief(TaskIndex j, AgentIndex winner, double bid) {
+  state_.set_belief(j, winner, bid);
+  Entry& v = view_[static_cast<std::size_t>(j)];
+  v.winner = winner;
+  v.bid = bid;
+}
+
+void Agent::mirror_log(long long since) {
+  for (long long e = std::max(since, state_.log_begin()); e < state_.events(); ++e) {
+    const TaskIndex j = state_.logged(e);
+    Entry& v = view_[static_cast<std::size_t>(j)];
+    v.winner = state_.z()[j];
+    v.bid = state_.y()[j];
+  }
+}
 
 void Agent::enqueue(TaskIndex j, Rebroadcast kind, double now) {
   const auto t = static_cast<std::size_t>(j);
@@ -33,7 +49,8 @@ bool Agent::receive(AgentIndex k, std::span<const WireEntry> entries, double now
   for (const WireEntry& w : entries) {
     const TaskIndex j = w.task;
     const auto t = static_cast<std::size_t>(j);
-    const Entry held = entry(j);
+    Entry& view = view_[t];
+    const Entry held = view;
     // An entry identical to the one held is rows 5, 13, 23 or 34: leave,
     // no rebroadcast. Skipped before the table (not counted in decisions).
     if (w.entry == held) continue;
@@ -44,21 +61,20 @@ bool Agent::receive(AgentIndex k, std::span<const WireEntry> entries, double now
       case Change::leave:
         break;
       case Change::update:
-        if (!(entry(j) == w.entry)) {
-          state_.set_belief(j, w.entry.winner, w.entry.bid);
-          stamp_[t] = w.entry.time;
-          changed = true;
-        }
+        // held != w.entry (skipped above)
+        state_.set_belief(j, w.entry.winner, w.entry.bid);
+        view = w.entry;
+        changed = true;
         break;
       case Change::update_time:
-        if (stamp_[t] != past) {
-          stamp_[t] = past;
+        if (view.time != past) {
+          view.time = past;
           changed = true;
         }
         break;
       case Change::reset:
         state_.set_belief(j, kNone, 0.0);
-        stamp_[t] = past;
+        view = {kNone, 0.0, past};
         changed = true;
         break;
     }
@@ -83,6 +99,7 @@ bool Agent::flush(double now, std::vector<WireEntry>& out) {
     if (release_stale_) stale_releases_ += cbba::release_stale(state_, since, false);
     cbba::build_bundle(*problem_, state_, false);
     ++rebuilds_;
+    mirror_log(since);
     for (long long e = std::max(since, state_.log_begin()); e < state_.events(); ++e) {
       const TaskIndex j = state_.logged(e);
       const auto t = static_cast<std::size_t>(j);
@@ -91,8 +108,8 @@ bool Agent::flush(double now, std::vector<WireEntry>& out) {
         if (held[n] == j) same = state_.z()[j] == i && state_.y()[j] == held_bids[n];
       }
       if (same) continue;
-      if (stamp_[t] != now) {
-        stamp_[t] = now;
+      if (view_[t].time != now) {
+        view_[t].time = now;
         changed = true;
       }
       enqueue(j, Rebroadcast::own, now);
@@ -101,6 +118,10 @@ bool Agent::flush(double now, std::vector<WireEntry>& out) {
     changed = changed || !std::equal(before_path.begin(), before_path.end(), state_.path().tasks().begin(),
                                      state_.path().tasks().end());
   }
+  // In task order: receivers then walk their views forward (cache-friendly);
+  // entries of one message are about distinct tasks and are applied
+  // independently, so their order changes nothing (docs/acbba.md "Messages").
+  std::sort(queue_.begin(), queue_.end());
   for (const TaskIndex j : queue_) {
     const auto t = static_cast<std::size_t>(j);
     Entry e = entry(j);
@@ -121,18 +142,19 @@ void Agent::seed(std::span<const Entry> view, double now) {
     const Entry& e = view[static_cast<std::size_t>(j)];
     const auto t = static_cast<std::size_t>(j);
     if (e.winner == self()) {
-      stamp_[t] = now;  // withdrawn: the first build re-bids from the agent's new state
+      view_[t].time = now;  // withdrawn: the first build re-bids from the agent's new state
     } else {
-      if (e.winner != kNone) state_.set_belief(j, e.winner, e.bid);
-      stamp_[t] = e.time;
+      if (e.winner != kNone) set_belief(j, e.winner, e.bid);
+      view_[t].time = e.time;
     }
-    if (state_.z()[j] != kNone || stamp_[t] > 0.0) enqueue(j, Rebroadcast::own, now);
+    if (view_[t].winner != kNone || view_[t].time > 0.0) enqueue(j, Rebroadcast::own, now);
   }
 }
 
 void Agent::heartbeat(std::vector<WireEntry>& out) const {
   for (TaskIndex j = 0; j < state_.num_tasks(); ++j) {
-    if (state_.z()[j] != kNone || stamp_[static_cast<std::size_t>(j)] > 0.0) out.push_back({j, entry(j)});
+    const Entry& v = view_[static_cast<std::size_t>(j)];
+    if (v.winner != kNone || v.time > 0.0) out.push_back({j, v});
   }
 }
 

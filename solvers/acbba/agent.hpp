@@ -25,9 +25,7 @@ class Agent {
 
   AgentIndex self() const { return state_.self(); }
   /// The agent's entry for task j.
-  Entry entry(TaskIndex j) const {
-    return {state_.z()[j], state_.y()[j], stamp_[static_cast<std::size_t>(j)]};
-  }
+  Entry entry(TaskIndex j) const { return view_[static_cast<std::size_t>(j)]; }
   const cbba::AgentState& state() const { return state_; }
 
   /// Applies the entries of a message from agent k (k != self) received at
@@ -57,11 +55,19 @@ class Agent {
 
  private:
   void enqueue(TaskIndex j, Rebroadcast kind, double now);
+  /// Sets (z_ij, y_ij) through the CBBA state and mirrors it in view_.
+  void set_belief(TaskIndex j, AgentIndex winner, double bid);
+  /// Mirrors in view_ the (z, y) changes logged since event `since` (made by
+  /// cbba::release_outbid, release_stale and build_bundle).
+  void mirror_log(long long since);
 
   const Problem* problem_;
   cbba::AgentState state_;
   bool release_stale_;
-  std::vector<double> stamp_;        ///< [task] time stamp of the entry
+  /// [task] the agent's entry: (z_ij, y_ij) mirrored from state_ and the
+  /// time stamp; one contiguous record per task, so that comparing a
+  /// received entry with the held one reads one cache line, not three arrays.
+  std::vector<Entry> view_;
   std::vector<char> queued_;         ///< [task] Rebroadcast kind queued (0: none)
   std::vector<double> empty_time_;   ///< [task] stamp of a queued empty_now
   std::vector<TaskIndex> queue_;     ///< queued tasks, in queue order

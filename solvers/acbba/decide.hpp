@@ -63,6 +63,8 @@ struct Decision {
 /// The default (row 0) is leave and rebroadcast. Rows 21 and 27 are not in
 /// the 2011 table (docs/acbba.md). Times compare exactly (stamps are copied,
 /// never recomputed, so "equal" is equality). Pure: reads only its arguments.
-Decision decide(const Entry& sender, const Entry& receiver, AgentIndex i, AgentIndex k);
+inline Decision decide(const Entry& sender, const Entry& receiver, AgentIndex i, AgentIndex k);
 
 }  // namespace teamtask::acbba
+
+#include "solvers/acbba/decide_rows.hpp"  // the definition, inline

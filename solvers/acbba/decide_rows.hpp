@@ -1,9 +1,13 @@
-#include "solvers/acbba/decide.hpp"
+#pragma once
+// The rows of the ACBBA receiver table (docs/acbba.md "Decision table"),
+// inline: decide() runs once per received entry that differs from the held
+// one (25 M times on 100 x 2000 with jitter, docs/acbba.md "Known limits").
+// Included by decide.hpp only.
 
 #include "solvers/cbba/bid_rule.hpp"
 
 namespace teamtask::acbba {
-namespace {
+namespace table {
 
 constexpr Decision update(int row) { return {Change::update, Rebroadcast::own, row}; }
 constexpr Decision leave(int row) { return {Change::leave, Rebroadcast::own, row}; }
@@ -14,7 +18,7 @@ constexpr Decision kDefault = leave(0);
 /// the losing entry; when its stamp is already newer, rebroadcasting it is
 /// enough (Johnson 2012 pushes the stamp past the losing one;
 /// docs/acbba.md "Readings").
-Decision confirm(const Entry& s, const Entry& r, int row) {
+inline Decision confirm(const Entry& s, const Entry& r, int row) {
   return s.time >= r.time ? Decision{Change::update_time, Rebroadcast::own, row} : leave(row);
 }
 
@@ -22,7 +26,7 @@ Decision confirm(const Entry& s, const Entry& r, int row) {
 /// another. `relayed` (rows 17-19: the sender names a third agent): a better
 /// claim older than the receiver's own bid is left (reading 4,
 /// docs/acbba.md "Readings").
-Decision contested(const Entry& s, const Entry& r, int first_row, bool relayed) {
+inline Decision contested(const Entry& s, const Entry& r, int first_row, bool relayed) {
   if (cbba::beats(s.bid, s.winner, r.bid, r.winner)) {
     const int row = s.bid > r.bid ? first_row : first_row + 1;
     return relayed && s.time < r.time ? leave(row) : update(row);
@@ -32,14 +36,14 @@ Decision contested(const Entry& s, const Entry& r, int first_row, bool relayed) 
 }
 
 /// Rows 4-6 and 22-24: both name the same winner; the newer stamp wins.
-Decision agreed(const Entry& s, const Entry& r, int first_row, bool older_rebroadcasts) {
+inline Decision agreed(const Entry& s, const Entry& r, int first_row, bool older_rebroadcasts) {
   if (s.time > r.time) return update(first_row);
   if (s.time == r.time) return quiet(first_row + 1);
   return older_rebroadcasts ? leave(first_row + 2) : quiet(first_row + 2);
 }
 
 /// Rows 7-11 and 25-29: two different winners, neither the receiver.
-Decision two_winners(const Entry& s, const Entry& r, int first_row, bool higher_older_updates) {
+inline Decision two_winners(const Entry& s, const Entry& r, int first_row, bool higher_older_updates) {
   if (s.bid > r.bid && s.time >= r.time) return update(first_row);
   if (s.bid < r.bid && s.time <= r.time) return leave(first_row + 1);
   if (s.bid == r.bid) {
@@ -52,9 +56,10 @@ Decision two_winners(const Entry& s, const Entry& r, int first_row, bool higher_
   return higher_older_updates ? update(first_row + 4) : leave(first_row + 4);
 }
 
-}  // namespace
+}  // namespace table
 
-Decision decide(const Entry& s, const Entry& r, AgentIndex i, AgentIndex k) {
+inline Decision decide(const Entry& s, const Entry& r, AgentIndex i, AgentIndex k) {
+  using namespace table;
   const AgentIndex zk = s.winner;
   const AgentIndex zi = r.winner;
   if (zk == k) {
