@@ -42,6 +42,10 @@ struct Options {
   /// Test hook (net::Network::set_drop): a hop transmission for which it
   /// returns true is lost. Envelope kinds: kUpdateKind, kHeartbeatKind.
   std::function<bool(const net::Envelope&, AgentIndex from, AgentIndex to)> drop;
+  /// Test hook: compare every received entry with the held one by value,
+  /// without the names that skip most of them (agent.hpp ValueId); the run
+  /// is the same either way.
+  bool compare_by_value = false;
   /// When set (by another thread), the run ends and throws teamtask::Interrupted.
   const std::atomic<bool>* stop = nullptr;
   /// Continuing an earlier run (docs/acbba.md "Continuing a run"; the

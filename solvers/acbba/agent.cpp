@@ -9,11 +9,13 @@ namespace teamtask::acbba {
 
 long long message_bytes(std::size_t entries) { return 16 + 24 * static_cast<long long>(entries); }
 
-Agent::Agent(const Problem& problem, AgentIndex self, bool release_stale)
+Agent::Agent(const Problem& problem, AgentIndex self, bool release_stale, ValueIds& ids)
     : problem_(&problem),
       state_(problem, self),
       release_stale_(release_stale),
       view_(static_cast<std::size_t>(problem.num_tasks()), Entry{kNone, 0.0, 0.0}),
+      view_ids_(static_cast<std::size_t>(problem.num_tasks()), ids.untouched()),
+      ids_(&ids),
       queued_(static_cast<std::size_t>(problem.num_tasks()), 0),
       empty_time_(static_cast<std::size_t>(problem.num_tasks()), 0.0),
       last_sent_(static_cast<std::size_t>(problem.num_tasks()), Entry{kNone, 0.0, -1.0}) {}
@@ -23,6 +25,7 @@ void Agent::set_belief(TaskIndex j, AgentIndex winner, double bid) {
   Entry& v = view_[static_cast<std::size_t>(j)];
   v.winner = winner;
   v.bid = bid;
+  view_ids_[static_cast<std::size_t>(j)] = ids_->fresh();
 }
 
 void Agent::mirror_log(long long since) {
@@ -31,6 +34,7 @@ void Agent::mirror_log(long long since) {
     Entry& v = view_[static_cast<std::size_t>(j)];
     v.winner = state_.z()[j];
     v.bid = state_.y()[j];
+    view_ids_[static_cast<std::size_t>(j)] = ids_->fresh();
   }
 }
 
@@ -46,9 +50,24 @@ void Agent::enqueue(TaskIndex j, Rebroadcast kind, double now) {
 bool Agent::receive(AgentIndex k, std::span<const WireEntry> entries, double now) {
   const AgentIndex i = self();
   bool changed = false;
-  for (const WireEntry& w : entries) {
+  // The held entries are read in the message's (task) order, a few hundred
+  // bytes apart: fetch them a few entries ahead, the load is what a
+  // received entry costs (docs/acbba.md "Known limits").
+  constexpr std::size_t kAhead = 8;
+  const std::size_t count = entries.size();
+  for (std::size_t n = 0; n < std::min(kAhead, count); ++n) {
+    __builtin_prefetch(&view_ids_[static_cast<std::size_t>(entries[n].task)]);
+  }
+  for (std::size_t n = 0; n < count; ++n) {
+    if (n + kAhead < count) {
+      const auto ahead = static_cast<std::size_t>(entries[n + kAhead].task);
+      __builtin_prefetch(&view_ids_[ahead]);
+    }
+    const WireEntry& w = entries[n];
     const TaskIndex j = w.task;
     const auto t = static_cast<std::size_t>(j);
+    // The same name: the same value (ValueId), rows 5, 13, 23 or 34 as below.
+    if (w.id == view_ids_[t] && w.id != kNoValueId) continue;
     Entry& view = view_[t];
     const Entry held = view;
     // An entry identical to the one held is rows 5, 13, 23 or 34: leave,
@@ -64,17 +83,20 @@ bool Agent::receive(AgentIndex k, std::span<const WireEntry> entries, double now
         // held != w.entry (skipped above)
         state_.set_belief(j, w.entry.winner, w.entry.bid);
         view = w.entry;
+        view_ids_[t] = w.id;
         changed = true;
         break;
       case Change::update_time:
         if (view.time != past) {
           view.time = past;
+          view_ids_[t] = ids_->fresh();
           changed = true;
         }
         break;
       case Change::reset:
         state_.set_belief(j, kNone, 0.0);
         view = {kNone, 0.0, past};
+        view_ids_[t] = ids_->fresh();
         changed = true;
         break;
     }
@@ -110,6 +132,7 @@ bool Agent::flush(double now, std::vector<WireEntry>& out) {
       if (same) continue;
       if (view_[t].time != now) {
         view_[t].time = now;
+        view_ids_[t] = ids_->fresh();
         changed = true;
       }
       enqueue(j, Rebroadcast::own, now);
@@ -125,13 +148,14 @@ bool Agent::flush(double now, std::vector<WireEntry>& out) {
   for (const TaskIndex j : queue_) {
     const auto t = static_cast<std::size_t>(j);
     Entry e = entry(j);
-    if (queued_[t] == static_cast<char>(Rebroadcast::empty_now)) e = {kNone, 0.0, empty_time_[t]};
+    const bool empty_now = queued_[t] == static_cast<char>(Rebroadcast::empty_now);
+    if (empty_now) e = {kNone, 0.0, empty_time_[t]};
     queued_[t] = 0;
     // An entry this agent broadcast already went to every neighbour; loss
     // and down links are the heartbeat's business (docs/acbba.md "Agents").
     if (e == last_sent_[t]) continue;
     last_sent_[t] = e;
-    out.push_back({j, e});
+    out.push_back({j, empty_now ? ids_->fresh() : view_ids_[t], e});
   }
   queue_.clear();
   return changed;
@@ -147,6 +171,7 @@ void Agent::seed(std::span<const Entry> view, double now) {
       if (e.winner != kNone) set_belief(j, e.winner, e.bid);
       view_[t].time = e.time;
     }
+    view_ids_[t] = ids_->fresh();
     if (view_[t].winner != kNone || view_[t].time > 0.0) enqueue(j, Rebroadcast::own, now);
   }
 }
@@ -154,7 +179,7 @@ void Agent::seed(std::span<const Entry> view, double now) {
 void Agent::heartbeat(std::vector<WireEntry>& out) const {
   for (TaskIndex j = 0; j < state_.num_tasks(); ++j) {
     const Entry& v = view_[static_cast<std::size_t>(j)];
-    if (v.winner != kNone || v.time > 0.0) out.push_back({j, v});
+    if (v.winner != kNone || v.time > 0.0) out.push_back({j, view_ids_[static_cast<std::size_t>(j)], v});
   }
 }
 

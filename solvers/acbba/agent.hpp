@@ -4,6 +4,7 @@
 // per task, reacting to received entries through the decision table and
 // broadcasting only what changed.
 
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -13,15 +14,43 @@
 
 namespace teamtask::acbba {
 
-/// One entry on the wire: a task and its entry.
+/// The simulation's name of one entry value (winner, bid, stamp), not part
+/// of the message (message_bytes does not count it): every value is named
+/// once, where it is made (a bid stamped, a reset, a confirmation, an empty
+/// entry), and copies carry the name. Equal names are equal values, so a
+/// receiver that holds the name skips the entry reading 4 bytes instead of
+/// the 24 of the entry; different names are compared by value
+/// (docs/acbba.md "Known limits").
+using ValueId = std::uint32_t;
+/// No name (the names of a run ran out): always compared by value.
+inline constexpr ValueId kNoValueId = 0xFFFFFFFFu;
+/// The name of the entry every view starts with (no winner, bid 0, stamp 0).
+inline constexpr ValueId kUntouchedValueId = 0;
+
+/// Hands out the value names of one run (shared by its agents). Disabled
+/// (Options::compare_by_value, a test hook), every name is kNoValueId.
+class ValueIds {
+ public:
+  explicit ValueIds(bool enabled = true) : next_(enabled ? kUntouchedValueId + 1 : kNoValueId) {}
+  ValueId fresh() { return next_ == kNoValueId ? kNoValueId : next_++; }
+  /// The name of the untouched entry (kNoValueId when disabled).
+  ValueId untouched() const { return next_ == kNoValueId ? kNoValueId : kUntouchedValueId; }
+
+ private:
+  ValueId next_;
+};
+
+/// One entry on the wire: a task, its entry and the entry's name.
 struct WireEntry {
   TaskIndex task = kNone;
+  ValueId id = kNoValueId;
   Entry entry;
 };
 
 class Agent {
  public:
-  Agent(const Problem& problem, AgentIndex self, bool release_stale);
+  /// `ids` names the entry values this agent makes; it must outlive the agent.
+  Agent(const Problem& problem, AgentIndex self, bool release_stale, ValueIds& ids);
 
   AgentIndex self() const { return state_.self(); }
   /// The agent's entry for task j.
@@ -68,6 +97,8 @@ class Agent {
   /// time stamp; one contiguous record per task, so that comparing a
   /// received entry with the held one reads one cache line, not three arrays.
   std::vector<Entry> view_;
+  std::vector<ValueId> view_ids_;    ///< [task] the name of view_[task] (ValueId)
+  ValueIds* ids_;
   std::vector<char> queued_;         ///< [task] Rebroadcast kind queued (0: none)
   std::vector<double> empty_time_;   ///< [task] stamp of a queued empty_now
   std::vector<TaskIndex> queue_;     ///< queued tasks, in queue order

@@ -170,9 +170,10 @@ Solution solve(const Problem& problem, const Options& options, std::vector<std::
 
   net::Network network(std::move(graph), options.network, {"update", "heartbeat"});
   if (options.drop) network.set_drop(options.drop);
+  ValueIds value_ids(!options.compare_by_value);  // before the agents, which keep a pointer to it
   std::vector<Agent> agents;
   agents.reserve(static_cast<std::size_t>(na));
-  for (AgentIndex i = 0; i < na; ++i) agents.emplace_back(problem, i, options.release_stale);
+  for (AgentIndex i = 0; i < na; ++i) agents.emplace_back(problem, i, options.release_stale, value_ids);
   const double clock = options.clock_start;  // stamps: clock + network time (exact when clock = 0)
   for (std::size_t a = 0; a < options.initial.size(); ++a) {
     if (!options.initial[a].empty()) agents[a].seed(options.initial[a], clock);
