@@ -51,6 +51,7 @@ Graph Graph::of(const Problem& problem) {
 }
 
 bool Graph::linked(AgentIndex a, AgentIndex b) const {
+  if (complete_) return a != b && b >= 0 && b < size() && a >= 0 && a < size();
   const auto& list = neighbours(a);
   return std::binary_search(list.begin(), list.end(), b);
 }

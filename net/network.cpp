@@ -56,7 +56,10 @@ struct Key {
   std::uint32_t slot = 0;
 };
 
-bool later(const Key& x, const Key& y) { return x.time > y.time || (x.time == y.time && x.seq > y.seq); }
+/// The heap's order (a function object, so that the heap steps inline it).
+struct Later {
+  bool operator()(const Key& x, const Key& y) const { return x.time > y.time || (x.time == y.time && x.seq > y.seq); }
+};
 
 }  // namespace
 
@@ -78,6 +81,7 @@ struct Network::Impl {
   std::uint64_t next_seq = 0;
   std::uint64_t next_id = 0;
   long long hops_in_flight = 0;
+  long long transmissions = 0;  ///< summed over kinds
   Time now = 0.0;
   std::uint64_t version = 0;  ///< bumped on every change of `current`
   std::vector<std::pair<std::uint64_t, std::shared_ptr<const Tree>>> trees;  ///< by root
@@ -111,10 +115,10 @@ struct Network::Impl {
     }
     const Item& stored = slots[slot];
     heap.push_back({stored.time, stored.seq, slot});
-    std::push_heap(heap.begin(), heap.end(), later);
+    std::push_heap(heap.begin(), heap.end(), Later{});
   }
   Item pop() {
-    std::pop_heap(heap.begin(), heap.end(), later);
+    std::pop_heap(heap.begin(), heap.end(), Later{});
     const std::uint32_t slot = heap.back().slot;
     heap.pop_back();
     Item item = std::move(slots[slot]);
@@ -162,6 +166,7 @@ struct Network::Impl {
                 const std::shared_ptr<Broadcast>& broadcast) {
     KindCounters& c = of(e);
     ++c.transmissions;
+    ++transmissions;
     c.bytes += e.bytes;
     const bool forced = drop && drop(e, from, to);
     const bool lost = config.loss > 0.0 && loss_rng.uniform01() < config.loss;
@@ -463,6 +468,8 @@ void Network::set_drop(std::function<bool(const Envelope&, AgentIndex, AgentInde
 const std::vector<std::string>& Network::kinds() const { return impl_->kinds; }
 
 const std::vector<KindCounters>& Network::counters() const { return impl_->counters; }
+
+long long Network::transmissions() const { return impl_->transmissions; }
 
 KindCounters Network::totals() const {
   KindCounters t;

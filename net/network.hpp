@@ -198,6 +198,7 @@ class Network {
   const std::vector<std::string>& kinds() const;
   const std::vector<KindCounters>& counters() const;  ///< by kind
   KindCounters totals() const;                       ///< summed over kinds (last_delivery: the max)
+  long long transmissions() const;                   ///< totals().transmissions, without the sum
 
  private:
   struct Impl;

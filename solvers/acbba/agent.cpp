@@ -38,14 +38,6 @@ void Agent::mirror_log(long long since) {
   }
 }
 
-void Agent::enqueue(TaskIndex j, Rebroadcast kind, double now) {
-  const auto t = static_cast<std::size_t>(j);
-  if (kind == Rebroadcast::none) return;
-  if (queued_[t] == 0) queue_.push_back(j);
-  // The last decision about a task is what goes out (docs/acbba.md "Agents").
-  queued_[t] = static_cast<char>(kind);
-  if (kind == Rebroadcast::empty_now) empty_time_[t] = now;
-}
 
 bool Agent::receive(AgentIndex k, std::span<const WireEntry> entries, double now) {
   const AgentIndex i = self();

@@ -83,7 +83,15 @@ class Agent {
   long long stale_releases() const { return stale_releases_; }
 
  private:
-  void enqueue(TaskIndex j, Rebroadcast kind, double now);
+  /// Queues task j for the next broadcast (inline: once per decision).
+  void enqueue(TaskIndex j, Rebroadcast kind, double now) {
+    const auto t = static_cast<std::size_t>(j);
+    if (kind == Rebroadcast::none) return;
+    if (queued_[t] == 0) queue_.push_back(j);
+    // The last decision about a task is what goes out (docs/acbba.md "Agents").
+    queued_[t] = static_cast<char>(kind);
+    if (kind == Rebroadcast::empty_now) empty_time_[t] = now;
+  }
   /// Sets (z_ij, y_ij) through the CBBA state and mirrors it in view_.
   void set_belief(TaskIndex j, AgentIndex winner, double bid);
   /// Mirrors in view_ the (z, y) changes logged since event `since` (made by

@@ -328,7 +328,7 @@ Solution solve(const Problem& problem, const Options& options, std::vector<std::
       broadcast(at, kHeartbeat);
       network.set_timer(at, now + period, kBeat);
     }
-    if (network.totals().transmissions >= max_messages) break;
+    if (network.transmissions() >= max_messages) break;
     if (pending == 0 && network.idle()) {
       if (!checked) {
         checked = true;
