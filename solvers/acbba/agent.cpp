@@ -42,20 +42,7 @@ void Agent::mirror_log(long long since) {
 bool Agent::receive(AgentIndex k, std::span<const WireEntry> entries, double now) {
   const AgentIndex i = self();
   bool changed = false;
-  // The held entries are read in the message's (task) order, a few hundred
-  // bytes apart: fetch them a few entries ahead, the load is what a
-  // received entry costs (docs/acbba.md "Known limits").
-  constexpr std::size_t kAhead = 8;
-  const std::size_t count = entries.size();
-  for (std::size_t n = 0; n < std::min(kAhead, count); ++n) {
-    __builtin_prefetch(&view_ids_[static_cast<std::size_t>(entries[n].task)]);
-  }
-  for (std::size_t n = 0; n < count; ++n) {
-    if (n + kAhead < count) {
-      const auto ahead = static_cast<std::size_t>(entries[n + kAhead].task);
-      __builtin_prefetch(&view_ids_[ahead]);
-    }
-    const WireEntry& w = entries[n];
+  for (const WireEntry& w : entries) {
     const TaskIndex j = w.task;
     const auto t = static_cast<std::size_t>(j);
     // The same name: the same value (ValueId), rows 5, 13, 23 or 34 as below.
