@@ -48,7 +48,18 @@ struct Item {
   std::shared_ptr<Broadcast> broadcast;
 };
 
-bool later(const Item& x, const Item& y) { return x.time > y.time || (x.time == y.time && x.seq > y.seq); }
+/// What the heap orders: an item's (time, sequence) and its slot. The items
+/// themselves (about 120 bytes) stay in their slots, so a heap step moves 24 bytes.
+struct Key {
+  Time time = 0.0;
+  std::uint64_t seq = 0;
+  std::uint32_t slot = 0;
+};
+
+/// The heap's order (a function object, so that the heap steps inline it).
+struct Later {
+  bool operator()(const Key& x, const Key& y) const { return x.time > y.time || (x.time == y.time && x.seq > y.seq); }
+};
 
 }  // namespace
 
@@ -64,10 +75,13 @@ struct Network::Impl {
   std::unordered_map<std::uint64_t, Time> last_arrival;    ///< fifo_links: by directed link
   std::vector<char> node_up;
   Stream latency_rng, loss_rng, duplication_rng, flap_rng;
-  std::vector<Item> heap;
+  std::vector<Key> heap;                ///< pending items in (time, sequence) order
+  std::vector<Item> slots;              ///< the pending items, by Key::slot
+  std::vector<std::uint32_t> free_slots;
   std::uint64_t next_seq = 0;
   std::uint64_t next_id = 0;
   long long hops_in_flight = 0;
+  long long transmissions = 0;  ///< summed over kinds
   Time now = 0.0;
   std::uint64_t version = 0;  ///< bumped on every change of `current`
   std::vector<std::pair<std::uint64_t, std::shared_ptr<const Tree>>> trees;  ///< by root
@@ -90,13 +104,25 @@ struct Network::Impl {
 
   void push(Item item) {
     item.seq = next_seq++;
-    heap.push_back(std::move(item));
-    std::push_heap(heap.begin(), heap.end(), later);
+    std::uint32_t slot = 0;
+    if (free_slots.empty()) {
+      slot = static_cast<std::uint32_t>(slots.size());
+      slots.push_back(std::move(item));
+    } else {
+      slot = free_slots.back();
+      free_slots.pop_back();
+      slots[slot] = std::move(item);
+    }
+    const Item& stored = slots[slot];
+    heap.push_back({stored.time, stored.seq, slot});
+    std::push_heap(heap.begin(), heap.end(), Later{});
   }
   Item pop() {
-    std::pop_heap(heap.begin(), heap.end(), later);
-    Item item = std::move(heap.back());
+    std::pop_heap(heap.begin(), heap.end(), Later{});
+    const std::uint32_t slot = heap.back().slot;
     heap.pop_back();
+    Item item = std::move(slots[slot]);
+    free_slots.push_back(slot);
     return item;
   }
   void record(HopRecord::Kind kind, AgentIndex from, AgentIndex to, int hops, const Envelope& e,
@@ -140,6 +166,7 @@ struct Network::Impl {
                 const std::shared_ptr<Broadcast>& broadcast) {
     KindCounters& c = of(e);
     ++c.transmissions;
+    ++transmissions;
     c.bytes += e.bytes;
     const bool forced = drop && drop(e, from, to);
     const bool lost = config.loss > 0.0 && loss_rng.uniform01() < config.loss;
@@ -441,6 +468,8 @@ void Network::set_drop(std::function<bool(const Envelope&, AgentIndex, AgentInde
 const std::vector<std::string>& Network::kinds() const { return impl_->kinds; }
 
 const std::vector<KindCounters>& Network::counters() const { return impl_->counters; }
+
+long long Network::transmissions() const { return impl_->transmissions; }
 
 KindCounters Network::totals() const {
   KindCounters t;
