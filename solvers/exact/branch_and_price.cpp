@@ -141,6 +141,9 @@ BranchAndPriceResult branch_and_price(const Problem& problem, Context& ctx, cons
     ro.forced = node.decisions.forced;
     ro.forced_penalty = penalty;
     ro.keep_better_orders = true;
+    // Critical tasks found at the root or any earlier node stay critical
+    // (docs/exact.md "Pricing: decremental state-space relaxation").
+    ro.critical = &ctx.critical;
     const RootResult r = solve_root(problem, restrict_graphs(ctx.graphs, node.decisions), node_columns(node, ctx),
                                     nullptr, deadline, ro);
     ctx.labels += r.labels;

@@ -19,6 +19,7 @@ struct AgentPricing {
   std::vector<Column> columns;
   double upper = -std::numeric_limits<double>::infinity();
   long long labels = 0;
+  long long passes = 0;
 };
 
 AgentPricing price_pool(const std::vector<Column>& pool, const std::vector<double>& pi, double mu,
@@ -94,6 +95,10 @@ RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& gra
   }
   lp.add(fresh);
   lp.set_iteration_limit(options.lp_iteration_limit);
+  // Each agent's critical set lives as long as the caller's, or this call.
+  std::vector<CriticalTasks> own;
+  std::vector<CriticalTasks>& critical = options.critical != nullptr ? *options.critical : own;
+  critical.resize(static_cast<std::size_t>(na));
   // Heuristic (beam) pricing while it finds columns, exact pricing otherwise.
   bool heuristic = options.beam > 0 && pool == nullptr;
   bool ended = false;  // left the loop by a break, not by max_rounds
@@ -131,12 +136,14 @@ RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& gra
         priced[ui] = price_pool((*pool)[ui], pi, mu[ui], options.columns_per_agent);
         return;
       }
+      // Agent i's critical set is touched by agent i's pricing only.
       PricingResult r = price(graphs[ui], pi, mu[ui], options.columns_per_agent, deadline,
-                              budget, heuristic ? options.beam : 0);
+                              budget, heuristic ? options.beam : 0, &critical[ui]);
       complete[ui] = r.complete ? 1 : 0;
       timed_out[ui] = r.timed_out ? 1 : 0;
       priced[ui].upper = r.upper_bound;
       priced[ui].labels = r.labels;
+      priced[ui].passes = r.relaxation_passes;
       for (std::size_t c = 0; c < r.columns.size(); ++c) {
         if (r.adjusted[c] > mu[ui] + kReducedCostTolerance) {
           priced[ui].columns.push_back(std::move(r.columns[c]));
@@ -152,6 +159,7 @@ RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& gra
       term[ui] = std::max(mu[ui], priced[ui].upper);
       bound += term[ui];
       result.labels += priced[ui].labels;
+      result.passes += priced[ui].passes;
       all_complete = all_complete && complete[ui] != 0;
       if (timed_out[ui] != 0) result.timed_out = true;
     }

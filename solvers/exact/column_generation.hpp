@@ -15,6 +15,7 @@
 #include "solvers/exact/agent_graph.hpp"
 #include "solvers/exact/column.hpp"
 #include "solvers/exact/deadline.hpp"
+#include "solvers/exact/labeling.hpp"
 
 namespace teamtask::exact {
 
@@ -46,6 +47,11 @@ struct RootOptions {
   /// first seen. Branch-and-price sets it, so that a converged node's LP
   /// holds every set's best order and its bound equals its LP value.
   bool keep_better_orders = false;
+  /// Per agent index: the pricing's critical set, carried from round to
+  /// round and from call to call (labeling.hpp CriticalTasks; the caller
+  /// keeps it across branch-and-price nodes). Null: solve_root carries one
+  /// of its own between its rounds.
+  std::vector<CriticalTasks>* critical = nullptr;
 };
 
 struct RootResult {
@@ -57,6 +63,7 @@ struct RootResult {
   bool converged = false;        ///< exact pricing found no improving column
   int rounds = 0;
   long long labels = 0;          ///< labels created by pricing
+  long long passes = 0;          ///< labeling passes of the pricing (relaxation passes)
   /// Clp's status of the last master solve; non-zero: that LP was not
   /// optimal, the generation stopped there and its duals were not used
   /// (bound from the rounds before; +infinity when there were none).

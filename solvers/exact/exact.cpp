@@ -193,6 +193,7 @@ RootResult root(const Problem& problem, Context& ctx, const Options& options,
   if (options.max_labels > 0) ro.max_labels = std::max(1LL, options.max_labels - ctx.labels);
   if (options.max_cg_rounds > 0) ro.max_rounds = options.max_cg_rounds;
   ro.max_columns = options.max_columns;
+  ro.critical = &ctx.critical;
   RootResult r = solve_root(problem, ctx.graphs, ctx.incumbent_columns,
                             ctx.have_pool ? &ctx.pool : nullptr, deadline, ro);
   ctx.labels += r.labels;
@@ -393,6 +394,7 @@ Solution solve(const Problem& problem, const Options& options) {
   }
   out.stats.extra["lp_bound"] = root.bound;
   out.stats.extra["cg_rounds"] = root.rounds;
+  out.stats.extra["cg_pricing_passes"] = static_cast<double>(root.passes);
   out.stats.extra["root_columns"] = static_cast<double>(root.columns.size());
   out.stats.extra["gap_columns"] = static_cast<double>(gap_columns);
   out.stats.extra["labels"] = static_cast<double>(ctx.labels);

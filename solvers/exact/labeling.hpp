@@ -9,7 +9,8 @@
 //   labeling that enforces elementarity on a growing critical set only.
 //   Dominance on (critical tasks visited or unreachable, count, finish time,
 //   adjusted score) per last task, as in Feillet, Dejax, Gendreau & Gueguen
-//   (2004); completion bounds prune labels.
+//   (2004); completion bounds prune labels. The critical set may be carried
+//   from one call to the next (CriticalTasks).
 // - price_elementary(): one pass with every task critical (the Feillet et al.
 //   labeling itself; the test oracle of price()).
 // - enumerate(): every task set whose best order reaches a threshold, each with
@@ -43,13 +44,23 @@ struct PricingResult {
   int critical_tasks = 0;     ///< tasks of the last critical set
 };
 
+/// The critical set of one agent carried from one pricing call to the next
+/// (Righini & Salani 2009: a task once found repeated stays critical).
+/// price() starts its first pass from these tasks (those still in the graph)
+/// and appends every task it makes critical.
+struct CriticalTasks {
+  std::vector<TaskIndex> tasks;  ///< in the order they became critical
+};
+
 /// At most `max_columns` best paths of agent g.agent with adjusted score
 /// > floor (floor: e.g. the dual of the agent's convexity row). With beam > 0
 /// only the `beam` labels of best completion bound are extended per level (a
 /// heuristic: complete = false when labels were left, the bound stays valid).
+/// `carried` (may be null: start from an empty critical set) is read and
+/// extended; any starting set gives the same best path and a valid bound.
 PricingResult price(const AgentGraph& g, std::span<const double> pi, double floor,
                     int max_columns, const Deadline& deadline, long long label_budget,
-                    int beam = 0);
+                    int beam = 0, CriticalTasks* carried = nullptr);
 
 /// The same contract as price(), by one elementary labeling pass (every
 /// task critical): slower, kept as the oracle of the relaxation's tests.

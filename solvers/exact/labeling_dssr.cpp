@@ -1,5 +1,6 @@
 // price(): the pricing of the column generation by decremental state-space
-// relaxation (Righini & Salani 2009, Networks 51(3)). Theta starts empty;
+// relaxation (Righini & Salani 2009, Networks 51(3)). Theta starts empty, or
+// from the tasks carried from the agent's earlier calls (CriticalTasks);
 // each pass (labeling_price.cpp) enforces elementarity on Theta only, so
 // labels carry few bits and dominate far more. When recorded paths repeat
 // tasks, those join Theta and the pass is repeated; when every recorded path
@@ -54,8 +55,16 @@ class ColumnMerge {
 }  // namespace
 
 PricingResult price(const AgentGraph& g, std::span<const double> pi, double floor,
-                    int max_columns, const Deadline& deadline, long long label_budget, int beam) {
+                    int max_columns, const Deadline& deadline, long long label_budget, int beam,
+                    CriticalTasks* carried) {
   detail::CriticalSet critical = detail::CriticalSet::none(g);
+  if (carried != nullptr) {
+    // Tasks a branching decision removed from the graph take no bit here
+    // and stay carried for later calls.
+    for (const TaskIndex k : carried->tasks) {
+      if (g.usable[static_cast<std::size_t>(k)] != 0) critical.add(k);
+    }
+  }
   ColumnMerge merge(max_columns);
   PricingResult out;
   out.upper_bound = std::numeric_limits<double>::infinity();
@@ -79,7 +88,11 @@ PricingResult price(const AgentGraph& g, std::span<const double> pi, double floo
       out.complete = pass.result.complete;
       break;
     }
-    for (const TaskIndex k : pass.repeated) critical.add(k);
+    for (const TaskIndex k : pass.repeated) {
+      // A repeated task is in the graph and was not critical, so not carried.
+      if (carried != nullptr && !critical.contains(k)) carried->tasks.push_back(k);
+      critical.add(k);
+    }
     if (out.labels >= label_budget) {
       out.complete = false;  // the budget is spent: the bound of the passes so far
       break;

@@ -37,6 +37,7 @@ Solution lp_bound(const Problem& problem, const Options& options) {
   out.stats.runtime_s = deadline.elapsed();
   out.stats.extra["lp_value"] = root.lp_value;
   out.stats.extra["cg_rounds"] = root.rounds;
+  out.stats.extra["cg_pricing_passes"] = static_cast<double>(root.passes);
   out.stats.extra["converged"] = root.converged ? 1.0 : 0.0;
   out.stats.extra["root_columns"] = static_cast<double>(root.columns.size());
   out.stats.extra["labels"] = static_cast<double>(ctx.labels);

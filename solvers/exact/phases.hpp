@@ -21,6 +21,9 @@ struct Context {
   std::vector<std::vector<Column>> pool;   ///< all columns per agent, when have_pool
   bool have_pool = false;
   long long labels = 0;                    ///< labels created so far
+  /// Per agent: the pricing's critical set, carried through the root's
+  /// rounds and every branch-and-price node (RootOptions::critical).
+  std::vector<CriticalTasks> critical;
   MipResult last_mip;                      ///< result of the last improve()
   bool last_mip_valid = false;
   long long mip_nodes = 0;                 ///< CBC nodes over all improve() calls
