@@ -61,6 +61,12 @@ void for_agents(int agents, int threads, F&& f) {
   for (std::thread& t : workers) t.join();
 }
 
+/// The rule of RootOptions::elementary_tasks.
+bool prefers_elementary(const AgentGraph& g, int elementary_tasks) {
+  const auto n = static_cast<long long>(g.tasks.size());
+  return n <= elementary_tasks && 3LL * g.max_bundle >= n;
+}
+
 std::pair<int, std::vector<TaskIndex>> key_of(const Column& c) {
   std::vector<TaskIndex> set = c.order;
   std::sort(set.begin(), set.end());
@@ -137,8 +143,11 @@ RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& gra
         return;
       }
       // Agent i's critical set is touched by agent i's pricing only.
-      PricingResult r = price(graphs[ui], pi, mu[ui], options.columns_per_agent, deadline,
-                              budget, heuristic ? options.beam : 0, &critical[ui]);
+      const int beam = heuristic ? options.beam : 0;
+      PricingResult r =
+          prefers_elementary(graphs[ui], options.elementary_tasks)
+              ? price_elementary(graphs[ui], pi, mu[ui], options.columns_per_agent, deadline, budget, beam)
+              : price(graphs[ui], pi, mu[ui], options.columns_per_agent, deadline, budget, beam, &critical[ui]);
       complete[ui] = r.complete ? 1 : 0;
       timed_out[ui] = r.timed_out ? 1 : 0;
       priced[ui].upper = r.upper_bound;

@@ -43,15 +43,27 @@ struct RootOptions {
   double forced_penalty = 1.0;
   /// Also add a column whose (agent, task set) is already in the master when
   /// its optimistic score is higher (a better order; the incumbent's columns
-  /// keep their heuristic orders). Off: one column per (agent, set), the
-  /// first seen. Branch-and-price sets it, so that a converged node's LP
-  /// holds every set's best order and its bound equals its LP value.
-  bool keep_better_orders = false;
+  /// keep their heuristic orders, and a pricing pass may record a set in a
+  /// worse order when the best order's label was dominated). On (the
+  /// default, the root and every branch-and-price node): a converged LP
+  /// holds every set's best order and its bound equals its LP value. Off:
+  /// one column per (agent, set), the first seen; a pricing column refused
+  /// as known can then end the generation with U_i above mu_i, a valid
+  /// bound above the LP optimum.
+  bool keep_better_orders = true;
   /// Per agent index: the pricing's critical set, carried from round to
   /// round and from call to call (labeling.hpp CriticalTasks; the caller
   /// keeps it across branch-and-price nodes). Null: solve_root carries one
   /// of its own between its rounds.
   std::vector<CriticalTasks>* critical = nullptr;
+  /// Agents whose graph has at most this many usable tasks N_i and long
+  /// routes (3 L_t >= N_i) are priced by the elementary labeling
+  /// (price_elementary), the others by the relaxation (price): up to 64
+  /// tasks the elementary label's set is one word, and with routes that
+  /// long the relaxation's paths repeat tasks so often that its passes cost
+  /// more than they save (measured, docs/exact.md "Pricing: decremental
+  /// state-space relaxation"). 0: the relaxation for every agent.
+  int elementary_tasks = 64;
 };
 
 struct RootResult {

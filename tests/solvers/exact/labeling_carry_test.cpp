@@ -135,6 +135,7 @@ TEST(CarriedCriticalSet, ColumnGenerationCarriesItAcrossRounds) {
     std::vector<exact::CriticalTasks> critical;
     exact::RootOptions options;
     options.critical = &critical;
+    options.elementary_tasks = 0;  // the relaxation for every agent, small graphs too
     const exact::RootResult carried = exact::solve_root(p, graphs, {}, nullptr, deadline, options);
     ASSERT_TRUE(by_pool.converged);
     ASSERT_TRUE(carried.converged);
@@ -151,6 +152,11 @@ TEST(CarriedCriticalSet, ColumnGenerationCarriesItAcrossRounds) {
     const exact::RootResult again = exact::solve_root(p, graphs, carried.columns, nullptr, deadline, options);
     ASSERT_TRUE(again.converged);
     EXPECT_NEAR(again.bound, by_pool.bound, 1e-6 * std::max(1.0, by_pool.bound));
+    // The default rule (the elementary labeling for these small graphs with
+    // long enough routes, the relaxation for the others): the same bound.
+    const exact::RootResult by_rule = exact::solve_root(p, graphs, {}, nullptr, deadline, {});
+    ASSERT_TRUE(by_rule.converged);
+    EXPECT_NEAR(by_rule.bound, by_pool.bound, 1e-6 * std::max(1.0, by_pool.bound));
   }
 }
 

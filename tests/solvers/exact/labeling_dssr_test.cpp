@@ -224,7 +224,10 @@ TEST(LabelingDssr, RootBoundEqualsTheFullPoolBound) {
       pool.push_back(std::move(all.columns));
     }
     const exact::RootResult by_pool = exact::solve_root(p, graphs, {}, &pool, deadline, {});
-    const exact::RootResult by_pricing = exact::solve_root(p, graphs, {}, nullptr, deadline, {});
+    // Every agent by the relaxation (these graphs are small enough for the
+    // elementary labeling's rule, RootOptions::elementary_tasks).
+    const exact::RootResult by_pricing =
+        exact::solve_root(p, graphs, {}, nullptr, deadline, {.elementary_tasks = 0});
     ASSERT_TRUE(by_pool.converged);
     ASSERT_TRUE(by_pricing.converged);
     EXPECT_NEAR(by_pricing.bound, by_pool.bound, 1e-6 * std::max(1.0, by_pool.bound));
