@@ -142,12 +142,22 @@ RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& gra
         priced[ui] = price_pool((*pool)[ui], pi, mu[ui], options.columns_per_agent);
         return;
       }
-      // Agent i's critical set is touched by agent i's pricing only.
+      // Agent i's critical set is touched by agent i's pricing only. Beam
+      // (heuristic) calls start from it; exact calls start from an empty
+      // set, as a call without memory, and add what they find: from the
+      // carried set an exact call needed more labels on OPTW c103 and, cut
+      // short, left a weaker bound (docs/exact.md "Carried critical set").
       const int beam = heuristic ? options.beam : 0;
+      CriticalTasks found;
       PricingResult r =
           prefers_elementary(graphs[ui], options.elementary_tasks)
               ? price_elementary(graphs[ui], pi, mu[ui], options.columns_per_agent, deadline, budget, beam)
-              : price(graphs[ui], pi, mu[ui], options.columns_per_agent, deadline, budget, beam, &critical[ui]);
+              : price(graphs[ui], pi, mu[ui], options.columns_per_agent, deadline, budget, beam,
+                      beam > 0 ? &critical[ui] : &found);
+      std::vector<TaskIndex>& carried = critical[ui].tasks;
+      for (const TaskIndex k : found.tasks) {
+        if (std::find(carried.begin(), carried.end(), k) == carried.end()) carried.push_back(k);
+      }
       complete[ui] = r.complete ? 1 : 0;
       timed_out[ui] = r.timed_out ? 1 : 0;
       priced[ui].upper = r.upper_bound;

@@ -69,18 +69,9 @@ PricingResult price(const AgentGraph& g, std::span<const double> pi, double floo
   PricingResult out;
   out.upper_bound = std::numeric_limits<double>::infinity();
   out.relaxation_passes = 0;
-  // An exact call (no beam) with a carried set first runs one pass with
-  // Theta empty: cheap, and its bound holds, so a call that the deadline or
-  // the label budget cuts short in a pass with the larger set keeps it
-  // (docs/exact.md "Carried critical set"). When it records elementary paths
-  // only, it is the answer.
-  const detail::CriticalSet empty = detail::CriticalSet::none(g);
-  bool bound_pass = beam == 0 && critical.size > 0;
   for (;;) {
-    detail::RelaxedPricing pass =
-        detail::price_relaxed(g, pi, floor, max_columns, deadline, label_budget - out.labels, beam,
-                              bound_pass ? empty : critical);
-    bound_pass = false;
+    detail::RelaxedPricing pass = detail::price_relaxed(g, pi, floor, max_columns, deadline,
+                                                        label_budget - out.labels, beam, critical);
     ++out.relaxation_passes;
     out.labels += pass.result.labels;
     out.timed_out = out.timed_out || pass.result.timed_out;

@@ -2,9 +2,8 @@
 // docs/exact.md "Pricing: decremental state-space relaxation"): price() from
 // any starting set gives the elementary labeling's best path and a valid
 // bound; the carried set only grows and holds each task once; a second call
-// with the same prices needs one pass with it; column generation that
-// carries it converges to the full pool's bound, and every pass beyond the
-// first two of a call adds a task to the carried set.
+// with the same prices needs one pass; column generation that carries it
+// converges to the full pool's bound.
 
 #include <algorithm>
 #include <cmath>
@@ -98,12 +97,10 @@ TEST(CarriedCriticalSet, AnyStartingSetMatchesTheElementaryLabeling) {
       grown += carried.tasks.size() > before.size() ? 1 : 0;
       ++calls;
       // The same prices again: the carried set already makes every recorded
-      // path elementary, so one pass with it gives the same best path (after
-      // the pass with an empty set that an exact call with a carried set
-      // starts with).
+      // path elementary, so one pass gives the same best path.
       const std::vector<TaskIndex> kept = carried.tasks;
       const exact::PricingResult again = exact::price(g, pi, floor, 4, deadline, 5'000'000, 0, &carried);
-      EXPECT_LE(again.relaxation_passes, kept.empty() ? 1 : 2);
+      EXPECT_EQ(again.relaxation_passes, 1);
       EXPECT_EQ(carried.tasks, kept);
       EXPECT_NEAR(best_of(again, floor), best, tol(best));
     }
@@ -114,9 +111,9 @@ TEST(CarriedCriticalSet, AnyStartingSetMatchesTheElementaryLabeling) {
 
 TEST(CarriedCriticalSet, ColumnGenerationCarriesItAcrossRounds) {
   // Converged, the bound is the LP optimum whatever the critical sets: the
-  // pricing that carries them agrees with a scan of every column. Each pass
-  // after the first two of a call makes a new task critical and carries it, so
-  // passes <= 2 pricing calls + carried tasks.
+  // pricing that carries them agrees with a scan of every column; the sets
+  // hold usable tasks once each, and some grow.
+  int grown = 0;
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
     const Problem p = family_problem(seed % 2 ? instances::Family::uniform : instances::Family::clustered,
                                      3, 11, seed, seed % 3 == 0 ? FuelModel::path : FuelModel::constant,
@@ -148,10 +145,8 @@ TEST(CarriedCriticalSet, ColumnGenerationCarriesItAcrossRounds) {
       expect_grown(graphs[i], {}, critical[i].tasks);
       carried_tasks += static_cast<long long>(critical[i].tasks.size());
     }
-    // (Two passes per call at most before the set grows: an exact call
-    // starts with a pass with an empty set.)
-    EXPECT_LE(carried.passes, 2LL * carried.rounds * p.num_agents() + carried_tasks);
     EXPECT_GE(carried.passes, static_cast<long long>(carried.rounds) * p.num_agents());
+    grown += carried_tasks > 0 ? 1 : 0;
     // Starting again from the carried sets and the columns found, the bound is the same.
     const exact::RootResult again = exact::solve_root(p, graphs, carried.columns, nullptr, deadline, options);
     ASSERT_TRUE(again.converged);
@@ -162,6 +157,7 @@ TEST(CarriedCriticalSet, ColumnGenerationCarriesItAcrossRounds) {
     ASSERT_TRUE(by_rule.converged);
     EXPECT_NEAR(by_rule.bound, by_pool.bound, 1e-6 * std::max(1.0, by_pool.bound));
   }
+  EXPECT_GT(grown, 0);
 }
 
 }  // namespace
