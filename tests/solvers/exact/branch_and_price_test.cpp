@@ -149,9 +149,12 @@ TEST(ExactBranchAndPrice, NodeLimitedRunKeepsTheCertificate) {
 
 TEST(ExactBranchAndPrice, TakesOverWhenTheGapEnumerationIsIncomplete) {
   // A one-label gap enumeration never completes: the default `exact` then
-  // proves the optimum by branch-and-price (without full enumeration).
+  // proves the optimum by branch-and-price (without full enumeration). With
+  // the root keeping every set's best order (docs/exact.md "Bound") the root
+  // bound closes more tiny instances, so more seeds are drawn to meet some
+  // with an LP gap.
   long long used = 0;
-  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+  for (std::uint64_t seed = 1; seed <= 300; ++seed) {
     const Problem p = tiny_problem(seed * 7919 + 5, {});
     SCOPED_TRACE(p.name());
     const double optimum = brute_force(p).objective;
