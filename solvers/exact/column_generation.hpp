@@ -58,12 +58,13 @@ struct RootOptions {
   std::vector<CriticalTasks>* critical = nullptr;
   /// Agents whose graph has at most this many usable tasks N_i and long
   /// routes (3 L_t >= N_i) are priced by the elementary labeling
-  /// (price_elementary), the others by the relaxation (price): up to 64
-  /// tasks the elementary label's set is one word, and with routes that
-  /// long the relaxation's paths repeat tasks so often that its passes cost
-  /// more than they save (measured, docs/exact.md "Pricing: decremental
-  /// state-space relaxation"). 0: the relaxation for every agent.
-  int elementary_tasks = 64;
+  /// (price_elementary), the others by the relaxation (price): on small
+  /// graphs with routes that long the relaxation's paths repeat tasks so
+  /// often that its passes cost more than they save; from about 50 tasks
+  /// with wide windows (OPTW, 50 customers) the relaxation wins again
+  /// (measured, docs/exact.md "Pricing: decremental state-space
+  /// relaxation"). 0: the relaxation for every agent.
+  int elementary_tasks = 40;
 };
 
 struct RootResult {
