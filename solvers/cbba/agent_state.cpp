@@ -1,6 +1,7 @@
 #include "solvers/cbba/agent_state.hpp"
 
 #include <cassert>
+#include <utility>
 
 #include "solvers/cbba/bundle.hpp"
 
@@ -13,7 +14,8 @@ AgentState::AgentState(const Problem& problem, AgentIndex self)
       z_(static_cast<std::size_t>(problem.num_tasks()), kNone),
       y_(static_cast<std::size_t>(problem.num_tasks()), 0.0),
       s_(static_cast<std::size_t>(problem.num_agents()), 0),
-      won_(problem.num_agents(), problem.num_tasks()) {
+      won_(problem.num_agents(), problem.num_tasks()),
+      touched_((static_cast<std::size_t>(problem.num_tasks()) + 63) / 64, 0) {
   // The lazy cache needs c_ij never to grow along the bundle: constant fuel
   // and legs obeying the triangle inequality (bundle.hpp).
   if (problem.fuel_model() == FuelModel::constant && legs_obey_triangle_inequality(problem)) {
@@ -70,6 +72,48 @@ const scoring::PathState& AgentState::prefix_path(int n) {
     ++prefixes_valid_;
   }
   return prefixes_[static_cast<std::size_t>(n)];
+}
+
+void AgentState::mark_published() {
+  for (const Row& r : changed_) {
+    touched_[static_cast<std::size_t>(r.task) >> 6] &= ~(std::uint64_t{1} << (static_cast<unsigned>(r.task) & 63U));
+  }
+  changed_.clear();
+}
+
+void AgentState::begin_staging(StagedRows& scratch) {
+  // The rows are the published ones only if nothing changed since.
+  assert(tracking_ && changed_.empty() && staged_z_ == nullptr && !kept_staged_);
+  const auto nt = static_cast<std::size_t>(num_tasks());
+  if (scratch.z.size() < nt) {
+    scratch.z.resize(nt);
+    scratch.y.resize(nt);
+  }
+  staged_z_ = scratch.z.data();
+  staged_y_ = scratch.y.data();
+}
+
+void AgentState::end_staging() {
+  assert(staged_z_ != nullptr);
+  for (Row& r : changed_) {
+    r.z = staged_z_[r.task];
+    r.y = staged_y_[r.task];
+  }
+  staged_z_ = nullptr;
+  staged_y_ = nullptr;
+  kept_staged_ = true;
+}
+
+void AgentState::apply_staged() {
+  assert(staged_z_ == nullptr);
+  if (!kept_staged_) return;
+  kept_staged_ = false;
+  // Every entry is staged (begin_staging found none): swap in the staged
+  // value, keep the published one.
+  for (Row& r : changed_) {
+    std::swap(r.z, z_[static_cast<std::size_t>(r.task)]);
+    std::swap(r.y, y_[static_cast<std::size_t>(r.task)]);
+  }
 }
 
 void AgentState::trim_log(long long e) {

@@ -72,10 +72,16 @@ class AgentState {
   std::vector<Stamp>& s_mut() { return s_; }
 
   /// Sets (z_ij, y_ij); when that changes the pair, appends j to the change
-  /// log and keeps the per-winner index. Every write of z or y goes through here.
+  /// log and keeps the per-winner index. Every write of z or y goes through
+  /// here; while staging, the write goes to the staged rows (below).
   /// Inline: consensus calls it for every adopted row.
   void set_belief(TaskIndex j, AgentIndex winner, double bid) {
+    if (staged_z_ != nullptr) {
+      stage_belief(j, winner, bid);
+      return;
+    }
     if (z_[j] == winner && y_[j] == bid) return;
+    if (tracking_ && !touched(j)) remember(j, z_[j], y_[j]);
     if (z_[j] != winner) {
       won_.move(j, z_[j], winner);
       z_[j] = winner;
@@ -83,6 +89,51 @@ class AgentState {
     y_[j] = bid;
     log_.push_back(j);
     if (lazy_bids) lazy_bids->belief_changed(j);
+  }
+
+  // --- publication and staging (mailbox.cpp, docs/cbba.md "Memory") ------
+  /// One (z_j, y_j) row.
+  struct Row {
+    TaskIndex task;
+    AgentIndex z;
+    double y;
+  };
+  /// From now on every row changed after a publication is remembered with
+  /// the value it was published with (the rows start as never published:
+  /// no winner, bid 0), so that a message can list the rows that differ
+  /// from the previous one without a copy of the rows (mailbox.cpp).
+  void track_publication() { tracking_ = true; }
+  /// The rows changed since the last mark_published(), in the order of
+  /// their first change, each with its value at that publication.
+  const std::vector<Row>& unpublished() const { return changed_; }
+  /// The current rows are published: forgets unpublished().
+  void mark_published();
+
+  /// A thread's scratch for staged rows (indexed by task; only the entries
+  /// an agent staged are meaningful, during its staging).
+  struct StagedRows {
+    std::vector<AgentIndex> z;
+    std::vector<double> y;
+  };
+  /// The delivery phase begins, right after a publication: until
+  /// end_staging() every set_belief goes to `scratch`, so the rows z(), y()
+  /// stay as published while neighbours read them, and belief() gives the
+  /// agent's current (staged or published) values.
+  void begin_staging(StagedRows& scratch);
+  /// Keeps the staged values (in unpublished()); the scratch is free again.
+  void end_staging();
+  /// Writes the values kept by end_staging() into z, y (after every
+  /// neighbour has read them); unpublished() then holds the published ones.
+  void apply_staged();
+  /// (z_ij, y_ij) as the agent believes them now: the staged value while
+  /// staging, else the row.
+  struct Belief {
+    AgentIndex z;
+    double y;
+  };
+  Belief belief(TaskIndex j) const {
+    if (staged_z_ != nullptr && touched(j)) return {staged_z_[j], staged_y_[j]};
+    return {z_[j], y_[j]};
   }
 
   /// Appends j to the bundle and inserts it into the path (eq. 2.5); the
@@ -143,7 +194,37 @@ class AgentState {
   std::vector<Stamp> s_;        ///< [agent]
   std::vector<TaskIndex> log_;  ///< tasks whose (z, y) changed, event log_base_ + position
   long long log_base_ = 0;
-  WinnerIndex won_;             ///< tasks by believed winner (over z_)
+  WinnerIndex won_;             ///< tasks by believed winner (over the current beliefs)
+
+  bool touched(TaskIndex j) const {
+    return ((touched_[static_cast<std::size_t>(j) >> 6] >> (static_cast<unsigned>(j) & 63U)) & 1U) != 0;
+  }
+  void remember(TaskIndex j, AgentIndex z, double y) {
+    touched_[static_cast<std::size_t>(j) >> 6] |= std::uint64_t{1} << (static_cast<unsigned>(j) & 63U);
+    changed_.push_back({j, z, y});
+  }
+  /// set_belief while staging (inline: consensus adopts rows through it).
+  void stage_belief(TaskIndex j, AgentIndex winner, double bid) {
+    const bool staged = touched(j);
+    const AgentIndex zj = staged ? staged_z_[j] : z_[j];
+    if (zj == winner && (staged ? staged_y_[j] : y_[j]) == bid) return;
+    if (!staged) remember(j, kNone, 0.0);  // the value is filled in by end_staging()
+    if (zj != winner) won_.move(j, zj, winner);
+    staged_z_[j] = winner;
+    staged_y_[j] = bid;
+    log_.push_back(j);
+    if (lazy_bids) lazy_bids->belief_changed(j);
+  }
+
+  bool tracking_ = false;
+  /// [task / 64] bit: j is in changed_ (cleared by mark_published).
+  std::vector<std::uint64_t> touched_;
+  /// The rows changed since the last publication: the published value, or
+  /// the staged one between end_staging() and apply_staged().
+  std::vector<Row> changed_;
+  AgentIndex* staged_z_ = nullptr;  ///< scratch while staging, else nullptr
+  double* staged_y_ = nullptr;
+  bool kept_staged_ = false;        ///< end_staging() done, apply_staged() not yet
 };
 
 }  // namespace teamtask::cbba

@@ -45,16 +45,13 @@ inline Row classify_row(AgentIndex k, AgentIndex z_kj, AgentIndex i, AgentIndex 
   return z_ij == z_kj ? Row::m_m : Row::m_n;
 }
 
-/// decide(), inlined into the message loops.
-inline Action decide_row(AgentIndex k, const BeliefView& sender, AgentIndex i,
-                         const BeliefView& receiver, TaskIndex j) {
-  const AgentIndex zk = sender.z[j];
-  const AgentIndex zi = receiver.z[j];
-  const double yk = sender.y[j];
-  const double yi = receiver.y[j];
+/// decide() on the row values (z_kj, y_kj) and (z_ij, y_ij) and the two
+/// agents' stamps, inlined into the message loops.
+inline Action decide_row(AgentIndex k, AgentIndex zk, double yk, const Stamp* sk, AgentIndex i,
+                         AgentIndex zi, double yi, const Stamp* si) {
   // "s_ka > s_ia": the sender has newer information about agent a.
-  auto newer = [&](AgentIndex a) { return sender.s[a] > receiver.s[a]; };
-  auto older = [&](AgentIndex a) { return receiver.s[a] > sender.s[a]; };
+  auto newer = [&](AgentIndex a) { return sk[a] > si[a]; };
+  auto older = [&](AgentIndex a) { return si[a] > sk[a]; };
   auto higher = [&] { return beats(yk, zk, yi, zi); };
 
   switch (classify_row(k, zk, i, zi)) {
@@ -94,7 +91,8 @@ Row classify(AgentIndex k, AgentIndex z_kj, AgentIndex i, AgentIndex z_ij) {
 
 Action decide(AgentIndex k, const BeliefView& sender, AgentIndex i, const BeliefView& receiver,
               TaskIndex j) {
-  return decide_row(k, sender, i, receiver, j);
+  return decide_row(k, sender.z[j], sender.y[j], sender.s.data(), i, receiver.z[j], receiver.y[j],
+                    receiver.s.data());
 }
 
 void ReceiverMemory::init(const Problem& /*problem*/, const net::Graph& graph, AgentIndex self) {
@@ -157,22 +155,27 @@ void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Messa
   // rows, and rarely the sender's full rows (each of those is a cache miss
   // when agents are many): preferred whenever they apply.
   const bool by_winner = only_k && winner_rows < nt;
+  // The sender's rows as published; the receiver's current beliefs (its
+  // rows or what it staged since the publication, AgentState::belief).
   const AgentIndex* zk = msg.z.data();
   const double* yk = msg.y.data();
-  const AgentIndex* zi = receiver.z().data();  // set_belief never reallocates z, y
-  const double* yi = receiver.y().data();
-  auto apply = [&](TaskIndex j) {
+  const Stamp* sk = msg.s.data();
+  const Stamp* si = s.data();  // s never reallocates
+  // Decides one row that is not equal.
+  auto apply = [&](TaskIndex j, const AgentState::Belief& b) {
     ++counters.decisions;
-    // The views are built here, not per message: most messages decide no row.
-    switch (decide_row(k, msg.view(), i, view_of(receiver), j)) {
+    switch (decide_row(k, zk[j], yk[j], sk, i, b.z, b.y, si)) {
       case Action::leave: break;
       case Action::update: receiver.set_belief(j, zk[j], yk[j]); break;
       case Action::reset: receiver.set_belief(j, kNone, 0.0); break;
     }
   };
   // Equal rows (same z and y) never change anything (k/k, m/m update to the
-  // same value; i/i, none/none leave).
-  auto equal = [&](TaskIndex j) { return zk[j] == zi[j] && yk[j] == yi[j]; };
+  // same value; i/i, none/none leave): decides row j unless it is equal.
+  auto decide_unless_equal = [&](TaskIndex j) {
+    const AgentState::Belief b = receiver.belief(j);
+    if (zk[j] != b.z || yk[j] != b.y) apply(j, b);
+  };
   if (by_winner) {
     // Every row of the table that can act names k or an agent a with
     // s_ka > s_ia as the sender's or the receiver's winner, and k is the
@@ -184,13 +187,14 @@ void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Messa
     int agreed = 0;  // own rows the receiver now gives k
     for (const Message::OwnBid& own : msg.own) {
       const TaskIndex j = own.task;
-      if (zi[j] == k && yi[j] == own.bid) {  // equal
+      const AgentState::Belief b = receiver.belief(j);
+      if (b.z == k && b.y == own.bid) {  // equal
         ++agreed;
         continue;
       }
       ++counters.decisions;
-      const bool update = zi[j] == k || zi[j] == kNone || beats(own.bid, k, yi[j], zi[j]);
-      assert(update == (decide_row(k, msg.view(), i, view_of(receiver), j) == Action::update));
+      const bool update = b.z == k || b.z == kNone || beats(own.bid, k, b.y, b.z);
+      assert(update == (decide_row(k, zk[j], yk[j], sk, i, b.z, b.y, si) == Action::update));
       if (update) {
         receiver.set_belief(j, k, own.bid);
         ++agreed;
@@ -206,7 +210,7 @@ void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Messa
     if (receiver.won_count(k) != agreed) {
       for (TaskIndex j = receiver.first_won(k); j != kNone;) {
         const TaskIndex after = receiver.next_won(j);
-        if (!equal(j)) apply(j);
+        decide_unless_equal(j);
         j = after;
       }
     }
@@ -233,9 +237,7 @@ void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Messa
     // those lists are long compared with N_t (sequential, no dedup).
     const bool dense = scan == ConsensusScan::exhaustive || changed_rows >= nt;
     if (dense) {
-      for (TaskIndex j = 0; j < static_cast<TaskIndex>(nt); ++j) {
-        if (!equal(j)) apply(j);
-      }
+      for (TaskIndex j = 0; j < static_cast<TaskIndex>(nt); ++j) decide_unless_equal(j);
     } else {
       // Timestamps are shift-invariant now: a row that neither side changed
       // since this neighbour's previous message gives last round's outcome,
@@ -246,7 +248,7 @@ void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Messa
       auto consider = [&](TaskIndex j) {
         if (seen[j] == serial) return;
         seen[j] = serial;
-        if (!equal(j)) apply(j);
+        decide_unless_equal(j);
       };
       for (const TaskIndex j : msg.delta) consider(j);
       for (long long e = prev_mark; e < now; ++e) consider(receiver.logged(e));

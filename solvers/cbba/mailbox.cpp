@@ -1,15 +1,17 @@
 #include "solvers/cbba/mailbox.hpp"
 
 #include <algorithm>
+#include <cassert>
 
 namespace teamtask::cbba {
 
-void init_message(const Problem& problem, AgentIndex sender, Message& msg) {
-  const auto nt = static_cast<std::size_t>(problem.num_tasks());
-  msg.sender = sender;
+void init_message(const Problem& problem, AgentState& sender, Message& msg) {
+  assert(sender.events() == 0);
+  sender.track_publication();
+  msg.sender = sender.self();
   msg.round = 0;
-  msg.z.assign(nt, kNone);
-  msg.y.assign(nt, 0.0);
+  msg.z = sender.z();
+  msg.y = sender.y();
   msg.s.assign(static_cast<std::size_t>(problem.num_agents()), 0);
   msg.delta.clear();
   msg.own.clear();
@@ -18,18 +20,19 @@ void init_message(const Problem& problem, AgentIndex sender, Message& msg) {
   msg.published_events = 0;
 }
 
-void publish(const AgentState& agent, Stamp round, Message& msg) {
+void publish(AgentState& agent, Stamp round, Message& msg) {
+  assert(agent.self() == msg.sender);
   msg.round = round;
+  // The rows changed since the previous message, in the order of their
+  // first change, unless they are back at the value that message had.
   msg.delta.clear();
-  const long long now = agent.events();
-  for (long long e = msg.published_events; e < now; ++e) {
-    const TaskIndex j = agent.logged(e);
-    const AgentIndex zj = agent.z()[j];
-    if (msg.z[j] == zj && msg.y[j] == agent.y()[j]) continue;  // already sent / changed back
-    msg.delta.push_back(j);
-    msg.z[j] = zj;
-    msg.y[j] = agent.y()[j];
+  for (const AgentState::Row& r : agent.unpublished()) {
+    const auto j = static_cast<std::size_t>(r.task);
+    if (agent.z()[j] != r.z || agent.y()[j] != r.y) msg.delta.push_back(r.task);
   }
+  agent.mark_published();
+  msg.z = agent.z();
+  msg.y = agent.y();
   std::copy(agent.s().begin(), agent.s().end(), msg.s.begin());
   msg.others_max = 0;
   for (AgentIndex a = 0; a < static_cast<AgentIndex>(msg.s.size()); ++a) {
@@ -40,7 +43,7 @@ void publish(const AgentState& agent, Stamp round, Message& msg) {
     msg.own.push_back({j, agent.y()[static_cast<std::size_t>(j)]});
   }
   msg.complete_since = agent.complete_since;
-  msg.published_events = now;
+  msg.published_events = agent.events();
 }
 
 }  // namespace teamtask::cbba

@@ -2,7 +2,10 @@
 // Consensus messages (seed 2.5): what agent k sends its neighbours in a round,
 // the (z_k, y_k, s_k) it holds at the end of that round's building phase.
 // The runner owns one outbox per agent; the sender writes it (publish), the
-// receivers read it. No agent reads another agent's AgentState.
+// receivers read it. The (z_k, y_k) rows are not copied: the message shows
+// the sender's own rows, which stay as published until the delivery phase
+// ends (the sender's writes of that phase are staged, AgentState), so no
+// receiver ever sees a row the sender changed after publishing.
 
 #include <span>
 #include <vector>
@@ -38,18 +41,21 @@ struct Message {
   Stamp others_max = 0;            ///< max of s[a] over a != sender
   std::vector<OwnBid> own;         ///< the rows with z == sender, compact
   std::vector<TaskIndex> delta;    ///< tasks whose (z, y) may differ from the previous message
-  std::vector<AgentIndex> z;       ///< [task] z_k at publication
-  std::vector<double> y;           ///< [task] y_k at publication
-  std::vector<Stamp> s;            ///< [agent] s_k at publication
+  std::span<const AgentIndex> z;   ///< [task] z_k at publication: the sender's rows (see above)
+  std::span<const double> y;       ///< [task] y_k at publication: the sender's rows
+  std::vector<Stamp> s;            ///< [agent] s_k at publication (a copy: merged while delivering)
   long long published_events = 0;  ///< sender's event clock at publication
 
   BeliefView view() const { return {z, y, s}; }
 };
 
-/// Sizes `msg` for the problem (empty beliefs).
-void init_message(const Problem& problem, AgentIndex sender, Message& msg);
+/// Sizes `msg` for the problem (empty beliefs) and makes `sender` remember
+/// what it published (AgentState::track_publication); call it before the
+/// sender's first set_belief.
+void init_message(const Problem& problem, AgentState& sender, Message& msg);
 
-/// Writes agent's current (z, y, s) into its outbox for `round`.
-void publish(const AgentState& agent, Stamp round, Message& msg);
+/// Writes agent's current (z, y, s) into its outbox for `round`. Until the
+/// agent's next set_belief outside staging, the message reads its rows.
+void publish(AgentState& agent, Stamp round, Message& msg);
 
 }  // namespace teamtask::cbba

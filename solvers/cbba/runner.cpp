@@ -54,12 +54,14 @@ struct Agent {
   long long additions = 0;      ///< tasks added by bundle building, all rounds
   long long stale_released = 0;  ///< tasks released as stale choices (release_stale), all rounds
   long long round_start = 0;    ///< event clock at the start of the current round
+  long long delivery_start = 0;  ///< event clock at the start of the current delivery phase
 };
 
-/// The consensus phase of one agent in `round`: its neighbours' messages in
-/// ascending sender id, then release (eq. 2.7-2.8).
-void consensus_phase(const net::Graph& graph, Agent& agent, const std::vector<Message>& outbox,
-                     Stamp round, const Options& options) {
+/// The delivery phase of one agent in `round`: its neighbours' messages in
+/// ascending sender id. Its writes are staged (AgentState::begin_staging):
+/// its rows stay as published until every agent has read them.
+void delivery_phase(const net::Graph& graph, Agent& agent, const std::vector<Message>& outbox,
+                    Stamp round, const Options& options) {
   AgentState& state = agent.state;
   const std::vector<AgentIndex>& neighbours = graph.neighbours(state.self());
   // Log entries older than every neighbour's mark are needed by nobody.
@@ -67,7 +69,10 @@ void consensus_phase(const net::Graph& graph, Agent& agent, const std::vector<Me
     const long long oldest = *std::min_element(agent.memory.mark.begin(), agent.memory.mark.end());
     if (oldest >= 0) state.trim_log(std::min(oldest, outbox[state.self()].published_events));
   }
-  const long long since = state.events();
+  agent.delivery_start = state.events();
+  // Scratch of this thread: one agent's delivery never spans threads.
+  thread_local AgentState::StagedRows staged;
+  state.begin_staging(staged);
   for (std::size_t slot = 0; slot < neighbours.size(); ++slot) {
     // With many agents each message is a cache miss: fetch the next ones early
     // (the header two messages ahead, the own list of the next).
@@ -76,8 +81,18 @@ void consensus_phase(const net::Graph& graph, Agent& agent, const std::vector<Me
     receive(state, agent.memory, static_cast<int>(slot), outbox[neighbours[slot]], round,
             options.scan, agent.counters);
   }
+  state.end_staging();
+}
+
+/// After every agent's delivery phase: its staged rows take effect, then
+/// release (eq. 2.7-2.8).
+void release_phase(Agent& agent, Stamp round, const Options& options) {
+  AgentState& state = agent.state;
+  state.apply_staged();
   release_outbid(state);
-  if (options.release_stale) agent.stale_released += release_stale(state, since, options.bid_warping);
+  if (options.release_stale) {
+    agent.stale_released += release_stale(state, agent.delivery_start, options.bid_warping);
+  }
   if (state.complete_since == kNever &&
       std::all_of(state.s().begin(), state.s().end(), [](Stamp x) { return x > 0; })) {
     state.complete_since = round;
@@ -107,7 +122,7 @@ Solution solve(const Problem& problem, const Options& options) {
   for (AgentIndex i = 0; i < na; ++i) {
     agents.push_back(Agent{.state = AgentState(problem, i), .memory = {}, .counters = {}});
     agents.back().memory.init(problem, graph, i);
-    init_message(problem, i, outbox[i]);
+    init_message(problem, agents.back().state, outbox[i]);
     pairs += static_cast<long long>(graph.neighbours(i).size());
   }
 
@@ -142,10 +157,14 @@ Solution solve(const Problem& problem, const Options& options) {
       bytes += sent_bytes[static_cast<std::size_t>(i)] * static_cast<long long>(graph.neighbours(i).size());
     }
     if (options.on_publish) options.on_publish(round, sent_bytes);
-    // Phase 2: message delivery and release, per receiver.
+    // Phase 2: message delivery, per receiver, then (once every message is
+    // read) release.
+    pool.parallel_for(na, [&](int i) {
+      delivery_phase(graph, agents[static_cast<std::size_t>(i)], outbox, round, options);
+    });
     pool.parallel_for(na, [&](int i) {
       Agent& agent = agents[static_cast<std::size_t>(i)];
-      consensus_phase(graph, agent, outbox, round, options);
+      release_phase(agent, round, options);
       changed[static_cast<std::size_t>(i)] = agent.state.events() != agent.round_start;
     });
     const auto moved = static_cast<int>(std::count(changed.begin(), changed.end(), char{1}));

@@ -15,6 +15,25 @@
 namespace teamtask::cbba {
 namespace {
 
+/// The delivery phase of the runner: every receiver processes its
+/// neighbours in ascending id with its writes staged, then the staged rows
+/// take effect.
+template <class Memory, class Outbox>
+void deliver(const Problem& problem, std::vector<AgentState>& agents, Memory& memory,
+             const Outbox& outbox, Stamp round, ConsensusScan scan, ConsensusCounters& counters) {
+  const net::Graph graph = net::Graph::of(problem);
+  AgentState::StagedRows staged;
+  for (AgentIndex i = 0; i < static_cast<AgentIndex>(agents.size()); ++i) {
+    const std::vector<AgentIndex>& nb = graph.neighbours(i);
+    agents[i].begin_staging(staged);
+    for (std::size_t slot = 0; slot < nb.size(); ++slot) {
+      receive(agents[i], memory[i], static_cast<int>(slot), outbox[nb[slot]], round, scan, counters);
+    }
+    agents[i].end_staging();
+  }
+  for (auto& a : agents) a.apply_staged();
+}
+
 struct Line : ::testing::Test {
   Problem problem = testing::line_problem(3, 4, {{0, 1}, {1, 2}});
   std::vector<AgentState> agents;
@@ -26,8 +45,8 @@ struct Line : ::testing::Test {
     for (AgentIndex i = 0; i < 3; ++i) {
       agents.emplace_back(problem, i);
       memory[i].init(problem, net::Graph::of(problem), i);
-      init_message(problem, i, outbox[i]);
     }
+    for (AgentIndex i = 0; i < 3; ++i) init_message(problem, agents[i], outbox[i]);
   }
   /// Publication at the end of the building phase of `round`.
   void publish_all(Stamp round) {
@@ -36,15 +55,10 @@ struct Line : ::testing::Test {
       publish(agents[i], round, outbox[i]);
     }
   }
-  /// Every receiver processes its neighbours in ascending id.
+  /// Every receiver processes its neighbours in ascending id (writes
+  /// staged until all have read, as the runner does).
   void deliver_all(Stamp round, ConsensusScan scan = ConsensusScan::exhaustive) {
-    for (AgentIndex i = 0; i < 3; ++i) {
-      const std::vector<AgentIndex> nb = net::Graph::of(problem).neighbours(i);
-      for (std::size_t slot = 0; slot < nb.size(); ++slot) {
-        receive(agents[i], memory[i], static_cast<int>(slot), outbox[nb[slot]], round, scan,
-                counters);
-      }
-    }
+    deliver(problem, agents, memory, outbox, round, scan, counters);
   }
 };
 
@@ -104,8 +118,8 @@ TEST_F(Line, SparseScanMatchesExhaustiveOnTheSameMessages) {
   for (AgentIndex i = 0; i < 3; ++i) {
     copy.emplace_back(p2, i);
     copy_memory[i].init(p2, net::Graph::of(p2), i);
-    init_message(p2, i, copy_outbox[i]);
   }
+  for (AgentIndex i = 0; i < 3; ++i) init_message(p2, copy[i], copy_outbox[i]);
   const std::array<std::array<double, 3>, 4> bids{{{5, 0, 7}, {9, 2, 0}, {0, 3, 3}, {1, 1, 1}}};
   for (TaskIndex j = 0; j < 4; ++j) {
     for (AgentIndex i = 0; i < 3; ++i) {
@@ -122,13 +136,7 @@ TEST_F(Line, SparseScanMatchesExhaustiveOnTheSameMessages) {
       copy[i].s_mut()[i] = round;
       publish(copy[i], round, copy_outbox[i]);
     }
-    for (AgentIndex i = 0; i < 3; ++i) {
-      const std::vector<AgentIndex> nb = net::Graph::of(p2).neighbours(i);
-      for (std::size_t slot = 0; slot < nb.size(); ++slot) {
-        receive(copy[i], copy_memory[i], static_cast<int>(slot), copy_outbox[nb[slot]], round,
-                ConsensusScan::sparse, counters);
-      }
-    }
+    deliver(p2, copy, copy_memory, copy_outbox, round, ConsensusScan::sparse, counters);
     for (AgentIndex i = 0; i < 3; ++i) {
       EXPECT_EQ(agents[i].z(), copy[i].z()) << "round " << round << " agent " << i;
       EXPECT_EQ(agents[i].y(), copy[i].y()) << "round " << round << " agent " << i;
@@ -159,9 +167,12 @@ TEST(SteadyStamps, EqualTheFullMergeAfterEveryMessage) {
       lazy.emplace_back(p, i);
       lit_memory[i].init(p, net::Graph::of(p), i);
       lazy_memory[i].init(p, net::Graph::of(p), i);
-      init_message(p, i, lit_outbox[i]);
-      init_message(p, i, lazy_outbox[i]);
     }
+    for (AgentIndex i = 0; i < 7; ++i) {
+      init_message(p, lit[i], lit_outbox[i]);
+      init_message(p, lazy[i], lazy_outbox[i]);
+    }
+    AgentState::StagedRows lit_staged, lazy_staged;
     ConsensusCounters counters;
     int steady_checks = 0;
     for (Stamp round = 1; round <= 14; ++round) {
@@ -172,6 +183,8 @@ TEST(SteadyStamps, EqualTheFullMergeAfterEveryMessage) {
       }
       for (AgentIndex i = 0; i < 7; ++i) {
         const std::vector<AgentIndex> nb = net::Graph::of(p).neighbours(i);
+        lit[i].begin_staging(lit_staged);
+        lazy[i].begin_staging(lazy_staged);
         for (std::size_t slot = 0; slot < nb.size(); ++slot) {
           receive(lit[i], lit_memory[i], static_cast<int>(slot), lit_outbox[nb[slot]], round,
                   ConsensusScan::exhaustive, counters);
@@ -180,8 +193,13 @@ TEST(SteadyStamps, EqualTheFullMergeAfterEveryMessage) {
           ASSERT_EQ(lit[i].s(), lazy[i].s()) << "round " << round << " agent " << i;
           if (lazy[i].complete_since <= round - 2) ++steady_checks;
         }
-        // As the runner does at the end of the consensus phase.
+        lit[i].end_staging();
+        lazy[i].end_staging();
+      }
+      // As the runner does at the end of the delivery phase.
+      for (AgentIndex i = 0; i < 7; ++i) {
         for (AgentState* a : {&lit[i], &lazy[i]}) {
+          a->apply_staged();
           if (a->complete_since == kNever &&
               std::all_of(a->s().begin(), a->s().end(), [](Stamp x) { return x > 0; })) {
             a->complete_since = round;
