@@ -78,7 +78,14 @@ void AgentState::mark_published() {
   for (const Row& r : changed_) {
     touched_[static_cast<std::size_t>(r.task) >> 6] &= ~(std::uint64_t{1} << (static_cast<unsigned>(r.task) & 63U));
   }
+  // The early rounds change many rows, the later ones few: give back what
+  // a large round left (docs/cbba.md, "Memory at 1000 x 10000").
+  const std::size_t used = changed_.size();
   changed_.clear();
+  if (changed_.capacity() > 4 * used + 64) {
+    changed_.shrink_to_fit();
+    changed_.reserve(used);
+  }
 }
 
 void AgentState::begin_staging(StagedRows& scratch) {
@@ -122,6 +129,7 @@ void AgentState::trim_log(long long e) {
   assert(drop <= log_.size());
   log_.erase(log_.begin(), log_.begin() + static_cast<std::ptrdiff_t>(drop));
   log_base_ = e;
+  if (log_.capacity() > 4 * log_.size() + 64) log_.shrink_to_fit();  // as in mark_published
 }
 
 }  // namespace teamtask::cbba

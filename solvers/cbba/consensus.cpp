@@ -97,7 +97,7 @@ Action decide(AgentIndex k, const BeliefView& sender, AgentIndex i, const Belief
 
 void ReceiverMemory::init(const Problem& /*problem*/, const net::Graph& graph, AgentIndex self) {
   mark.assign(graph.neighbours(self).size(), -1);
-  raised.assign(graph.neighbours(self).size(), {});
+  raised.init(graph.neighbours(self).size());
   floor = 0;
   floor_round = -1;
 }
@@ -108,7 +108,7 @@ void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Messa
   const AgentIndex k = msg.sender;
   const long long now = receiver.events();
   std::vector<Stamp>& s = receiver.s_mut();
-  std::vector<AgentIndex>& raised = memory.raised[static_cast<std::size_t>(slot)];
+  SlotLists& raised = memory.raised;
   // In a static network, once the receiver's stamps have been complete since
   // round - 2, the n with s_kn > s_in are those of last round (docs/cbba.md,
   // "Steady timestamps"): `raised` of this slot.
@@ -138,10 +138,11 @@ void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Messa
 #ifndef NDEBUG
       for (AgentIndex a = 0; a < static_cast<AgentIndex>(s.size()); ++a) {
         if (a == i || a == k) continue;
-        assert((msg.s[a] > s[a]) == (std::find(raised.begin(), raised.end(), a) != raised.end()));
+        const std::span<const AgentIndex> last = raised.get(slot);
+        assert((msg.s[a] > s[a]) == (std::find(last.begin(), last.end(), a) != last.end()));
       }
 #endif
-      only_k = raised.empty();
+      only_k = raised.get(slot).empty();
     } else {
       only_k = true;
       for (AgentIndex a = 0; a < static_cast<AgentIndex>(s.size()) && only_k; ++a) {
@@ -262,29 +263,31 @@ void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Messa
   // message and s_kn are both round - (a constant of i, k, n and the slot),
   // so s_kn > s_in holds for the same n as last round: only those are merged.
   if (steady) {
-    for (const AgentIndex n : raised) s[n] = std::max(s[n], msg.s[n]);
+    for (const AgentIndex n : raised.get(slot)) s[n] = std::max(s[n], msg.s[n]);
   } else if (nobody_else) {
     // What the scan below finds: every msg.s[n] <= s[n] for n != k.
-    raised.clear();
+    raised.clear(slot);
     s[k] = std::max(s[k], round);
     if (msg.s[k] > s[k]) {
       s[k] = msg.s[k];
-      raised.push_back(k);
+      raised.edit(slot).push_back(k);
     }
   } else {
     // s_ik is this round (set first: the sender's own stamp is not above
     // it, so k is not listed) and s_ii is not merged (restored after).
-    raised.clear();
+    raised.clear(slot);
+    std::vector<AgentIndex>* list = nullptr;  // created at the first raise
     const Stamp own = s[i];
     s[k] = std::max(s[k], round);
     for (AgentIndex n = 0; n < static_cast<AgentIndex>(s.size()); ++n) {
       if (!(msg.s[n] > s[n])) continue;
       s[n] = msg.s[n];
-      raised.push_back(n);
+      if (list == nullptr) list = &raised.edit(slot);
+      list->push_back(n);
     }
     if (s[i] != own) {
       s[i] = own;
-      raised.erase(std::find(raised.begin(), raised.end(), i));
+      list->erase(std::find(list->begin(), list->end(), i));
     }
   }
   s[k] = round;

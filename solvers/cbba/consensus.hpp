@@ -4,6 +4,7 @@
 // update of eq. 2.6.
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "model/problem.hpp"
@@ -49,6 +50,39 @@ Row classify(AgentIndex k, AgentIndex z_kj, AgentIndex i, AgentIndex z_ij);
 Action decide(AgentIndex k, const BeliefView& sender, AgentIndex i, const BeliefView& receiver,
               TaskIndex j);
 
+/// One list of agents per neighbour slot. A slot whose list was never
+/// filled costs 4 bytes, not an empty vector's 24 (in a full network every
+/// list stays empty, and a receiver has N_a - 1 slots).
+class SlotLists {
+ public:
+  void init(std::size_t slots) {
+    at_.assign(slots, -1);
+    lists_.clear();
+  }
+  std::span<const AgentIndex> get(int slot) const {
+    const int at = at_[static_cast<std::size_t>(slot)];
+    if (at < 0) return {};
+    return lists_[static_cast<std::size_t>(at)];
+  }
+  void clear(int slot) {
+    const int at = at_[static_cast<std::size_t>(slot)];
+    if (at >= 0) lists_[static_cast<std::size_t>(at)].clear();
+  }
+  /// The list of `slot`, created on first use (invalidates other slots' references).
+  std::vector<AgentIndex>& edit(int slot) {
+    int& at = at_[static_cast<std::size_t>(slot)];
+    if (at < 0) {
+      at = static_cast<int>(lists_.size());
+      lists_.emplace_back();
+    }
+    return lists_[static_cast<std::size_t>(at)];
+  }
+
+ private:
+  std::vector<int> at_;                          ///< [slot] index in lists_, -1: empty
+  std::vector<std::vector<AgentIndex>> lists_;
+};
+
 /// What a receiver remembers between messages to skip work (its own memory,
 /// never shared): per neighbour slot, its event clock when it began that
 /// neighbour's message in the previous round. (Which rows one message has
@@ -57,7 +91,7 @@ struct ReceiverMemory {
   std::vector<long long> mark;        ///< [neighbour slot] event clock, -1 before round 1
   /// [neighbour slot] the agents n whose stamp s_in that neighbour's message
   /// raised (s_kn > s_in) when it was last merged.
-  std::vector<std::vector<AgentIndex>> raised;
+  SlotLists raised;
   /// A lower bound of s_ia over a != i (stamps never decrease), taken at
   /// the first message of round `floor_round`.
   Stamp floor = 0;
