@@ -12,8 +12,6 @@ LazyBids::LazyBids(const Problem& problem, AgentIndex self)
     : problem_(&problem),
       self_(self),
       score0_(static_cast<std::size_t>(problem.num_tasks()), 0.0),
-      head_(static_cast<std::size_t>(problem.num_tasks()), -1),
-      heap_pos_(static_cast<std::size_t>(problem.num_tasks()), -1),
       flags_(static_cast<std::size_t>(problem.num_tasks()), 0) {}
 
 namespace {
@@ -73,7 +71,7 @@ void LazyBids::start(const scoring::PathState& path) {
     score0_[j] = ins.marginal;
     set(j, kStatic);
     if (is_ceiling(*problem_, j, ins)) set(j, kCeiling);
-    sorted.push_back({ins.marginal, j});
+    sorted.push_back({ins.marginal, j, -1});
   }
   order_.resize(sorted.size());
   if (sorted.size() < kRadixMin) {
@@ -110,10 +108,10 @@ LazyBids::Entry LazyBids::top() {
   while (cursor_ < order_.size() && !has(order_[cursor_], kStatic)) ++cursor_;
   if (cursor_ < order_.size()) {
     const TaskIndex j = order_[cursor_];
-    const Entry front{score0_[j], j};
+    const Entry front{score0_[j], j, -1};
     if (heap_.empty() || ahead(front, heap_.front())) return front;
   }
-  if (heap_.empty()) return {0.0, kNone};
+  if (heap_.empty()) return {0.0, kNone, -1};
   return heap_.front();
 }
 
@@ -132,8 +130,10 @@ void LazyBids::push_record(TaskIndex j, int depth, const scoring::Insertion& ins
                             .task = j,
                             .position = alive ? ins.position : kNone,
                             .depth = depth,
-                            .prev = head_[j]});
-  head_[j] = static_cast<int>(records_.size()) - 1;
+                            .prev = -1});
+  Slot& slot = slots_[static_cast<std::size_t>(slot_of(j))];
+  records_.back().prev = slot.head;
+  slot.head = static_cast<int>(records_.size()) - 1;
 }
 
 void LazyBids::refresh(TaskIndex j, const scoring::PathState& path) {
@@ -150,10 +150,10 @@ void LazyBids::refresh(TaskIndex j, const scoring::PathState& path) {
     heap_push(j);
     return;
   }
-  const int n = heap_pos_[j];
-  heap_[static_cast<std::size_t>(n)].score = r.score;
-  sift_up(n);
-  sift_down(heap_pos_[j]);
+  const Slot& slot = slots_[static_cast<std::size_t>(find_slot(j))];
+  heap_[static_cast<std::size_t>(slot.heap_pos)].score = r.score;
+  sift_up(slot.heap_pos);
+  sift_down(slot.heap_pos);
 }
 
 bool LazyBids::winnable(TaskIndex j, double c, std::span<const AgentIndex> z,
@@ -279,8 +279,9 @@ void LazyBids::truncate(int n, std::span<const TaskIndex> released) {
   // prefixes that no longer exist) are exactly its tail.
   while (!records_.empty() && records_.back().depth > n) {
     const TaskIndex j = records_.back().task;
-    head_[j] = records_.back().prev;
+    slots_[static_cast<std::size_t>(find_slot(j))].head = records_.back().prev;
     records_.pop_back();
+    release_slot(j);
     restore(j);
   }
   for (const TaskIndex j : released) restore(j);
@@ -293,7 +294,7 @@ void LazyBids::restore(TaskIndex j) {
   if (has(j, kPending)) return;  // decided by the next select(), with this bound
   clear(j, kParked);       // a larger bound: decided again
   if (has(j, kStatic)) return;  // keyed by its depth-0 value already
-  const int n = heap_pos_[j];
+  const int n = has(j, kSlot) ? slots_[static_cast<std::size_t>(find_slot(j))].heap_pos : -1;
   if (n < 0) {
     heap_push(j);
     return;
@@ -305,11 +306,54 @@ void LazyBids::restore(TaskIndex j) {
 void LazyBids::history(TaskIndex j, std::vector<Record>& out) const {
   out.clear();
   if (!(score0_[j] > 0.0)) return;  // never a candidate
-  for (int r = head_[j]; r >= 0; r = records_[static_cast<std::size_t>(r)].prev) {
+  for (int r = has(j, kSlot) ? slots_[static_cast<std::size_t>(find_slot(j))].head : -1; r >= 0; r = records_[static_cast<std::size_t>(r)].prev) {
     out.push_back(records_[static_cast<std::size_t>(r)]);
   }
   out.push_back(Record{.score = score0_[j], .task = j, .position = 0, .depth = 0, .prev = -1});
   for (std::size_t a = 0, b = out.size(); a + 1 < b; ++a, --b) std::swap(out[a], out[b - 1]);
+}
+
+int LazyBids::slot_of(TaskIndex j) {
+  if (has(j, kSlot)) return find_slot(j);
+  if (2 * (slots_used_ + 1) > slots_.size()) {
+    // Grow to keep the table at most half full; heap entries name their slots.
+    std::vector<Slot> old(std::max<std::size_t>(16, 2 * slots_.size()));
+    old.swap(slots_);
+    const std::size_t mask = slots_.size() - 1;
+    for (const Slot& e : old) {
+      if (e.task == kNone) continue;
+      std::size_t n = slot_hash(e.task) & mask;
+      while (slots_[n].task != kNone) n = (n + 1) & mask;
+      slots_[n] = e;
+    }
+    for (Entry& e : heap_) e.slot = find_slot(e.task);
+  }
+  const std::size_t mask = slots_.size() - 1;
+  std::size_t n = slot_hash(j) & mask;
+  while (slots_[n].task != kNone) n = (n + 1) & mask;
+  slots_[n] = Slot{.task = j, .head = -1, .heap_pos = -1};
+  ++slots_used_;
+  set(j, kSlot);
+  return static_cast<int>(n);
+}
+
+void LazyBids::release_slot(TaskIndex j) {
+  std::size_t hole = static_cast<std::size_t>(find_slot(j));
+  if (slots_[hole].head >= 0 || slots_[hole].heap_pos >= 0) return;
+  // Backward-shift deletion (linear probing, Knuth TAOCP vol. 3, 6.4
+  // Algorithm R): every later slot of the run that may sit in the hole moves
+  // there, so lookups never meet a gap before their task.
+  const std::size_t mask = slots_.size() - 1;
+  for (std::size_t n = (hole + 1) & mask; slots_[n].task != kNone; n = (n + 1) & mask) {
+    const std::size_t home = slot_hash(slots_[n].task) & mask;
+    if (((n - home) & mask) < ((n - hole) & mask)) continue;  // its home lies after the hole
+    slots_[hole] = slots_[n];
+    if (slots_[hole].heap_pos >= 0) heap_[static_cast<std::size_t>(slots_[hole].heap_pos)].slot = static_cast<int>(hole);
+    hole = n;
+  }
+  slots_[hole] = Slot{};
+  --slots_used_;
+  clear(j, kSlot);
 }
 
 // --- indexed binary max-heap ---------------------------------------------
@@ -340,21 +384,25 @@ void LazyBids::sift_down(int n) {
 }
 
 void LazyBids::heap_push(TaskIndex j) {
-  heap_.push_back({head(j).score, j});
-  heap_pos_[j] = static_cast<int>(heap_.size()) - 1;
+  const int slot = slot_of(j);
+  heap_.push_back({head(j).score, j, slot});
+  slots_[static_cast<std::size_t>(slot)].heap_pos = static_cast<int>(heap_.size()) - 1;
   sift_up(static_cast<int>(heap_.size()) - 1);
 }
 
 void LazyBids::heap_remove(TaskIndex j) {
-  const int n = heap_pos_[j];
+  Slot& slot = slots_[static_cast<std::size_t>(find_slot(j))];
+  const int n = slot.heap_pos;
   assert(n >= 0);
-  heap_pos_[j] = -1;
+  slot.heap_pos = -1;
   const Entry last = heap_.back();
   heap_.pop_back();
-  if (n == static_cast<int>(heap_.size())) return;
-  place(n, last);
-  sift_up(n);
-  sift_down(heap_pos_[last.task]);
+  if (n != static_cast<int>(heap_.size())) {
+    place(n, last);
+    sift_up(n);
+    sift_down(slots_[static_cast<std::size_t>(last.slot)].heap_pos);
+  }
+  release_slot(j);
 }
 
 }  // namespace teamtask::cbba

@@ -46,6 +46,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -124,6 +125,7 @@ class LazyBids {
   struct Entry {
     double score;
     TaskIndex task;
+    int slot = -1;  ///< heap entries: the task's slot (slots_); unused elsewhere
   };
   static bool ahead(const Entry& a, const Entry& b) {
     return a.score > b.score || (a.score == b.score && a.task < b.task);
@@ -135,14 +137,39 @@ class LazyBids {
     kCeiling = 4,   ///< score0_ is a bit-exact upper bound of c_ij at every depth
     kStatic = 8,    ///< a candidate in order_ (at or after cursor_), keyed by score0_
     kPending = 16,  ///< unparked, in pending_: select() decides it first (heap or parked again)
+    kSlot = 32,     ///< has a slot in slots_ (arena records or a heap place)
   };
   bool has(TaskIndex j, Flag f) const { return (flags_[j] & f) != 0; }
   void set(TaskIndex j, Flag f) { flags_[j] = static_cast<unsigned char>(flags_[j] | f); }
   void clear(TaskIndex j, Flag f) { flags_[j] = static_cast<unsigned char>(flags_[j] & ~f); }
   /// Task j's newest record (j a candidate: score0_[j] > 0).
   Record head(TaskIndex j) const {
-    if (head_[j] < 0) return Record{.score = score0_[j], .task = j, .position = 0, .depth = 0, .prev = -1};
-    return records_[static_cast<std::size_t>(head_[j])];
+    const int h = has(j, kSlot) ? slots_[static_cast<std::size_t>(find_slot(j))].head : -1;
+    if (h < 0) return Record{.score = score0_[j], .task = j, .position = 0, .depth = 0, .prev = -1};
+    return records_[static_cast<std::size_t>(h)];
+  }
+  /// The per-task links that only re-keyed tasks need, in a small
+  /// open-addressing table instead of two arrays over every task (docs/cbba.md,
+  /// "Memory at 1000 x 10000"): most candidates never leave the sorted array.
+  struct Slot {
+    TaskIndex task = kNone;  ///< kNone: free
+    int head = -1;           ///< newest arena record, -1: only the depth-0 one
+    int heap_pos = -1;       ///< index in heap_, -1 when not in it
+  };
+  /// The slot of task j (j has one: kSlot).
+  int find_slot(TaskIndex j) const {
+    const std::size_t mask = slots_.size() - 1;
+    std::size_t n = slot_hash(j) & mask;
+    while (slots_[n].task != j) n = (n + 1) & mask;
+    return static_cast<int>(n);
+  }
+  /// The slot of task j, created when it has none (may move every slot).
+  int slot_of(TaskIndex j);
+  /// Frees task j's slot when it links nothing (no record, not in the heap);
+  /// may move other slots.
+  void release_slot(TaskIndex j);
+  static std::size_t slot_hash(TaskIndex j) {
+    return (static_cast<std::uint32_t>(j) * 2654435761U) >> 7;  // Knuth's multiplicative hash
   }
   /// The best candidate by (key desc, task asc); task kNone when there is none.
   Entry top();
@@ -179,7 +206,7 @@ class LazyBids {
   /// Puts e at heap node n (inline: every sift step calls it).
   void place(int n, const Entry& e) {
     heap_[static_cast<std::size_t>(n)] = e;
-    heap_pos_[e.task] = n;
+    slots_[static_cast<std::size_t>(e.slot)].heap_pos = n;
   }
 
   const Problem* problem_;
@@ -188,11 +215,11 @@ class LazyBids {
   long long evaluations_ = 0;
   std::vector<double> score0_;      ///< [task] c_ij on the empty path, 0: never a candidate
   std::vector<Record> records_;     ///< arena of the records at depth >= 1, depths non-decreasing
-  std::vector<int> head_;           ///< [task] newest arena record, -1: only the depth-0 one
   std::vector<TaskIndex> order_;    ///< depth-0 candidates by (score0_ desc, task asc)
   std::size_t cursor_ = 0;          ///< no static candidate lies before order_[cursor_]
   std::vector<Entry> heap_;         ///< the other candidates, max-heap by (key desc, task asc)
-  std::vector<int> heap_pos_;       ///< [task] index in heap_, -1 when not in it
+  std::vector<Slot> slots_;         ///< the tasks with kSlot, open addressing (size a power of 2)
+  std::size_t slots_used_ = 0;
   std::vector<unsigned char> flags_;    ///< [task] Flag bits
   std::vector<TaskIndex> parked_list_;  ///< tasks parked under a bid cap (some unparked since)
   std::vector<TaskIndex> pending_;      ///< unparked since the last select() (kPending)
