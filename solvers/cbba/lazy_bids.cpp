@@ -106,6 +106,13 @@ void LazyBids::sort_by_key(const std::vector<Entry>& entries, std::vector<TaskIn
 
 LazyBids::Entry LazyBids::top() {
   while (cursor_ < order_.size() && !has(order_[cursor_], kStatic)) ++cursor_;
+  if (cursor_ >= 1024 && 2 * cursor_ >= order_.size()) {
+    // Nothing before the cursor is read again: give its memory back
+    // (docs/cbba.md, "Memory at 1000 x 10000").
+    order_.erase(order_.begin(), order_.begin() + static_cast<std::ptrdiff_t>(cursor_));
+    order_.shrink_to_fit();
+    cursor_ = 0;
+  }
   if (cursor_ < order_.size()) {
     const TaskIndex j = order_[cursor_];
     const Entry front{score0_[j], j, -1};
@@ -315,8 +322,8 @@ void LazyBids::history(TaskIndex j, std::vector<Record>& out) const {
 
 int LazyBids::slot_of(TaskIndex j) {
   if (has(j, kSlot)) return find_slot(j);
-  if (2 * (slots_used_ + 1) > slots_.size()) {
-    // Grow to keep the table at most half full; heap entries name their slots.
+  if (4 * (slots_used_ + 1) > 3 * slots_.size()) {
+    // Grow to keep the table at most 3/4 full; heap entries name their slots.
     std::vector<Slot> old(std::max<std::size_t>(16, 2 * slots_.size()));
     old.swap(slots_);
     const std::size_t mask = slots_.size() - 1;

@@ -31,6 +31,8 @@ void publish(AgentState& agent, Stamp round, Message& msg) {
     if (agent.z()[j] != r.z || agent.y()[j] != r.y) msg.delta.push_back(r.task);
   }
   agent.mark_published();
+  // As AgentState::mark_published: the early rounds' long lists are not kept.
+  if (msg.delta.capacity() > 4 * msg.delta.size() + 64) msg.delta.shrink_to_fit();
   msg.z = agent.z();
   msg.y = agent.y();
   std::copy(agent.s().begin(), agent.s().end(), msg.s.begin());
