@@ -3,7 +3,6 @@
 #include <bit>
 #include <cassert>
 #include <cstdint>
-#include <limits>
 
 #include "solvers/cbba/bid_rule.hpp"
 
@@ -12,8 +11,7 @@ namespace teamtask::cbba {
 LazyBids::LazyBids(const Problem& problem, AgentIndex self)
     : problem_(&problem),
       self_(self),
-      bound0_(static_cast<std::size_t>(problem.num_tasks()), 0.0F),
-      empty_(problem, self),
+      score0_(static_cast<std::size_t>(problem.num_tasks()), 0.0),
       flags_(static_cast<std::size_t>(problem.num_tasks()), 0) {}
 
 namespace {
@@ -47,14 +45,6 @@ void sort_by_key_impl(std::vector<std::uint64_t>& keys, std::vector<TaskIndex>& 
   }
 }
 
-/// The smallest float >= c (c > 0): a 4-byte upper bound of c.
-float rounded_up(double c) {
-  if (!(c <= static_cast<double>(std::numeric_limits<float>::max()))) return std::numeric_limits<float>::infinity();
-  float f = static_cast<float>(c);
-  if (static_cast<double>(f) < c) f = std::nextafter(f, std::numeric_limits<float>::infinity());
-  return f;
-}
-
 /// Is `ins`, task j's insertion into the empty path, the highest c_ij any
 /// path can give j (lazy_bids.hpp, "The ceiling")? An exponential reward
 /// with discount >= 0 and value >= 0, started at the window's start.
@@ -70,7 +60,6 @@ bool is_ceiling(const Problem& problem, TaskIndex j, const scoring::Insertion& i
 void LazyBids::start(const scoring::PathState& path) {
   assert(!started_ && path.size() == 0);
   started_ = true;
-  empty_ = path;  // the same path (timing rule included): score0() repeats these evaluations
   // The depth-0 keys, sorted once (scratch of this thread: start() never spans threads).
   thread_local std::vector<Entry> sorted;
   sorted.clear();
@@ -79,12 +68,9 @@ void LazyBids::start(const scoring::PathState& path) {
     const scoring::Insertion ins = path.gap_insertion(j, 0);  // the only gap
     ++evaluations_;
     if (!ins.feasible() || !(ins.marginal > 0.0)) continue;  // never a candidate
-    bound0_[j] = rounded_up(ins.marginal);
+    score0_[j] = ins.marginal;
     set(j, kStatic);
-    if (is_ceiling(*problem_, j, ins)) {
-      set(j, kCeiling);
-      set(j, kHeadAtCeiling);
-    }
+    if (is_ceiling(*problem_, j, ins)) set(j, kCeiling);
     sorted.push_back({ins.marginal, j, -1});
   }
   order_.resize(sorted.size());
@@ -113,7 +99,7 @@ void LazyBids::sort_by_key(const std::vector<Entry>& entries, std::vector<TaskIn
   sort_by_key_impl(keys, out, keys2, tasks2);
 #ifndef NDEBUG
   for (std::size_t n = 1; n < size; ++n) {
-    assert(ahead({score0(out[n - 1]), out[n - 1]}, {score0(out[n]), out[n]}));
+    assert(ahead({score0_[out[n - 1]], out[n - 1]}, {score0_[out[n]], out[n]}));
   }
 #endif
 }
@@ -126,15 +112,10 @@ LazyBids::Entry LazyBids::top() {
     order_.erase(order_.begin(), order_.begin() + static_cast<std::ptrdiff_t>(cursor_));
     order_.shrink_to_fit();
     cursor_ = 0;
-    front_at_ = static_cast<std::size_t>(-1);
   }
   if (cursor_ < order_.size()) {
     const TaskIndex j = order_[cursor_];
-    if (front_at_ != cursor_) {  // a new front: its exact key once
-      front_score_ = score0(j);
-      front_at_ = cursor_;
-    }
-    const Entry front{front_score_, j, -1};
+    const Entry front{score0_[j], j, -1};
     if (heap_.empty() || ahead(front, heap_.front())) return front;
   }
   if (heap_.empty()) return {0.0, kNone, -1};
@@ -160,7 +141,6 @@ void LazyBids::push_record(TaskIndex j, int depth, const scoring::Insertion& ins
   Slot& slot = slots_[static_cast<std::size_t>(slot_of(j))];
   records_.back().prev = slot.head;
   slot.head = static_cast<int>(records_.size()) - 1;
-  update_head_at_ceiling(j);
 }
 
 void LazyBids::refresh(TaskIndex j, const scoring::PathState& path) {
@@ -174,7 +154,7 @@ void LazyBids::refresh(TaskIndex j, const scoring::PathState& path) {
   }
   if (has(j, kStatic)) {
     clear(j, kStatic);  // its key moved: from the sorted array to the heap
-    heap_push(j, r.score);
+    heap_push(j);
     return;
   }
   const Slot& slot = slots_[static_cast<std::size_t>(find_slot(j))];
@@ -198,22 +178,15 @@ TaskIndex LazyBids::uncertain_below(const Entry& top, int depth, std::span<const
   // exact yet, not its ceiling (it then cannot pass top: see above) and
   // could be winnable needs a look (usually none).
   auto uncertain = [&](TaskIndex j, double key) {
-    return head_depth(j) != depth && !at_ceiling(j) && winnable(j, key, z, y, rule);
+    return head(j).depth != depth && !at_ceiling(j, key) && winnable(j, key, z, y, rule);
   };
   // The static candidates, in key order (the whole array is sorted by
-  // score0(), static or not, and so by bound0_): stop at the first beyond
-  // the slack. A static candidate's newest record is its depth-0 one. The
-  // float bound rules out most without the exact key; an exact key beyond
-  // the slack ends the scan (every later one is at most it).
+  // score0_, static or not): stop at the first beyond the slack.
   for (std::size_t n = cursor_; n < order_.size(); ++n) {
     const TaskIndex j = order_[n];
+    if (!may_exceed(score0_[j], top.score)) break;
     if (!has(j, kStatic) || j == top.task) continue;
-    const double bound = bound0_[j];
-    if (!may_exceed(bound, top.score)) break;
-    if (depth == 0 || at_ceiling(j) || !winnable(j, bound, z, y, rule)) continue;
-    const double key = n == front_at_ ? front_score_ : score0(j);
-    if (!may_exceed(key, top.score)) break;
-    if (winnable(j, key, z, y, rule)) return j;
+    if (uncertain(j, score0_[j])) return j;
   }
   // The heap: a node beyond the slack hides its subtree.
   stack_.clear();
@@ -224,7 +197,7 @@ TaskIndex LazyBids::uncertain_below(const Entry& top, int depth, std::span<const
     stack_.pop_back();
     const Entry& e = heap_[static_cast<std::size_t>(n)];
     if (!may_exceed(e.score, top.score)) continue;  // nor anything below it
-    if (e.task != top.task && uncertain(e.task, e.score)) return e.task;  // key = newest record
+    if (e.task != top.task && uncertain(e.task, e.score)) return e.task;
     for (int c = 2 * n + 1; c <= 2 * n + 2 && c < size; ++c) stack_.push_back(c);
   }
   return kNone;
@@ -237,10 +210,7 @@ LazyBids::Pick LazyBids::select(const scoring::PathState& path, std::span<const 
   while (true) {
     const Entry best = top();
     if (best.task == kNone) break;
-    // A static front's key is its exact depth-0 record (top() has it).
-    const Record r = has(best.task, kStatic)
-                         ? Record{.score = best.score, .task = best.task, .position = 0, .depth = 0, .prev = -1}
-                         : head(best.task);
+    const Record r = head(best.task);
     if (!winnable(best.task, r.score, z, y, rule)) {
       // Stays not winnable while its belief and bound stay (the bound only
       // falls between truncations) and the cap does not rise (deeper
@@ -295,11 +265,8 @@ void LazyBids::decide_pending(std::span<const AgentIndex> z, std::span<const dou
   for (const TaskIndex j : pending_) {
     if (!has(j, kPending)) continue;
     clear(j, kPending);
-    // The float bound first (most are not winnable by it), then the key.
-    const bool exact_needed = head_index(j) < 0;
-    const double key = (!exact_needed || winnable(j, bound0_[j], z, y, rule)) ? head(j).score : 0.0;
-    if (key > 0.0 && winnable(j, key, z, y, rule)) {
-      heap_push(j, key);
+    if (winnable(j, head(j).score, z, y, rule)) {
+      heap_push(j);
     } else {
       mark_parked(j, rule.capped);
     }
@@ -321,7 +288,6 @@ void LazyBids::truncate(int n, std::span<const TaskIndex> released) {
     const TaskIndex j = records_.back().task;
     slots_[static_cast<std::size_t>(find_slot(j))].head = records_.back().prev;
     records_.pop_back();
-    update_head_at_ceiling(j);
     release_slot(j);
     restore(j);
   }
@@ -329,29 +295,28 @@ void LazyBids::truncate(int n, std::span<const TaskIndex> released) {
 }
 
 void LazyBids::restore(TaskIndex j) {
-  if (has(j, kInBundle) || !(bound0_[j] > 0.0F)) return;
-  const int h = head_index(j);
-  if (h >= 0 && !records_[static_cast<std::size_t>(h)].alive()) return;  // dead for this prefix too (was never put back)
+  if (has(j, kInBundle) || !(score0_[j] > 0.0)) return;
+  const Record h = head(j);
+  if (!h.alive()) return;  // dead for this prefix too (was never put back)
   if (has(j, kPending)) return;  // decided by the next select(), with this bound
   clear(j, kParked);       // a larger bound: decided again
   if (has(j, kStatic)) return;  // keyed by its depth-0 value already
-  const double key = h >= 0 ? records_[static_cast<std::size_t>(h)].score : score0(j);
   const int n = has(j, kSlot) ? slots_[static_cast<std::size_t>(find_slot(j))].heap_pos : -1;
   if (n < 0) {
-    heap_push(j, key);
+    heap_push(j);
     return;
   }
-  heap_[static_cast<std::size_t>(n)].score = key;  // an older, larger bound
+  heap_[static_cast<std::size_t>(n)].score = h.score;  // an older, larger bound
   sift_up(n);
 }
 
 void LazyBids::history(TaskIndex j, std::vector<Record>& out) const {
   out.clear();
-  if (!(bound0_[j] > 0.0F)) return;  // never a candidate
+  if (!(score0_[j] > 0.0)) return;  // never a candidate
   for (int r = has(j, kSlot) ? slots_[static_cast<std::size_t>(find_slot(j))].head : -1; r >= 0; r = records_[static_cast<std::size_t>(r)].prev) {
     out.push_back(records_[static_cast<std::size_t>(r)]);
   }
-  out.push_back(Record{.score = score0(j), .task = j, .position = 0, .depth = 0, .prev = -1});
+  out.push_back(Record{.score = score0_[j], .task = j, .position = 0, .depth = 0, .prev = -1});
   for (std::size_t a = 0, b = out.size(); a + 1 < b; ++a, --b) std::swap(out[a], out[b - 1]);
 }
 
@@ -377,18 +342,6 @@ int LazyBids::slot_of(TaskIndex j) {
   ++slots_used_;
   set(j, kSlot);
   return static_cast<int>(n);
-}
-
-void LazyBids::update_head_at_ceiling(TaskIndex j) {
-  if (!has(j, kCeiling)) return;
-  const int h = head_index(j);
-  const bool at = h < 0 || (records_[static_cast<std::size_t>(h)].alive() &&
-                            records_[static_cast<std::size_t>(h)].score == score0(j));
-  if (at) {
-    set(j, kHeadAtCeiling);
-  } else {
-    clear(j, kHeadAtCeiling);
-  }
 }
 
 void LazyBids::release_slot(TaskIndex j) {
@@ -437,10 +390,9 @@ void LazyBids::sift_down(int n) {
   place(n, e);
 }
 
-void LazyBids::heap_push(TaskIndex j, double key) {
-  assert(key == head(j).score);
+void LazyBids::heap_push(TaskIndex j) {
   const int slot = slot_of(j);
-  heap_.push_back({key, j, slot});
+  heap_.push_back({head(j).score, j, slot});
   slots_[static_cast<std::size_t>(slot)].heap_pos = static_cast<int>(heap_.size()) - 1;
   sift_up(static_cast<int>(heap_.size()) - 1);
 }

@@ -111,13 +111,8 @@ class LazyBids {
   /// The bundle was truncated to length n; `released` are the tasks that left it.
   void truncate(int n, std::span<const TaskIndex> released);
 
-  /// An upper bound of c_ij of task j on the empty path, so at every depth
-  /// (0: never a candidate): the value rounded up to a float.
-  double bound0(TaskIndex j) const { return bound0_[j]; }
-  /// c_ij of task j on the empty path, exactly (j a candidate): evaluated
-  /// again, bit for bit the value of start() (docs/cbba.md, "Memory at
-  /// 1000 x 10000"); not counted in evaluations().
-  double score0(TaskIndex j) const { return empty_.gap_insertion(j, 0).marginal; }
+  /// c_ij of task j on the empty path, a bound at every depth (0: never a candidate).
+  double bound0(TaskIndex j) const { return score0_[j]; }
   /// The records of task j, oldest (depth 0) first, into `out` (cleared).
   void history(TaskIndex j, std::vector<Record>& out) const;
   /// Depth of the newest record (0: only the depth-0 values): every record
@@ -139,32 +134,20 @@ class LazyBids {
   enum Flag : unsigned char {
     kInBundle = 1,  ///< in the bundle
     kParked = 2,    ///< alive, not in the bundle, known not winnable
-    kCeiling = 4,   ///< score0() is a bit-exact upper bound of c_ij at every depth
-    kStatic = 8,    ///< a candidate in order_ (at or after cursor_), keyed by score0()
+    kCeiling = 4,   ///< score0_ is a bit-exact upper bound of c_ij at every depth
+    kStatic = 8,    ///< a candidate in order_ (at or after cursor_), keyed by score0_
     kPending = 16,  ///< unparked, in pending_: select() decides it first (heap or parked again)
     kSlot = 32,     ///< has a slot in slots_ (arena records or a heap place)
-    kHeadAtCeiling = 64,  ///< kCeiling and the newest record's c_ij is score0() (the key is the ceiling)
   };
   bool has(TaskIndex j, Flag f) const { return (flags_[j] & f) != 0; }
   void set(TaskIndex j, Flag f) { flags_[j] = static_cast<unsigned char>(flags_[j] | f); }
   void clear(TaskIndex j, Flag f) { flags_[j] = static_cast<unsigned char>(flags_[j] & ~f); }
-  /// Index of task j's newest arena record, -1: only the depth-0 one.
-  int head_index(TaskIndex j) const {
-    return has(j, kSlot) ? slots_[static_cast<std::size_t>(find_slot(j))].head : -1;
-  }
-  /// Task j's newest record (j a candidate: bound0_[j] > 0).
+  /// Task j's newest record (j a candidate: score0_[j] > 0).
   Record head(TaskIndex j) const {
-    const int h = head_index(j);
-    if (h < 0) return Record{.score = score0(j), .task = j, .position = 0, .depth = 0, .prev = -1};
+    const int h = has(j, kSlot) ? slots_[static_cast<std::size_t>(find_slot(j))].head : -1;
+    if (h < 0) return Record{.score = score0_[j], .task = j, .position = 0, .depth = 0, .prev = -1};
     return records_[static_cast<std::size_t>(h)];
   }
-  /// The depth of task j's newest record.
-  int head_depth(TaskIndex j) const {
-    const int h = head_index(j);
-    return h < 0 ? 0 : records_[static_cast<std::size_t>(h)].depth;
-  }
-  /// Sets kHeadAtCeiling for a kCeiling task after its newest record changed.
-  void update_head_at_ceiling(TaskIndex j);
   /// The per-task links that only re-keyed tasks need, in a small
   /// open-addressing table instead of two arrays over every task (docs/cbba.md,
   /// "Memory at 1000 x 10000"): most candidates never leave the sorted array.
@@ -208,17 +191,15 @@ class LazyBids {
   void unpark(TaskIndex j);
   /// Decides every pending task: to the heap if its bound is winnable, else parked again.
   void decide_pending(std::span<const AgentIndex> z, std::span<const double> y, const BidRule& rule);
-  /// Is the key of candidate j (its newest record's c_ij) its ceiling (no
-  /// c_ij of j can exceed it)?
-  bool at_ceiling(TaskIndex j) const { return has(j, kHeadAtCeiling); }
+  /// Is the key `bound` of candidate j its ceiling (no c_ij of j can exceed it)?
+  bool at_ceiling(TaskIndex j, double bound) const { return has(j, kCeiling) && bound == score0_[j]; }
   /// A candidate that must be refreshed before `top` is certain, kNone if none.
   TaskIndex uncertain_below(const Entry& top, int depth, std::span<const AgentIndex> z,
                             std::span<const double> y, const BidRule& rule);
   bool winnable(TaskIndex j, double c, std::span<const AgentIndex> z, std::span<const double> y,
                 const BidRule& rule) const;
 
-  /// Puts candidate j in the heap with its key (its newest record's c_ij).
-  void heap_push(TaskIndex j, double key);
+  void heap_push(TaskIndex j);
   void heap_remove(TaskIndex j);
   void sift_up(int n);
   void sift_down(int n);
@@ -232,14 +213,9 @@ class LazyBids {
   AgentIndex self_;
   bool started_ = false;
   long long evaluations_ = 0;
-  /// [task] c_ij on the empty path rounded up to a float (0: never a
-  /// candidate): an upper bound, 4 bytes; the exact value is score0().
-  std::vector<float> bound0_;
-  scoring::PathState empty_;        ///< the empty path of start(), for score0()
-  std::size_t front_at_ = static_cast<std::size_t>(-1);  ///< order_ index whose score0() is front_score_
-  double front_score_ = 0.0;
+  std::vector<double> score0_;      ///< [task] c_ij on the empty path, 0: never a candidate
   std::vector<Record> records_;     ///< arena of the records at depth >= 1, depths non-decreasing
-  std::vector<TaskIndex> order_;    ///< depth-0 candidates by (score0() desc, task asc)
+  std::vector<TaskIndex> order_;    ///< depth-0 candidates by (score0_ desc, task asc)
   std::size_t cursor_ = 0;          ///< no static candidate lies before order_[cursor_]
   std::vector<Entry> heap_;         ///< the other candidates, max-heap by (key desc, task asc)
   std::vector<Slot> slots_;         ///< the tasks with kSlot, open addressing (size a power of 2)

@@ -85,13 +85,9 @@ int first_stale_lazily(AgentState& agent, long long since, bool bid_warping) {
     const double yj = agent.y()[j];
     // Its largest bound does not win (the usual case: another agent's
     // higher bid just arrived): no depth can make it the pick.
-    // bound0 (a float) is at least the exact c_ij on the empty path, which
-    // is history's first record.
-    const double bound = bids.bound0(j);
-    if (!(bound > 0.0 && beats(bound, i, yj, zj))) continue;
+    const double top = bids.bound0(j);
+    if (!(top > 0.0 && beats(top, i, yj, zj))) continue;
     bids.history(j, history);
-    const double top = history.front().score;
-    if (!beats(top, i, yj, zj)) continue;
     std::size_t r = 0;
     for (int n = 0; n < first_stale && !history.empty(); ++n) {
       while (r + 1 < history.size() && history[r + 1].depth <= n) ++r;
