@@ -5,6 +5,7 @@
 // itself (through bundle.cpp, consensus.cpp, release.cpp) touches it; the
 // runner moves Messages between agents and never reads another's state.
 
+#include <cassert>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -75,7 +76,7 @@ class AgentState {
   /// log and keeps the per-winner index. Every write of z or y goes through
   /// here; while staging, the write goes to the staged rows (below).
   /// Inline: consensus calls it for every adopted row.
-  void set_belief(TaskIndex j, AgentIndex winner, double bid) {
+  [[gnu::always_inline]] void set_belief(TaskIndex j, AgentIndex winner, double bid) {
     if (staged_z_ != nullptr) {
       stage_belief(j, winner, bid);
       return;
@@ -134,6 +135,25 @@ class AgentState {
   Belief belief(TaskIndex j) const {
     if (staged_z_ != nullptr && touched(j)) return {staged_z_[j], staged_y_[j]};
     return {z_[j], y_[j]};
+  }
+  /// belief(j) while staging (consensus.cpp: every row it reads).
+  [[gnu::always_inline]] Belief staged_belief(TaskIndex j) const {
+    assert(staged_z_ != nullptr);
+    if (touched(j)) return {staged_z_[j], staged_y_[j]};
+    return {z_[j], y_[j]};
+  }
+  /// set_belief while staging (inline: consensus adopts rows through it).
+  [[gnu::always_inline]] void stage_belief(TaskIndex j, AgentIndex winner, double bid) {
+    assert(staged_z_ != nullptr);
+    const bool staged = touched(j);
+    const AgentIndex zj = staged ? staged_z_[j] : z_[j];
+    if (zj == winner && (staged ? staged_y_[j] : y_[j]) == bid) return;
+    if (!staged) remember(j, kNone, 0.0);  // the value is filled in by end_staging()
+    if (zj != winner) won_.move(j, zj, winner);
+    staged_z_[j] = winner;
+    staged_y_[j] = bid;
+    log_.push_back(j);
+    if (lazy_bids) lazy_bids->belief_changed(j);
   }
 
   /// Appends j to the bundle and inserts it into the path (eq. 2.5); the
@@ -202,18 +222,6 @@ class AgentState {
   void remember(TaskIndex j, AgentIndex z, double y) {
     touched_[static_cast<std::size_t>(j) >> 6] |= std::uint64_t{1} << (static_cast<unsigned>(j) & 63U);
     changed_.push_back({j, z, y});
-  }
-  /// set_belief while staging (inline: consensus adopts rows through it).
-  void stage_belief(TaskIndex j, AgentIndex winner, double bid) {
-    const bool staged = touched(j);
-    const AgentIndex zj = staged ? staged_z_[j] : z_[j];
-    if (zj == winner && (staged ? staged_y_[j] : y_[j]) == bid) return;
-    if (!staged) remember(j, kNone, 0.0);  // the value is filled in by end_staging()
-    if (zj != winner) won_.move(j, zj, winner);
-    staged_z_[j] = winner;
-    staged_y_[j] = bid;
-    log_.push_back(j);
-    if (lazy_bids) lazy_bids->belief_changed(j);
   }
 
   bool tracking_ = false;

@@ -167,14 +167,14 @@ void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Messa
     ++counters.decisions;
     switch (decide_row(k, zk[j], yk[j], sk, i, b.z, b.y, si)) {
       case Action::leave: break;
-      case Action::update: receiver.set_belief(j, zk[j], yk[j]); break;
-      case Action::reset: receiver.set_belief(j, kNone, 0.0); break;
+      case Action::update: receiver.stage_belief(j, zk[j], yk[j]); break;
+      case Action::reset: receiver.stage_belief(j, kNone, 0.0); break;
     }
   };
   // Equal rows (same z and y) never change anything (k/k, m/m update to the
   // same value; i/i, none/none leave): decides row j unless it is equal.
   auto decide_unless_equal = [&](TaskIndex j) {
-    const AgentState::Belief b = receiver.belief(j);
+    const AgentState::Belief b = receiver.staged_belief(j);
     if (zk[j] != b.z || yk[j] != b.y) apply(j, b);
   };
   if (by_winner) {
@@ -188,7 +188,7 @@ void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Messa
     int agreed = 0;  // own rows the receiver now gives k
     for (const Message::OwnBid& own : msg.own) {
       const TaskIndex j = own.task;
-      const AgentState::Belief b = receiver.belief(j);
+      const AgentState::Belief b = receiver.staged_belief(j);
       if (b.z == k && b.y == own.bid) {  // equal
         ++agreed;
         continue;
@@ -197,7 +197,7 @@ void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Messa
       const bool update = b.z == k || b.z == kNone || beats(own.bid, k, b.y, b.z);
       assert(update == (decide_row(k, zk[j], yk[j], sk, i, b.z, b.y, si) == Action::update));
       if (update) {
-        receiver.set_belief(j, k, own.bid);
+        receiver.stage_belief(j, k, own.bid);
         ++agreed;
       }
     }

@@ -177,8 +177,8 @@ TaskIndex LazyBids::uncertain_below(const Entry& top, int depth, std::span<const
   // its c_ij; only a bound within the slack of top's exact c_ij that is not
   // exact yet, not its ceiling (it then cannot pass top: see above) and
   // could be winnable needs a look (usually none).
-  auto uncertain = [&](TaskIndex j, double key) {
-    return head(j).depth != depth && !at_ceiling(j, key) && winnable(j, key, z, y, rule);
+  auto uncertain = [&](const Entry& e) {
+    return head_of(e).depth != depth && !at_ceiling(e.task, e.score) && winnable(e.task, e.score, z, y, rule);
   };
   // The static candidates, in key order (the whole array is sorted by
   // score0_, static or not): stop at the first beyond the slack.
@@ -186,7 +186,7 @@ TaskIndex LazyBids::uncertain_below(const Entry& top, int depth, std::span<const
     const TaskIndex j = order_[n];
     if (!may_exceed(score0_[j], top.score)) break;
     if (!has(j, kStatic) || j == top.task) continue;
-    if (uncertain(j, score0_[j])) return j;
+    if (uncertain(Entry{score0_[j], j, -1})) return j;  // static: only its depth-0 record
   }
   // The heap: a node beyond the slack hides its subtree.
   stack_.clear();
@@ -197,7 +197,7 @@ TaskIndex LazyBids::uncertain_below(const Entry& top, int depth, std::span<const
     stack_.pop_back();
     const Entry& e = heap_[static_cast<std::size_t>(n)];
     if (!may_exceed(e.score, top.score)) continue;  // nor anything below it
-    if (e.task != top.task && uncertain(e.task, e.score)) return e.task;
+    if (e.task != top.task && uncertain(e)) return e.task;
     for (int c = 2 * n + 1; c <= 2 * n + 2 && c < size; ++c) stack_.push_back(c);
   }
   return kNone;
@@ -210,7 +210,7 @@ LazyBids::Pick LazyBids::select(const scoring::PathState& path, std::span<const 
   while (true) {
     const Entry best = top();
     if (best.task == kNone) break;
-    const Record r = head(best.task);
+    const Record r = head_of(best);
     if (!winnable(best.task, r.score, z, y, rule)) {
       // Stays not winnable while its belief and bound stay (the bound only
       // falls between truncations) and the cap does not rise (deeper

@@ -148,6 +148,13 @@ class LazyBids {
     if (h < 0) return Record{.score = score0_[j], .task = j, .position = 0, .depth = 0, .prev = -1};
     return records_[static_cast<std::size_t>(h)];
   }
+  /// The newest record of the candidate of entry e (top() or the heap): a
+  /// heap entry names its slot, a static candidate has only its depth-0 record.
+  Record head_of(const Entry& e) const {
+    const int h = e.slot >= 0 ? slots_[static_cast<std::size_t>(e.slot)].head : -1;
+    if (h < 0) return Record{.score = score0_[e.task], .task = e.task, .position = 0, .depth = 0, .prev = -1};
+    return records_[static_cast<std::size_t>(h)];
+  }
   /// The per-task links that only re-keyed tasks need, in a small
   /// open-addressing table instead of two arrays over every task (docs/cbba.md,
   /// "Memory at 1000 x 10000"): most candidates never leave the sorted array.
