@@ -130,7 +130,7 @@ void LazyBids::remove_candidate(TaskIndex j) {
   }
 }
 
-void LazyBids::push_record(TaskIndex j, int depth, const scoring::Insertion& ins) {
+int LazyBids::push_record(TaskIndex j, int depth, const scoring::Insertion& ins) {
   assert(depth > 0);  // depth 0 is exact for every candidate from the start
   const bool alive = ins.feasible() && ins.marginal > 0.0;
   records_.push_back(Record{.score = alive ? ins.marginal : 0.0,
@@ -138,16 +138,18 @@ void LazyBids::push_record(TaskIndex j, int depth, const scoring::Insertion& ins
                             .position = alive ? ins.position : kNone,
                             .depth = depth,
                             .prev = -1});
-  Slot& slot = slots_[static_cast<std::size_t>(slot_of(j))];
+  const int at = slot_of(j);
+  Slot& slot = slots_[static_cast<std::size_t>(at)];
   records_.back().prev = slot.head;
   slot.head = static_cast<int>(records_.size()) - 1;
+  return at;
 }
 
 void LazyBids::refresh(TaskIndex j, const scoring::PathState& path) {
   const scoring::Insertion ins = path.best_insertion(j);
   ++evaluations_;
-  push_record(j, path.size(), ins);
-  const Record r = head(j);
+  const int at = push_record(j, path.size(), ins);
+  const Record r = records_.back();  // its newest record
   if (!r.alive()) {
     remove_candidate(j);  // infeasible now or c_ij <= 0: never again at this depth or deeper
     return;
@@ -157,7 +159,7 @@ void LazyBids::refresh(TaskIndex j, const scoring::PathState& path) {
     heap_push(j);
     return;
   }
-  const Slot& slot = slots_[static_cast<std::size_t>(find_slot(j))];
+  const Slot& slot = slots_[static_cast<std::size_t>(at)];  // no slot moved since push_record
   heap_[static_cast<std::size_t>(slot.heap_pos)].score = r.score;
   sift_up(slot.heap_pos);
   sift_down(slot.heap_pos);

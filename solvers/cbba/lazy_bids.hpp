@@ -185,7 +185,8 @@ class LazyBids {
   void sort_by_key(const std::vector<Entry>& entries, std::vector<TaskIndex>& out);
   /// Takes candidate j out of the candidates (static or heap).
   void remove_candidate(TaskIndex j);
-  void push_record(TaskIndex j, int depth, const scoring::Insertion& ins);
+  /// Pushes task j's record for `depth`; returns j's slot.
+  int push_record(TaskIndex j, int depth, const scoring::Insertion& ins);
   /// Evaluates j on the current path (depth path.size()) and re-keys it.
   void refresh(TaskIndex j, const scoring::PathState& path);
   /// Puts j back among the candidates after a truncation (if alive, not in the bundle).
