@@ -12,7 +12,12 @@ LazyBids::LazyBids(const Problem& problem, AgentIndex self)
     : problem_(&problem),
       self_(self),
       score0_(static_cast<std::size_t>(problem.num_tasks()), 0.0),
-      flags_(static_cast<std::size_t>(problem.num_tasks()), 0) {}
+      flags_(static_cast<std::size_t>(problem.num_tasks()), 0) {
+  if (problem.num_tasks() <= kDenseSlotTasks) {
+    dense_slots_ = true;
+    slots_.resize(static_cast<std::size_t>(problem.num_tasks()));
+  }
+}
 
 namespace {
 
@@ -324,6 +329,11 @@ void LazyBids::history(TaskIndex j, std::vector<Record>& out) const {
 
 int LazyBids::slot_of(TaskIndex j) {
   if (has(j, kSlot)) return find_slot(j);
+  if (dense_slots_) {
+    slots_[static_cast<std::size_t>(j)].task = j;  // head and heap_pos are -1 while j has no slot
+    set(j, kSlot);
+    return j;
+  }
   if (4 * (slots_used_ + 1) > 3 * slots_.size()) {
     // Grow to keep the table at most 3/4 full; heap entries name their slots.
     std::vector<Slot> old(std::max<std::size_t>(16, 2 * slots_.size()));
@@ -349,6 +359,11 @@ int LazyBids::slot_of(TaskIndex j) {
 void LazyBids::release_slot(TaskIndex j) {
   std::size_t hole = static_cast<std::size_t>(find_slot(j));
   if (slots_[hole].head >= 0 || slots_[hole].heap_pos >= 0) return;
+  if (dense_slots_) {
+    slots_[hole].task = kNone;
+    clear(j, kSlot);
+    return;
+  }
   // Backward-shift deletion (linear probing, Knuth TAOCP vol. 3, 6.4
   // Algorithm R): every later slot of the run that may sit in the hole moves
   // there, so lookups never meet a gap before their task.

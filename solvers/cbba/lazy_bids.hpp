@@ -157,7 +157,9 @@ class LazyBids {
   }
   /// The per-task links that only re-keyed tasks need, in a small
   /// open-addressing table instead of two arrays over every task (docs/cbba.md,
-  /// "Memory at 1000 x 10000"): most candidates never leave the sorted array.
+  /// "Under 500 MB"): most candidates never leave the sorted array. Up to
+  /// kDenseSlotTasks tasks the table is one slot per task instead (slot j is
+  /// task j's: no probing; 12 bytes per task, at most 48 KB per agent).
   struct Slot {
     TaskIndex task = kNone;  ///< kNone: free
     int head = -1;           ///< newest arena record, -1: only the depth-0 one
@@ -165,6 +167,7 @@ class LazyBids {
   };
   /// The slot of task j (j has one: kSlot).
   int find_slot(TaskIndex j) const {
+    if (dense_slots_) return j;
     const std::size_t mask = slots_.size() - 1;
     std::size_t n = slot_hash(j) & mask;
     while (slots_[n].task != j) n = (n + 1) & mask;
@@ -175,6 +178,8 @@ class LazyBids {
   /// Frees task j's slot when it links nothing (no record, not in the heap);
   /// may move other slots.
   void release_slot(TaskIndex j);
+  /// Largest number of tasks for which slots_ is dense (indexed by task).
+  static constexpr int kDenseSlotTasks = 4096;
   static std::size_t slot_hash(TaskIndex j) {
     return (static_cast<std::uint32_t>(j) * 2654435761U) >> 7;  // Knuth's multiplicative hash
   }
@@ -228,6 +233,7 @@ class LazyBids {
   std::vector<Entry> heap_;         ///< the other candidates, max-heap by (key desc, task asc)
   std::vector<Slot> slots_;         ///< the tasks with kSlot, open addressing (size a power of 2)
   std::size_t slots_used_ = 0;
+  bool dense_slots_ = false;        ///< slots_[j] is task j's slot (kDenseSlotTasks)
   std::vector<unsigned char> flags_;    ///< [task] Flag bits
   std::vector<TaskIndex> parked_list_;  ///< tasks parked under a bid cap (some unparked since)
   std::vector<TaskIndex> pending_;      ///< unparked since the last select() (kPending)
