@@ -136,6 +136,8 @@ class AgentState {
     if (staged_z_ != nullptr && touched(j)) return {staged_z_[j], staged_y_[j]};
     return {z_[j], y_[j]};
   }
+  /// Between begin_staging() and end_staging()?
+  bool staging() const { return staged_z_ != nullptr; }
   /// belief(j) while staging (consensus.cpp: every row it reads).
   [[gnu::always_inline]] Belief staged_belief(TaskIndex j) const {
     assert(staged_z_ != nullptr);

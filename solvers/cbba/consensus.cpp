@@ -102,8 +102,33 @@ void ReceiverMemory::init(const Problem& /*problem*/, const net::Graph& graph, A
   floor_round = -1;
 }
 
-void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Message& msg,
-             Stamp round, ConsensusScan scan, ConsensusCounters& counters) {
+namespace {
+
+/// The receiver's current (z_ij, y_ij): while staging (docs/cbba.md "Agents
+/// and their state") the staged value where there is one, else its row.
+template <bool Staged>
+[[gnu::always_inline]] inline AgentState::Belief current_belief(const AgentState& receiver, TaskIndex j) {
+  if constexpr (Staged) {
+    return receiver.staged_belief(j);
+  } else {
+    return {receiver.z()[j], receiver.y()[j]};
+  }
+}
+
+/// Writes (z_ij, y_ij): staged while staging, else into the row.
+template <bool Staged>
+[[gnu::always_inline]] inline void adopt(AgentState& receiver, TaskIndex j, AgentIndex winner, double bid) {
+  if constexpr (Staged) {
+    receiver.stage_belief(j, winner, bid);
+  } else {
+    receiver.set_belief(j, winner, bid);
+  }
+}
+
+/// receive() for one kind of message rows (mailbox.hpp, `Rows`).
+template <bool Staged>
+void receive_rows(AgentState& receiver, ReceiverMemory& memory, int slot, const Message& msg,
+                  Stamp round, ConsensusScan scan, ConsensusCounters& counters) {
   const AgentIndex i = receiver.self();
   const AgentIndex k = msg.sender;
   const long long now = receiver.events();
@@ -167,14 +192,14 @@ void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Messa
     ++counters.decisions;
     switch (decide_row(k, zk[j], yk[j], sk, i, b.z, b.y, si)) {
       case Action::leave: break;
-      case Action::update: receiver.stage_belief(j, zk[j], yk[j]); break;
-      case Action::reset: receiver.stage_belief(j, kNone, 0.0); break;
+      case Action::update: adopt<Staged>(receiver, j, zk[j], yk[j]); break;
+      case Action::reset: adopt<Staged>(receiver, j, kNone, 0.0); break;
     }
   };
   // Equal rows (same z and y) never change anything (k/k, m/m update to the
   // same value; i/i, none/none leave): decides row j unless it is equal.
   auto decide_unless_equal = [&](TaskIndex j) {
-    const AgentState::Belief b = receiver.staged_belief(j);
+    const AgentState::Belief b = current_belief<Staged>(receiver, j);
     if (zk[j] != b.z || yk[j] != b.y) apply(j, b);
   };
   if (by_winner) {
@@ -188,7 +213,7 @@ void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Messa
     int agreed = 0;  // own rows the receiver now gives k
     for (const Message::OwnBid& own : msg.own) {
       const TaskIndex j = own.task;
-      const AgentState::Belief b = receiver.staged_belief(j);
+      const AgentState::Belief b = current_belief<Staged>(receiver, j);
       if (b.z == k && b.y == own.bid) {  // equal
         ++agreed;
         continue;
@@ -197,7 +222,7 @@ void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Messa
       const bool update = b.z == k || b.z == kNone || beats(own.bid, k, b.y, b.z);
       assert(update == (decide_row(k, zk[j], yk[j], sk, i, b.z, b.y, si) == Action::update));
       if (update) {
-        receiver.stage_belief(j, k, own.bid);
+        adopt<Staged>(receiver, j, k, own.bid);
         ++agreed;
       }
     }
@@ -292,6 +317,17 @@ void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Messa
   }
   s[k] = round;
   memory.mark[static_cast<std::size_t>(slot)] = now;
+}
+
+}  // namespace
+
+void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Message& msg,
+             Stamp round, ConsensusScan scan, ConsensusCounters& counters) {
+  if (receiver.staging()) {
+    receive_rows<true>(receiver, memory, slot, msg, round, scan, counters);
+  } else {
+    receive_rows<false>(receiver, memory, slot, msg, round, scan, counters);
+  }
 }
 
 }  // namespace teamtask::cbba

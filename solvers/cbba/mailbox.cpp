@@ -5,13 +5,22 @@
 
 namespace teamtask::cbba {
 
-void init_message(const Problem& problem, AgentState& sender, Message& msg) {
+void init_message(const Problem& problem, AgentState& sender, Message& msg, Rows rows) {
   assert(sender.events() == 0);
-  sender.track_publication();
   msg.sender = sender.self();
   msg.round = 0;
-  msg.z = sender.z();
-  msg.y = sender.y();
+  msg.rows = rows;
+  if (rows == Rows::copied) {
+    const auto nt = static_cast<std::size_t>(problem.num_tasks());
+    msg.z_copy.assign(nt, kNone);
+    msg.y_copy.assign(nt, 0.0);
+    msg.z = msg.z_copy;
+    msg.y = msg.y_copy;
+  } else {
+    sender.track_publication();
+    msg.z = sender.z();
+    msg.y = sender.y();
+  }
   msg.s.assign(static_cast<std::size_t>(problem.num_agents()), 0);
   msg.delta.clear();
   msg.own.clear();
@@ -26,15 +35,29 @@ void publish(AgentState& agent, Stamp round, Message& msg) {
   // The rows changed since the previous message, in the order of their
   // first change, unless they are back at the value that message had.
   msg.delta.clear();
-  for (const AgentState::Row& r : agent.unpublished()) {
-    const auto j = static_cast<std::size_t>(r.task);
-    if (agent.z()[j] != r.z || agent.y()[j] != r.y) msg.delta.push_back(r.task);
+  if (msg.rows == Rows::copied) {
+    // The logged rows since the previous message that differ from its copy.
+    for (long long e = msg.published_events; e < agent.events(); ++e) {
+      const TaskIndex j = agent.logged(e);
+      const AgentIndex zj = agent.z()[j];
+      if (msg.z_copy[j] == zj && msg.y_copy[j] == agent.y()[j]) continue;  // already sent / changed back
+      msg.delta.push_back(j);
+      msg.z_copy[j] = zj;
+      msg.y_copy[j] = agent.y()[j];
+    }
+    msg.z = msg.z_copy;
+    msg.y = msg.y_copy;
+  } else {
+    for (const AgentState::Row& r : agent.unpublished()) {
+      const auto j = static_cast<std::size_t>(r.task);
+      if (agent.z()[j] != r.z || agent.y()[j] != r.y) msg.delta.push_back(r.task);
+    }
+    agent.mark_published();
+    msg.z = agent.z();
+    msg.y = agent.y();
   }
-  agent.mark_published();
   // As AgentState::mark_published: the early rounds' long lists are not kept.
   if (msg.delta.capacity() > 4 * msg.delta.size() + 64) msg.delta.shrink_to_fit();
-  msg.z = agent.z();
-  msg.y = agent.y();
   std::copy(agent.s().begin(), agent.s().end(), msg.s.begin());
   msg.others_max = 0;
   for (AgentIndex a = 0; a < static_cast<AgentIndex>(msg.s.size()); ++a) {

@@ -58,8 +58,10 @@ struct Agent {
 };
 
 /// The delivery phase of one agent in `round`: its neighbours' messages in
-/// ascending sender id. Its writes are staged (AgentState::begin_staging):
-/// its rows stay as published until every agent has read them.
+/// ascending sender id. With Rows::staged its writes are staged
+/// (AgentState::begin_staging): its rows stay as published until every agent
+/// has read them; with Rows::copied the messages hold copies and the writes
+/// go to the rows directly (mailbox.hpp).
 void delivery_phase(const net::Graph& graph, Agent& agent, const std::vector<Message>& outbox,
                     Stamp round, const Options& options) {
   AgentState& state = agent.state;
@@ -72,7 +74,8 @@ void delivery_phase(const net::Graph& graph, Agent& agent, const std::vector<Mes
   agent.delivery_start = state.events();
   // Scratch of this thread: one agent's delivery never spans threads.
   thread_local AgentState::StagedRows staged;
-  state.begin_staging(staged);
+  const bool staging = outbox[state.self()].rows == Rows::staged;
+  if (staging) state.begin_staging(staged);
   for (std::size_t slot = 0; slot < neighbours.size(); ++slot) {
     // With many agents each message is a cache miss: fetch the next ones early
     // (the header two messages ahead, the own list of the next).
@@ -81,7 +84,7 @@ void delivery_phase(const net::Graph& graph, Agent& agent, const std::vector<Mes
     receive(state, agent.memory, static_cast<int>(slot), outbox[neighbours[slot]], round,
             options.scan, agent.counters);
   }
-  state.end_staging();
+  if (staging) state.end_staging();
 }
 
 /// After every agent's delivery phase: its staged rows take effect, then
@@ -122,7 +125,7 @@ Solution solve(const Problem& problem, const Options& options) {
   for (AgentIndex i = 0; i < na; ++i) {
     agents.push_back(Agent{.state = AgentState(problem, i), .memory = {}, .counters = {}});
     agents.back().memory.init(problem, graph, i);
-    init_message(problem, agents.back().state, outbox[i]);
+    init_message(problem, agents.back().state, outbox[i], rows_for(problem));
     pairs += static_cast<long long>(graph.neighbours(i).size());
   }
 
