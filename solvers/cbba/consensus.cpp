@@ -125,7 +125,8 @@ template <bool Staged>
   }
 }
 
-/// receive() for one kind of message rows (mailbox.hpp, `Rows`).
+}  // namespace
+
 template <bool Staged>
 void receive_rows(AgentState& receiver, ReceiverMemory& memory, int slot, const Message& msg,
                   Stamp round, ConsensusScan scan, ConsensusCounters& counters) {
@@ -319,15 +320,9 @@ void receive_rows(AgentState& receiver, ReceiverMemory& memory, int slot, const 
   memory.mark[static_cast<std::size_t>(slot)] = now;
 }
 
-}  // namespace
-
-void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Message& msg,
-             Stamp round, ConsensusScan scan, ConsensusCounters& counters) {
-  if (receiver.staging()) {
-    receive_rows<true>(receiver, memory, slot, msg, round, scan, counters);
-  } else {
-    receive_rows<false>(receiver, memory, slot, msg, round, scan, counters);
-  }
-}
+template void receive_rows<true>(AgentState&, ReceiverMemory&, int, const Message&, Stamp,
+                                  ConsensusScan, ConsensusCounters&);
+template void receive_rows<false>(AgentState&, ReceiverMemory&, int, const Message&, Stamp,
+                                   ConsensusScan, ConsensusCounters&);
 
 }  // namespace teamtask::cbba

@@ -113,7 +113,19 @@ struct ConsensusCounters {
 /// Once the receiver's stamps have been complete since round - 2 the sparse
 /// scan merges only the stamps this neighbour raised last round (the raised
 /// set is shift-invariant then, docs/cbba.md); exhaustive merges all.
-void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Message& msg,
-             Stamp round, ConsensusScan scan, ConsensusCounters& counters);
+/// The receiver's writes are staged (AgentState::begin_staging) or go to its
+/// rows (messages with copied rows, mailbox.hpp): one function for each, so
+/// neither pays for the other's reads.
+template <bool Staged>
+void receive_rows(AgentState& receiver, ReceiverMemory& memory, int slot, const Message& msg,
+                  Stamp round, ConsensusScan scan, ConsensusCounters& counters);
+inline void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Message& msg,
+                    Stamp round, ConsensusScan scan, ConsensusCounters& counters) {
+  if (receiver.staging()) {
+    receive_rows<true>(receiver, memory, slot, msg, round, scan, counters);
+  } else {
+    receive_rows<false>(receiver, memory, slot, msg, round, scan, counters);
+  }
+}
 
 }  // namespace teamtask::cbba

@@ -327,13 +327,7 @@ void LazyBids::history(TaskIndex j, std::vector<Record>& out) const {
   for (std::size_t a = 0, b = out.size(); a + 1 < b; ++a, --b) std::swap(out[a], out[b - 1]);
 }
 
-int LazyBids::slot_of(TaskIndex j) {
-  if (has(j, kSlot)) return find_slot(j);
-  if (dense_slots_) {
-    slots_[static_cast<std::size_t>(j)].task = j;  // head and heap_pos are -1 while j has no slot
-    set(j, kSlot);
-    return j;
-  }
+int LazyBids::new_hashed_slot(TaskIndex j) {
   if (4 * (slots_used_ + 1) > 3 * slots_.size()) {
     // Grow to keep the table at most 3/4 full; heap entries name their slots.
     std::vector<Slot> old(std::max<std::size_t>(16, 2 * slots_.size()));
@@ -356,14 +350,9 @@ int LazyBids::slot_of(TaskIndex j) {
   return static_cast<int>(n);
 }
 
-void LazyBids::release_slot(TaskIndex j) {
+void LazyBids::release_hashed_slot(TaskIndex j) {
   std::size_t hole = static_cast<std::size_t>(find_slot(j));
   if (slots_[hole].head >= 0 || slots_[hole].heap_pos >= 0) return;
-  if (dense_slots_) {
-    slots_[hole].task = kNone;
-    clear(j, kSlot);
-    return;
-  }
   // Backward-shift deletion (linear probing, Knuth TAOCP vol. 3, 6.4
   // Algorithm R): every later slot of the run that may sit in the hole moves
   // there, so lookups never meet a gap before their task.

@@ -174,10 +174,27 @@ class LazyBids {
     return static_cast<int>(n);
   }
   /// The slot of task j, created when it has none (may move every slot).
-  int slot_of(TaskIndex j);
+  int slot_of(TaskIndex j) {
+    if (has(j, kSlot)) return find_slot(j);
+    if (!dense_slots_) return new_hashed_slot(j);
+    slots_[static_cast<std::size_t>(j)].task = j;  // head and heap_pos are -1 while j has no slot
+    set(j, kSlot);
+    return j;
+  }
+  int new_hashed_slot(TaskIndex j);
   /// Frees task j's slot when it links nothing (no record, not in the heap);
   /// may move other slots.
-  void release_slot(TaskIndex j);
+  void release_slot(TaskIndex j) {
+    if (!dense_slots_) {
+      release_hashed_slot(j);
+      return;
+    }
+    Slot& slot = slots_[static_cast<std::size_t>(j)];
+    if (slot.head >= 0 || slot.heap_pos >= 0) return;
+    slot.task = kNone;
+    clear(j, kSlot);
+  }
+  void release_hashed_slot(TaskIndex j);
   /// Largest number of tasks for which slots_ is dense (indexed by task).
   static constexpr int kDenseSlotTasks = 4096;
   static std::size_t slot_hash(TaskIndex j) {
