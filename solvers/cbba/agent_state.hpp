@@ -74,13 +74,10 @@ class AgentState {
 
   /// Sets (z_ij, y_ij); when that changes the pair, appends j to the change
   /// log and keeps the per-winner index. Every write of z or y goes through
-  /// here; while staging, the write goes to the staged rows (below).
+  /// here, or through stage_belief while staging (below).
   /// Inline: consensus calls it for every adopted row.
   [[gnu::always_inline]] void set_belief(TaskIndex j, AgentIndex winner, double bid) {
-    if (staged_z_ != nullptr) {
-      stage_belief(j, winner, bid);
-      return;
-    }
+    assert(!staging());
     if (z_[j] == winner && y_[j] == bid) return;
     if (tracking_ && !touched(j)) remember(j, z_[j], y_[j]);
     if (z_[j] != winner) {

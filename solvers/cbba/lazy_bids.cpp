@@ -110,13 +110,17 @@ void LazyBids::sort_by_key(const std::vector<Entry>& entries, std::vector<TaskIn
 }
 
 LazyBids::Entry LazyBids::top() {
-  while (cursor_ < order_.size() && !has(order_[cursor_], kStatic)) ++cursor_;
-  if (cursor_ >= 1024 && 2 * cursor_ >= order_.size()) {
-    // Nothing before the cursor is read again: give its memory back
-    // (docs/cbba.md, "Memory at 1000 x 10000").
-    order_.erase(order_.begin(), order_.begin() + static_cast<std::ptrdiff_t>(cursor_));
-    order_.shrink_to_fit();
-    cursor_ = 0;
+  if (cursor_ < order_.size() && !has(order_[cursor_], kStatic)) {
+    do {
+      ++cursor_;
+    } while (cursor_ < order_.size() && !has(order_[cursor_], kStatic));
+    if (cursor_ >= 1024 && 2 * cursor_ >= order_.size()) {
+      // Nothing before the cursor is read again: give its memory back
+      // (docs/cbba.md, "Under 500 MB"); checked only when the cursor moved.
+      order_.erase(order_.begin(), order_.begin() + static_cast<std::ptrdiff_t>(cursor_));
+      order_.shrink_to_fit();
+      cursor_ = 0;
+    }
   }
   if (cursor_ < order_.size()) {
     const TaskIndex j = order_[cursor_];

@@ -30,7 +30,12 @@ TEST(Mailbox, DeltaIsExactlyTheRowsThatDifferFromThePreviousMessage) {
     const auto j = static_cast<TaskIndex>(rng() % 4);
     const auto w = static_cast<AgentIndex>(rng() % 4) - 1;  // kNone, 0, 1, 2
     const double bid = w == kNone ? 0.0 : static_cast<double>(1 + rng() % 3);
-    agent.set_belief(j, w, bid);  // small ranges: many writes change a row back
+    // Small ranges: many writes change a row back.
+    if (agent.staging()) {
+      agent.stage_belief(j, w, bid);
+    } else {
+      agent.set_belief(j, w, bid);
+    }
   };
   for (Stamp round = 1; round <= 200; ++round) {
     for (int n = static_cast<int>(rng() % 4); n > 0; --n) random_write();  // building, releases
