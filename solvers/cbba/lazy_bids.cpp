@@ -8,12 +8,12 @@
 
 namespace teamtask::cbba {
 
-LazyBids::LazyBids(const Problem& problem, AgentIndex self)
+LazyBids::LazyBids(const Problem& problem, AgentIndex self, int dense_slot_tasks)
     : problem_(&problem),
       self_(self),
       score0_(static_cast<std::size_t>(problem.num_tasks()), 0.0),
       flags_(static_cast<std::size_t>(problem.num_tasks()), 0) {
-  if (problem.num_tasks() <= kDenseSlotTasks) {
+  if (problem.num_tasks() <= dense_slot_tasks) {
     dense_slots_ = true;
     slots_.resize(static_cast<std::size_t>(problem.num_tasks()));
   }

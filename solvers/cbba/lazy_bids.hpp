@@ -87,7 +87,10 @@ class LazyBids {
     double bid(double c) const { return capped && cap < c ? cap : c; }
   };
 
-  LazyBids(const Problem& problem, AgentIndex self);
+  /// Largest number of tasks for which the slot table is dense (indexed by task; below).
+  static constexpr int kDenseSlotTasks = 4096;
+  /// `dense_slot_tasks`: that limit (tests pass 0 to run the hash table on small instances).
+  LazyBids(const Problem& problem, AgentIndex self, int dense_slot_tasks = kDenseSlotTasks);
 
   /// Whether depth 0 has been evaluated (start()).
   bool started() const { return started_; }
@@ -195,8 +198,6 @@ class LazyBids {
     clear(j, kSlot);
   }
   void release_hashed_slot(TaskIndex j);
-  /// Largest number of tasks for which slots_ is dense (indexed by task).
-  static constexpr int kDenseSlotTasks = 4096;
   static std::size_t slot_hash(TaskIndex j) {
     return (static_cast<std::uint32_t>(j) * 2654435761U) >> 7;  // Knuth's multiplicative hash
   }

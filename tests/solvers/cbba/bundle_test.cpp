@@ -277,12 +277,15 @@ TaskIndex fresh_pick(const Problem& p, AgentState& a, int d, const std::vector<A
 /// Builds each agent's bundle of `p` in four passes (the back half released
 /// and some beliefs raised between them) and compares every pick of the lazy
 /// cache with a fresh greedy pick; returns the number of picks compared.
-int check_lazy_against_fresh(const Problem& p, bool warping) {
+/// `hashed_slots`: the cache keeps its slots in the hash table of large
+/// instances instead of the dense one (LazyBids::kDenseSlotTasks).
+int check_lazy_against_fresh(const Problem& p, bool warping, bool hashed_slots = false) {
   int checked = 0;
   for (AgentIndex i = 0; i < p.num_agents(); ++i) {
     AgentState a(p, i);
     EXPECT_TRUE(a.lazy_bids.has_value());
     if (!a.lazy_bids.has_value()) return checked;
+    if (hashed_slots) a.lazy_bids.emplace(p, i, 0);
     const AgentIndex other = i == 0 ? 1 : 0;
     for (int pass = 0; pass < 4; ++pass) {
       const std::vector<AgentIndex> z0 = a.z();
@@ -324,9 +327,9 @@ TEST(Bundle, LazyPicksEqualFreshGreedy) {
                               Family::heterogeneous, Family::return_deadline}) {
     for (const bool warping : {false, true}) {
       for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-        checked += check_lazy_against_fresh(
-            instances::generate({.family = family, .agents = 3, .tasks = 60, .seed = seed, .max_bundle = 8}),
-            warping);
+        const Problem p =
+            instances::generate({.family = family, .agents = 3, .tasks = 60, .seed = seed, .max_bundle = 8});
+        for (const bool hashed : {false, true}) checked += check_lazy_against_fresh(p, warping, hashed);
       }
     }
   }
@@ -347,7 +350,7 @@ TEST(Bundle, LazyPicksEqualFreshGreedyOnTiedBids) {
                             .data();
       for (Agent& agent : d.agents) agent.fuel = 0.0;
       const Problem p(std::move(d));
-      checked += check_lazy_against_fresh(p, warping);
+      for (const bool hashed : {false, true}) checked += check_lazy_against_fresh(p, warping, hashed);
       AgentState a(p, 0);
       build_bundle(p, a, warping);
       ties += static_cast<int>(std::count(a.bundle_scores().begin(), a.bundle_scores().end(), 100.0));
