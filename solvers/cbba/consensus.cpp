@@ -45,16 +45,13 @@ inline Row classify_row(AgentIndex k, AgentIndex z_kj, AgentIndex i, AgentIndex 
   return z_ij == z_kj ? Row::m_m : Row::m_n;
 }
 
-/// decide(), inlined into the message loops.
-inline Action decide_row(AgentIndex k, const BeliefView& sender, AgentIndex i,
-                         const BeliefView& receiver, TaskIndex j) {
-  const AgentIndex zk = sender.z[j];
-  const AgentIndex zi = receiver.z[j];
-  const double yk = sender.y[j];
-  const double yi = receiver.y[j];
+/// decide() on the row values (z_kj, y_kj) and (z_ij, y_ij) and the two
+/// agents' stamps, inlined into the message loops.
+inline Action decide_row(AgentIndex k, AgentIndex zk, double yk, const Stamp* sk, AgentIndex i,
+                         AgentIndex zi, double yi, const Stamp* si) {
   // "s_ka > s_ia": the sender has newer information about agent a.
-  auto newer = [&](AgentIndex a) { return sender.s[a] > receiver.s[a]; };
-  auto older = [&](AgentIndex a) { return receiver.s[a] > sender.s[a]; };
+  auto newer = [&](AgentIndex a) { return sk[a] > si[a]; };
+  auto older = [&](AgentIndex a) { return si[a] > sk[a]; };
   auto higher = [&] { return beats(yk, zk, yi, zi); };
 
   switch (classify_row(k, zk, i, zi)) {
@@ -94,23 +91,50 @@ Row classify(AgentIndex k, AgentIndex z_kj, AgentIndex i, AgentIndex z_ij) {
 
 Action decide(AgentIndex k, const BeliefView& sender, AgentIndex i, const BeliefView& receiver,
               TaskIndex j) {
-  return decide_row(k, sender, i, receiver, j);
+  return decide_row(k, sender.z[j], sender.y[j], sender.s.data(), i, receiver.z[j], receiver.y[j],
+                    receiver.s.data());
 }
 
 void ReceiverMemory::init(const Problem& /*problem*/, const net::Graph& graph, AgentIndex self) {
   mark.assign(graph.neighbours(self).size(), -1);
-  raised.assign(graph.neighbours(self).size(), {});
+  raised.init(graph.neighbours(self).size());
   floor = 0;
   floor_round = -1;
 }
 
-void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Message& msg,
-             Stamp round, ConsensusScan scan, ConsensusCounters& counters) {
+namespace {
+
+/// The receiver's current (z_ij, y_ij): while staging (docs/cbba.md "Agents
+/// and their state") the staged value where there is one, else its row.
+template <bool Staged>
+[[gnu::always_inline]] inline AgentState::Belief current_belief(const AgentState& receiver, TaskIndex j) {
+  if constexpr (Staged) {
+    return receiver.staged_belief(j);
+  } else {
+    return {receiver.z()[j], receiver.y()[j]};
+  }
+}
+
+/// Writes (z_ij, y_ij): staged while staging, else into the row.
+template <bool Staged>
+[[gnu::always_inline]] inline void adopt(AgentState& receiver, TaskIndex j, AgentIndex winner, double bid) {
+  if constexpr (Staged) {
+    receiver.stage_belief(j, winner, bid);
+  } else {
+    receiver.set_belief(j, winner, bid);
+  }
+}
+
+}  // namespace
+
+template <bool Staged>
+void receive_rows(AgentState& receiver, ReceiverMemory& memory, int slot, const Message& msg,
+                  Stamp round, ConsensusScan scan, ConsensusCounters& counters) {
   const AgentIndex i = receiver.self();
   const AgentIndex k = msg.sender;
   const long long now = receiver.events();
   std::vector<Stamp>& s = receiver.s_mut();
-  std::vector<AgentIndex>& raised = memory.raised[static_cast<std::size_t>(slot)];
+  SlotLists& raised = memory.raised;
   // In a static network, once the receiver's stamps have been complete since
   // round - 2, the n with s_kn > s_in are those of last round (docs/cbba.md,
   // "Steady timestamps"): `raised` of this slot.
@@ -140,10 +164,11 @@ void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Messa
 #ifndef NDEBUG
       for (AgentIndex a = 0; a < static_cast<AgentIndex>(s.size()); ++a) {
         if (a == i || a == k) continue;
-        assert((msg.s[a] > s[a]) == (std::find(raised.begin(), raised.end(), a) != raised.end()));
+        const std::span<const AgentIndex> last = raised.get(slot);
+        assert((msg.s[a] > s[a]) == (std::find(last.begin(), last.end(), a) != last.end()));
       }
 #endif
-      only_k = raised.empty();
+      only_k = raised.get(slot).empty();
     } else {
       only_k = true;
       for (AgentIndex a = 0; a < static_cast<AgentIndex>(s.size()) && only_k; ++a) {
@@ -157,22 +182,27 @@ void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Messa
   // rows, and rarely the sender's full rows (each of those is a cache miss
   // when agents are many): preferred whenever they apply.
   const bool by_winner = only_k && winner_rows < nt;
+  // The sender's rows as published; the receiver's current beliefs (its
+  // rows or what it staged since the publication, AgentState::belief).
   const AgentIndex* zk = msg.z.data();
   const double* yk = msg.y.data();
-  const AgentIndex* zi = receiver.z().data();  // set_belief never reallocates z, y
-  const double* yi = receiver.y().data();
-  auto apply = [&](TaskIndex j) {
+  const Stamp* sk = msg.s.data();
+  const Stamp* si = s.data();  // s never reallocates
+  // Decides one row that is not equal.
+  auto apply = [&](TaskIndex j, const AgentState::Belief& b) {
     ++counters.decisions;
-    // The views are built here, not per message: most messages decide no row.
-    switch (decide_row(k, msg.view(), i, view_of(receiver), j)) {
+    switch (decide_row(k, zk[j], yk[j], sk, i, b.z, b.y, si)) {
       case Action::leave: break;
-      case Action::update: receiver.set_belief(j, zk[j], yk[j]); break;
-      case Action::reset: receiver.set_belief(j, kNone, 0.0); break;
+      case Action::update: adopt<Staged>(receiver, j, zk[j], yk[j]); break;
+      case Action::reset: adopt<Staged>(receiver, j, kNone, 0.0); break;
     }
   };
   // Equal rows (same z and y) never change anything (k/k, m/m update to the
-  // same value; i/i, none/none leave).
-  auto equal = [&](TaskIndex j) { return zk[j] == zi[j] && yk[j] == yi[j]; };
+  // same value; i/i, none/none leave): decides row j unless it is equal.
+  auto decide_unless_equal = [&](TaskIndex j) {
+    const AgentState::Belief b = current_belief<Staged>(receiver, j);
+    if (zk[j] != b.z || yk[j] != b.y) apply(j, b);
+  };
   if (by_winner) {
     // Every row of the table that can act names k or an agent a with
     // s_ka > s_ia as the sender's or the receiver's winner, and k is the
@@ -184,15 +214,16 @@ void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Messa
     int agreed = 0;  // own rows the receiver now gives k
     for (const Message::OwnBid& own : msg.own) {
       const TaskIndex j = own.task;
-      if (zi[j] == k && yi[j] == own.bid) {  // equal
+      const AgentState::Belief b = current_belief<Staged>(receiver, j);
+      if (b.z == k && b.y == own.bid) {  // equal
         ++agreed;
         continue;
       }
       ++counters.decisions;
-      const bool update = zi[j] == k || zi[j] == kNone || beats(own.bid, k, yi[j], zi[j]);
-      assert(update == (decide_row(k, msg.view(), i, view_of(receiver), j) == Action::update));
+      const bool update = b.z == k || b.z == kNone || beats(own.bid, k, b.y, b.z);
+      assert(update == (decide_row(k, zk[j], yk[j], sk, i, b.z, b.y, si) == Action::update));
       if (update) {
-        receiver.set_belief(j, k, own.bid);
+        adopt<Staged>(receiver, j, k, own.bid);
         ++agreed;
       }
     }
@@ -206,7 +237,7 @@ void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Messa
     if (receiver.won_count(k) != agreed) {
       for (TaskIndex j = receiver.first_won(k); j != kNone;) {
         const TaskIndex after = receiver.next_won(j);
-        if (!equal(j)) apply(j);
+        decide_unless_equal(j);
         j = after;
       }
     }
@@ -233,9 +264,7 @@ void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Messa
     // those lists are long compared with N_t (sequential, no dedup).
     const bool dense = scan == ConsensusScan::exhaustive || changed_rows >= nt;
     if (dense) {
-      for (TaskIndex j = 0; j < static_cast<TaskIndex>(nt); ++j) {
-        if (!equal(j)) apply(j);
-      }
+      for (TaskIndex j = 0; j < static_cast<TaskIndex>(nt); ++j) decide_unless_equal(j);
     } else {
       // Timestamps are shift-invariant now: a row that neither side changed
       // since this neighbour's previous message gives last round's outcome,
@@ -246,7 +275,7 @@ void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Messa
       auto consider = [&](TaskIndex j) {
         if (seen[j] == serial) return;
         seen[j] = serial;
-        if (!equal(j)) apply(j);
+        decide_unless_equal(j);
       };
       for (const TaskIndex j : msg.delta) consider(j);
       for (long long e = prev_mark; e < now; ++e) consider(receiver.logged(e));
@@ -260,33 +289,40 @@ void receive(AgentState& receiver, ReceiverMemory& memory, int slot, const Messa
   // message and s_kn are both round - (a constant of i, k, n and the slot),
   // so s_kn > s_in holds for the same n as last round: only those are merged.
   if (steady) {
-    for (const AgentIndex n : raised) s[n] = std::max(s[n], msg.s[n]);
+    for (const AgentIndex n : raised.get(slot)) s[n] = std::max(s[n], msg.s[n]);
   } else if (nobody_else) {
     // What the scan below finds: every msg.s[n] <= s[n] for n != k.
-    raised.clear();
+    raised.clear(slot);
     s[k] = std::max(s[k], round);
     if (msg.s[k] > s[k]) {
       s[k] = msg.s[k];
-      raised.push_back(k);
+      raised.edit(slot).push_back(k);
     }
   } else {
     // s_ik is this round (set first: the sender's own stamp is not above
     // it, so k is not listed) and s_ii is not merged (restored after).
-    raised.clear();
+    raised.clear(slot);
+    std::vector<AgentIndex>* list = nullptr;  // created at the first raise
     const Stamp own = s[i];
     s[k] = std::max(s[k], round);
     for (AgentIndex n = 0; n < static_cast<AgentIndex>(s.size()); ++n) {
       if (!(msg.s[n] > s[n])) continue;
       s[n] = msg.s[n];
-      raised.push_back(n);
+      if (list == nullptr) list = &raised.edit(slot);
+      list->push_back(n);
     }
     if (s[i] != own) {
       s[i] = own;
-      raised.erase(std::find(raised.begin(), raised.end(), i));
+      list->erase(std::find(list->begin(), list->end(), i));
     }
   }
   s[k] = round;
   memory.mark[static_cast<std::size_t>(slot)] = now;
 }
+
+template void receive_rows<true>(AgentState&, ReceiverMemory&, int, const Message&, Stamp,
+                                  ConsensusScan, ConsensusCounters&);
+template void receive_rows<false>(AgentState&, ReceiverMemory&, int, const Message&, Stamp,
+                                   ConsensusScan, ConsensusCounters&);
 
 }  // namespace teamtask::cbba

@@ -8,13 +8,16 @@
 
 namespace teamtask::cbba {
 
-LazyBids::LazyBids(const Problem& problem, AgentIndex self)
+LazyBids::LazyBids(const Problem& problem, AgentIndex self, int dense_slot_tasks)
     : problem_(&problem),
       self_(self),
       score0_(static_cast<std::size_t>(problem.num_tasks()), 0.0),
-      head_(static_cast<std::size_t>(problem.num_tasks()), -1),
-      heap_pos_(static_cast<std::size_t>(problem.num_tasks()), -1),
-      flags_(static_cast<std::size_t>(problem.num_tasks()), 0) {}
+      flags_(static_cast<std::size_t>(problem.num_tasks()), 0) {
+  if (problem.num_tasks() <= dense_slot_tasks) {
+    dense_slots_ = true;
+    slots_.resize(static_cast<std::size_t>(problem.num_tasks()));
+  }
+}
 
 namespace {
 
@@ -73,7 +76,7 @@ void LazyBids::start(const scoring::PathState& path) {
     score0_[j] = ins.marginal;
     set(j, kStatic);
     if (is_ceiling(*problem_, j, ins)) set(j, kCeiling);
-    sorted.push_back({ins.marginal, j});
+    sorted.push_back({ins.marginal, j, -1});
   }
   order_.resize(sorted.size());
   if (sorted.size() < kRadixMin) {
@@ -107,13 +110,24 @@ void LazyBids::sort_by_key(const std::vector<Entry>& entries, std::vector<TaskIn
 }
 
 LazyBids::Entry LazyBids::top() {
-  while (cursor_ < order_.size() && !has(order_[cursor_], kStatic)) ++cursor_;
+  if (cursor_ < order_.size() && !has(order_[cursor_], kStatic)) {
+    do {
+      ++cursor_;
+    } while (cursor_ < order_.size() && !has(order_[cursor_], kStatic));
+    if (cursor_ >= 1024 && 2 * cursor_ >= order_.size()) {
+      // Nothing before the cursor is read again: give its memory back
+      // (docs/cbba.md, "Under 500 MB"); checked only when the cursor moved.
+      order_.erase(order_.begin(), order_.begin() + static_cast<std::ptrdiff_t>(cursor_));
+      order_.shrink_to_fit();
+      cursor_ = 0;
+    }
+  }
   if (cursor_ < order_.size()) {
     const TaskIndex j = order_[cursor_];
-    const Entry front{score0_[j], j};
+    const Entry front{score0_[j], j, -1};
     if (heap_.empty() || ahead(front, heap_.front())) return front;
   }
-  if (heap_.empty()) return {0.0, kNone};
+  if (heap_.empty()) return {0.0, kNone, -1};
   return heap_.front();
 }
 
@@ -125,22 +139,26 @@ void LazyBids::remove_candidate(TaskIndex j) {
   }
 }
 
-void LazyBids::push_record(TaskIndex j, int depth, const scoring::Insertion& ins) {
+int LazyBids::push_record(TaskIndex j, int depth, const scoring::Insertion& ins) {
   assert(depth > 0);  // depth 0 is exact for every candidate from the start
   const bool alive = ins.feasible() && ins.marginal > 0.0;
   records_.push_back(Record{.score = alive ? ins.marginal : 0.0,
                             .task = j,
                             .position = alive ? ins.position : kNone,
                             .depth = depth,
-                            .prev = head_[j]});
-  head_[j] = static_cast<int>(records_.size()) - 1;
+                            .prev = -1});
+  const int at = slot_of(j);
+  Slot& slot = slots_[static_cast<std::size_t>(at)];
+  records_.back().prev = slot.head;
+  slot.head = static_cast<int>(records_.size()) - 1;
+  return at;
 }
 
 void LazyBids::refresh(TaskIndex j, const scoring::PathState& path) {
   const scoring::Insertion ins = path.best_insertion(j);
   ++evaluations_;
-  push_record(j, path.size(), ins);
-  const Record r = head(j);
+  const int at = push_record(j, path.size(), ins);
+  const Record r = records_.back();  // its newest record
   if (!r.alive()) {
     remove_candidate(j);  // infeasible now or c_ij <= 0: never again at this depth or deeper
     return;
@@ -150,10 +168,10 @@ void LazyBids::refresh(TaskIndex j, const scoring::PathState& path) {
     heap_push(j);
     return;
   }
-  const int n = heap_pos_[j];
-  heap_[static_cast<std::size_t>(n)].score = r.score;
-  sift_up(n);
-  sift_down(heap_pos_[j]);
+  const Slot& slot = slots_[static_cast<std::size_t>(at)];  // no slot moved since push_record
+  heap_[static_cast<std::size_t>(slot.heap_pos)].score = r.score;
+  sift_up(slot.heap_pos);
+  sift_down(slot.heap_pos);
 }
 
 bool LazyBids::winnable(TaskIndex j, double c, std::span<const AgentIndex> z,
@@ -170,8 +188,8 @@ TaskIndex LazyBids::uncertain_below(const Entry& top, int depth, std::span<const
   // its c_ij; only a bound within the slack of top's exact c_ij that is not
   // exact yet, not its ceiling (it then cannot pass top: see above) and
   // could be winnable needs a look (usually none).
-  auto uncertain = [&](TaskIndex j, double key) {
-    return head(j).depth != depth && !at_ceiling(j, key) && winnable(j, key, z, y, rule);
+  auto uncertain = [&](const Entry& e) {
+    return head_of(e).depth != depth && !at_ceiling(e.task, e.score) && winnable(e.task, e.score, z, y, rule);
   };
   // The static candidates, in key order (the whole array is sorted by
   // score0_, static or not): stop at the first beyond the slack.
@@ -179,7 +197,7 @@ TaskIndex LazyBids::uncertain_below(const Entry& top, int depth, std::span<const
     const TaskIndex j = order_[n];
     if (!may_exceed(score0_[j], top.score)) break;
     if (!has(j, kStatic) || j == top.task) continue;
-    if (uncertain(j, score0_[j])) return j;
+    if (uncertain(Entry{score0_[j], j, -1})) return j;  // static: only its depth-0 record
   }
   // The heap: a node beyond the slack hides its subtree.
   stack_.clear();
@@ -190,7 +208,7 @@ TaskIndex LazyBids::uncertain_below(const Entry& top, int depth, std::span<const
     stack_.pop_back();
     const Entry& e = heap_[static_cast<std::size_t>(n)];
     if (!may_exceed(e.score, top.score)) continue;  // nor anything below it
-    if (e.task != top.task && uncertain(e.task, e.score)) return e.task;
+    if (e.task != top.task && uncertain(e)) return e.task;
     for (int c = 2 * n + 1; c <= 2 * n + 2 && c < size; ++c) stack_.push_back(c);
   }
   return kNone;
@@ -203,7 +221,7 @@ LazyBids::Pick LazyBids::select(const scoring::PathState& path, std::span<const 
   while (true) {
     const Entry best = top();
     if (best.task == kNone) break;
-    const Record r = head(best.task);
+    const Record r = head_of(best);
     if (!winnable(best.task, r.score, z, y, rule)) {
       // Stays not winnable while its belief and bound stay (the bound only
       // falls between truncations) and the cap does not rise (deeper
@@ -279,8 +297,9 @@ void LazyBids::truncate(int n, std::span<const TaskIndex> released) {
   // prefixes that no longer exist) are exactly its tail.
   while (!records_.empty() && records_.back().depth > n) {
     const TaskIndex j = records_.back().task;
-    head_[j] = records_.back().prev;
+    slots_[static_cast<std::size_t>(find_slot(j))].head = records_.back().prev;
     records_.pop_back();
+    release_slot(j);
     restore(j);
   }
   for (const TaskIndex j : released) restore(j);
@@ -293,7 +312,7 @@ void LazyBids::restore(TaskIndex j) {
   if (has(j, kPending)) return;  // decided by the next select(), with this bound
   clear(j, kParked);       // a larger bound: decided again
   if (has(j, kStatic)) return;  // keyed by its depth-0 value already
-  const int n = heap_pos_[j];
+  const int n = has(j, kSlot) ? slots_[static_cast<std::size_t>(find_slot(j))].heap_pos : -1;
   if (n < 0) {
     heap_push(j);
     return;
@@ -305,11 +324,53 @@ void LazyBids::restore(TaskIndex j) {
 void LazyBids::history(TaskIndex j, std::vector<Record>& out) const {
   out.clear();
   if (!(score0_[j] > 0.0)) return;  // never a candidate
-  for (int r = head_[j]; r >= 0; r = records_[static_cast<std::size_t>(r)].prev) {
+  for (int r = has(j, kSlot) ? slots_[static_cast<std::size_t>(find_slot(j))].head : -1; r >= 0; r = records_[static_cast<std::size_t>(r)].prev) {
     out.push_back(records_[static_cast<std::size_t>(r)]);
   }
   out.push_back(Record{.score = score0_[j], .task = j, .position = 0, .depth = 0, .prev = -1});
   for (std::size_t a = 0, b = out.size(); a + 1 < b; ++a, --b) std::swap(out[a], out[b - 1]);
+}
+
+int LazyBids::new_hashed_slot(TaskIndex j) {
+  if (4 * (slots_used_ + 1) > 3 * slots_.size()) {
+    // Grow to keep the table at most 3/4 full; heap entries name their slots.
+    std::vector<Slot> old(std::max<std::size_t>(16, 2 * slots_.size()));
+    old.swap(slots_);
+    const std::size_t mask = slots_.size() - 1;
+    for (const Slot& e : old) {
+      if (e.task == kNone) continue;
+      std::size_t n = slot_hash(e.task) & mask;
+      while (slots_[n].task != kNone) n = (n + 1) & mask;
+      slots_[n] = e;
+    }
+    for (Entry& e : heap_) e.slot = find_slot(e.task);
+  }
+  const std::size_t mask = slots_.size() - 1;
+  std::size_t n = slot_hash(j) & mask;
+  while (slots_[n].task != kNone) n = (n + 1) & mask;
+  slots_[n] = Slot{.task = j, .head = -1, .heap_pos = -1};
+  ++slots_used_;
+  set(j, kSlot);
+  return static_cast<int>(n);
+}
+
+void LazyBids::release_hashed_slot(TaskIndex j) {
+  std::size_t hole = static_cast<std::size_t>(find_slot(j));
+  if (slots_[hole].head >= 0 || slots_[hole].heap_pos >= 0) return;
+  // Backward-shift deletion (linear probing, Knuth TAOCP vol. 3, 6.4
+  // Algorithm R): every later slot of the run that may sit in the hole moves
+  // there, so lookups never meet a gap before their task.
+  const std::size_t mask = slots_.size() - 1;
+  for (std::size_t n = (hole + 1) & mask; slots_[n].task != kNone; n = (n + 1) & mask) {
+    const std::size_t home = slot_hash(slots_[n].task) & mask;
+    if (((n - home) & mask) < ((n - hole) & mask)) continue;  // its home lies after the hole
+    slots_[hole] = slots_[n];
+    if (slots_[hole].heap_pos >= 0) heap_[static_cast<std::size_t>(slots_[hole].heap_pos)].slot = static_cast<int>(hole);
+    hole = n;
+  }
+  slots_[hole] = Slot{};
+  --slots_used_;
+  clear(j, kSlot);
 }
 
 // --- indexed binary max-heap ---------------------------------------------
@@ -340,21 +401,25 @@ void LazyBids::sift_down(int n) {
 }
 
 void LazyBids::heap_push(TaskIndex j) {
-  heap_.push_back({head(j).score, j});
-  heap_pos_[j] = static_cast<int>(heap_.size()) - 1;
+  const int slot = slot_of(j);
+  heap_.push_back({head(j).score, j, slot});
+  slots_[static_cast<std::size_t>(slot)].heap_pos = static_cast<int>(heap_.size()) - 1;
   sift_up(static_cast<int>(heap_.size()) - 1);
 }
 
 void LazyBids::heap_remove(TaskIndex j) {
-  const int n = heap_pos_[j];
+  Slot& slot = slots_[static_cast<std::size_t>(find_slot(j))];
+  const int n = slot.heap_pos;
   assert(n >= 0);
-  heap_pos_[j] = -1;
+  slot.heap_pos = -1;
   const Entry last = heap_.back();
   heap_.pop_back();
-  if (n == static_cast<int>(heap_.size())) return;
-  place(n, last);
-  sift_up(n);
-  sift_down(heap_pos_[last.task]);
+  if (n != static_cast<int>(heap_.size())) {
+    place(n, last);
+    sift_up(n);
+    sift_down(slots_[static_cast<std::size_t>(last.slot)].heap_pos);
+  }
+  release_slot(j);
 }
 
 }  // namespace teamtask::cbba
