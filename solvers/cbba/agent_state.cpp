@@ -7,7 +7,7 @@
 
 namespace teamtask::cbba {
 
-AgentState::AgentState(const Problem& problem, AgentIndex self)
+AgentState::AgentState(const Problem& problem, AgentIndex self, int dense_slot_tasks)
     : problem_(&problem),
       self_(self),
       path_(problem, self),
@@ -19,7 +19,7 @@ AgentState::AgentState(const Problem& problem, AgentIndex self)
   // The lazy cache needs c_ij never to grow along the bundle: constant fuel
   // and legs obeying the triangle inequality (bundle.hpp).
   if (problem.fuel_model() == FuelModel::constant && legs_obey_triangle_inequality(problem)) {
-    lazy_bids.emplace(problem, self);
+    lazy_bids.emplace(problem, self, dense_slot_tasks);
   } else {
     levels.resize(static_cast<std::size_t>(bundle_capacity(problem)));
   }

@@ -40,7 +40,8 @@ struct Candidate {
 
 class AgentState {
  public:
-  AgentState(const Problem& problem, AgentIndex self);
+  /// dense_slot_tasks: the lazy cache's slot table (LazyBids).
+  AgentState(const Problem& problem, AgentIndex self, int dense_slot_tasks = LazyBids::kDenseSlotTasks);
 
   AgentIndex self() const { return self_; }
   int num_tasks() const { return static_cast<int>(z_.size()); }

@@ -41,6 +41,14 @@ struct Options {
   /// When set (by another thread), the run ends before its next round and
   /// throws teamtask::Interrupted (methods::SolveContext::stop).
   const std::atomic<bool>* stop = nullptr;
+  /// Storage chosen by size (docs/cbba.md "Storage chosen by size"):
+  /// messages copy the sender's rows up to this many agent-task pairs
+  /// (N_a x N_t; above it receivers stage their writes), and the lazy cache
+  /// keeps one slot per task up to dense_slot_tasks tasks (a hash table
+  /// above). Results never depend on them; the tests force the large-instance
+  /// kinds on small instances.
+  long long copied_rows_pairs = 1'000'000;
+  int dense_slot_tasks = 4096;
   /// Every problem with the options, one sentence each (empty: valid).
   std::vector<std::string> validate() const;
 };

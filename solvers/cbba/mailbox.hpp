@@ -29,11 +29,12 @@ inline BeliefView view_of(const AgentState& a) { return {a.z(), a.y(), a.s()}; }
 
 /// How messages hold the sender's rows (see above).
 enum class Rows { copied, staged };
-/// Largest N_a x N_t whose messages copy the rows (at most 12 MB of copies).
+/// Largest N_a x N_t whose messages copy the rows by default (at most 12 MB
+/// of copies; Options::copied_rows_pairs).
 inline constexpr long long kCopiedRowsPairs = 1'000'000;
-inline Rows rows_for(const Problem& problem) {
+inline Rows rows_for(const Problem& problem, long long copied_rows_pairs = kCopiedRowsPairs) {
   const long long pairs = static_cast<long long>(problem.num_agents()) * problem.num_tasks();
-  return pairs <= kCopiedRowsPairs ? Rows::copied : Rows::staged;
+  return pairs <= copied_rows_pairs ? Rows::copied : Rows::staged;
 }
 
 /// One agent's outgoing message, kept between rounds so that publishing costs

@@ -25,6 +25,8 @@ std::vector<std::string> Options::validate() const {
   std::vector<std::string> problems;
   if (threads < 1) problems.emplace_back("cbba: threads must be >= 1");
   if (max_rounds < 0) problems.emplace_back("cbba: max_rounds must be >= 0 (0: default)");
+  if (copied_rows_pairs < 0) problems.emplace_back("cbba: copied_rows_pairs must be >= 0");
+  if (dense_slot_tasks < 0) problems.emplace_back("cbba: dense_slot_tasks must be >= 0");
   return problems;
 }
 
@@ -123,9 +125,10 @@ Solution solve(const Problem& problem, const Options& options) {
   std::vector<Message> outbox(static_cast<std::size_t>(na));
   long long pairs = 0;  // directed neighbour pairs = messages per round
   for (AgentIndex i = 0; i < na; ++i) {
-    agents.push_back(Agent{.state = AgentState(problem, i), .memory = {}, .counters = {}});
+    agents.push_back(
+        Agent{.state = AgentState(problem, i, options.dense_slot_tasks), .memory = {}, .counters = {}});
     agents.back().memory.init(problem, graph, i);
-    init_message(problem, agents.back().state, outbox[i], rows_for(problem));
+    init_message(problem, agents.back().state, outbox[i], rows_for(problem, options.copied_rows_pairs));
     pairs += static_cast<long long>(graph.neighbours(i).size());
   }
 
