@@ -14,6 +14,7 @@
 
 #include "solvers/exact/column_generation.hpp"
 #include "solvers/exact/labeling.hpp"
+#include "full_pools.hpp"
 #include "tiny.hpp"
 
 namespace teamtask::testing {
@@ -119,17 +120,8 @@ TEST(CarriedCriticalSet, ColumnGenerationCarriesItAcrossRounds) {
                                      3, 11, seed, seed % 3 == 0 ? FuelModel::path : FuelModel::constant,
                                      seed > 3 ? 6 : 0);
     SCOPED_TRACE(p.name());
-    std::vector<exact::AgentGraph> graphs;
-    std::vector<std::vector<exact::Column>> pool;
-    const std::vector<double> zero(static_cast<std::size_t>(p.num_tasks()), 0.0);
     const exact::Deadline deadline(60.0);
-    for (AgentIndex i = 0; i < p.num_agents(); ++i) {
-      graphs.push_back(exact::build_agent_graph(p, i));
-      exact::EnumerationResult all = exact::enumerate(graphs.back(), zero,
-                                                      -std::numeric_limits<double>::infinity(), deadline, 5'000'000);
-      ASSERT_TRUE(all.complete);
-      pool.push_back(std::move(all.columns));
-    }
+    auto [graphs, pool] = full_pools(p, deadline);
     const exact::RootResult by_pool = exact::solve_root(p, graphs, {}, &pool, deadline, {});
     std::vector<exact::CriticalTasks> critical;
     exact::RootOptions options;

@@ -28,24 +28,31 @@ std::map<std::string, int> best_known() {
   return out;
 }
 
+/// The oracle's optimum of the file, after checking that exact proves the
+/// same value with a solution the checker accepts.
+int oracle_checked(const std::string& file, const std::string& name) {
+  const TopOptimum oracle = top_optimum(file);
+  const Problem p = instances::import_top(file, instances::kVehiclesFromFile);
+  const Solution s = exact::solve(p, {.time_limit_s = 60.0});
+  EXPECT_EQ(s.status, Status::optimal) << name;
+  EXPECT_NEAR(s.objective, oracle.score, 1e-9) << name;
+  EXPECT_TRUE(verify::check(p, to_record(p, s)).ok()) << name;
+  return oracle.score;
+}
+
 TEST(Top, ExactEqualsAnIndependentOracleOnSetTwoThree) {
   const std::map<std::string, int> bks = best_known();
   int disagreements = 0;
   for (const char* letter : {"a", "b", "c", "d", "e", "f", "g", "h"}) {
     const std::string name = std::string("p2.3.") + letter + ".txt";
     const std::string file = kDir + "/Set_21_234/" + name;
-    const TopOptimum oracle = top_optimum(file);
-    const Problem p = instances::import_top(file, instances::kVehiclesFromFile);
-    const Solution s = exact::solve(p, {.time_limit_s = 60.0});
-    ASSERT_EQ(s.status, Status::optimal) << name;
-    EXPECT_NEAR(s.objective, oracle.score, 1e-9) << name;
-    EXPECT_TRUE(verify::check(p, to_record(p, s)).ok()) << name;
+    const int optimum = oracle_checked(file, name);
     ASSERT_TRUE(bks.contains(name)) << name;
-    if (bks.at(name) != oracle.score) {
+    if (bks.at(name) != optimum) {
       ++disagreements;
       // The one known disagreement: the best-known value cannot be reached.
       EXPECT_EQ(name, "p2.3.h.txt");
-      EXPECT_EQ(oracle.score, 165);
+      EXPECT_EQ(optimum, 165);
       EXPECT_EQ(bks.at(name), 170);
     }
   }
@@ -63,17 +70,12 @@ TEST(Top, ExactEqualsAnIndependentOracleOnSetOne) {
     for (char letter = 'a'; letter <= last; ++letter) {
       const std::string name = std::string("p1.") + m + "." + letter + ".txt";
       const std::string file = kDir + "/Set_32_234/" + name;
-      const TopOptimum oracle = top_optimum(file);
-      const Problem p = instances::import_top(file, instances::kVehiclesFromFile);
-      const Solution s = exact::solve(p, {.time_limit_s = 60.0});
-      ASSERT_EQ(s.status, Status::optimal) << name;
-      EXPECT_NEAR(s.objective, oracle.score, 1e-9) << name;
-      EXPECT_TRUE(verify::check(p, to_record(p, s)).ok()) << name;
+      const int optimum = oracle_checked(file, name);
       ASSERT_TRUE(bks.contains(name)) << name;
       ++compared;
-      if (bks.at(name) != oracle.score) {
+      if (bks.at(name) != optimum) {
         disagreements.push_back(name + ": best-known " + std::to_string(bks.at(name)) + ", optimum " +
-                                std::to_string(oracle.score));
+                                std::to_string(optimum));
       }
     }
   }
