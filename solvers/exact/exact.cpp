@@ -146,8 +146,7 @@ Solution as_incumbent(const Problem& problem, const std::vector<AgentGraph>& gra
   for (const AgentPlan& plan : start.plans) busy += plan.path.empty() ? 0 : 1;
   dropped = static_cast<int>(busy - columns.size());
   if (dropped == 0) return start;
-  const std::string method = start.method;
-  return to_solution(problem, columns, method);
+  return to_solution(problem, columns, start.method);
 }
 
 Context start(const Problem& problem, const Options& options, PrimalStart primal) {
@@ -281,7 +280,7 @@ void record_limits(Solution& out, const Options& options, const Context& ctx) {
   if (options.max_cg_rounds > 0) out.options["max_cg_rounds"] = std::to_string(options.max_cg_rounds);
   if (options.max_bp_nodes > 0) out.options["max_bp_nodes"] = std::to_string(options.max_bp_nodes);
   if (options.branching) out.options["branching"] = "true";
-  out.options["start"] = options.start == PrimalStart::ils ? "ils" : "sga";
+  out.options["start"] = ctx.ils_objective ? "ils" : "sga";  // what ran (lp-bound: always SGA)
 }
 
 }  // namespace detail

@@ -46,6 +46,7 @@ TEST(ExactStart, IlsStartIsKeptWhenTheSearchStopsEarly) {
   EXPECT_GE(*b.bound, a.objective - 1e-6 * a.objective);
   EXPECT_EQ(a.options.at("start"), "ils");
   EXPECT_EQ(b.options.at("start"), "sga");
+  EXPECT_EQ(exact::lp_bound(p, base).options.at("start"), "sga") << "lp-bound always starts from SGA";
 }
 
 TEST(ExactStart, BothStartsProveTheSameOptimum) {
