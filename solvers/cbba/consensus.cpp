@@ -188,8 +188,11 @@ void receive_rows(AgentState& receiver, ReceiverMemory& memory, int slot, const 
   const double* yk = msg.y.data();
   const Stamp* sk = msg.s.data();
   const Stamp* si = s.data();  // s never reallocates
-  // Decides one row that is not equal.
-  auto apply = [&](TaskIndex j, const AgentState::Belief& b) {
+  // Decides one row that is not equal. Both row lambdas are forced inline:
+  // called out of line, their closures (a dozen references) were built on
+  // the stack at every message, about 28 instructions, even by the messages
+  // that decide no row that way (docs/cbba.md, "The port model").
+  auto apply = [&](TaskIndex j, const AgentState::Belief& b) __attribute__((always_inline)) {
     ++counters.decisions;
     switch (decide_row(k, zk[j], yk[j], sk, i, b.z, b.y, si)) {
       case Action::leave: break;
@@ -199,7 +202,7 @@ void receive_rows(AgentState& receiver, ReceiverMemory& memory, int slot, const 
   };
   // Equal rows (same z and y) never change anything (k/k, m/m update to the
   // same value; i/i, none/none leave): decides row j unless it is equal.
-  auto decide_unless_equal = [&](TaskIndex j) {
+  auto decide_unless_equal = [&](TaskIndex j) __attribute__((always_inline)) {
     const AgentState::Belief b = current_belief<Staged>(receiver, j);
     if (zk[j] != b.z || yk[j] != b.y) apply(j, b);
   };
@@ -272,7 +275,7 @@ void receive_rows(AgentState& receiver, ReceiverMemory& memory, int slot, const 
       // visit when not equal (a row only changes when it is decided, so an
       // equal row stays equal; `seen` keeps a decided row from being
       // decided again).
-      auto consider = [&](TaskIndex j) {
+      auto consider = [&](TaskIndex j) __attribute__((always_inline)) {
         if (seen[j] == serial) return;
         seen[j] = serial;
         decide_unless_equal(j);
