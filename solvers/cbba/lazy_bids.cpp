@@ -131,14 +131,16 @@ LazyBids::Entry LazyBids::top() {
   return heap_.front();
 }
 
+template <bool Dense>
 void LazyBids::remove_candidate(TaskIndex j) {
   if (has(j, kStatic)) {
     clear(j, kStatic);  // top() steps over it
   } else {
-    heap_remove(j);
+    heap_remove<Dense>(j);
   }
 }
 
+template <bool Dense>
 int LazyBids::push_record(TaskIndex j, int depth, const scoring::Insertion& ins) {
   assert(depth > 0);  // depth 0 is exact for every candidate from the start
   const bool alive = ins.feasible() && ins.marginal > 0.0;
@@ -147,25 +149,26 @@ int LazyBids::push_record(TaskIndex j, int depth, const scoring::Insertion& ins)
                             .position = alive ? ins.position : kNone,
                             .depth = depth,
                             .prev = -1});
-  const int at = slot_of(j);
+  const int at = slot_of<Dense>(j);
   Slot& slot = slots_[static_cast<std::size_t>(at)];
   records_.back().prev = slot.head;
   slot.head = static_cast<int>(records_.size()) - 1;
   return at;
 }
 
+template <bool Dense>
 void LazyBids::refresh(TaskIndex j, const scoring::PathState& path) {
   const scoring::Insertion ins = path.best_insertion(j);
   ++evaluations_;
-  const int at = push_record(j, path.size(), ins);
+  const int at = push_record<Dense>(j, path.size(), ins);
   const Record r = records_.back();  // its newest record
   if (!r.alive()) {
-    remove_candidate(j);  // infeasible now or c_ij <= 0: never again at this depth or deeper
+    remove_candidate<Dense>(j);  // infeasible now or c_ij <= 0: never again at this depth or deeper
     return;
   }
   if (has(j, kStatic)) {
     clear(j, kStatic);  // its key moved: from the sorted array to the heap
-    heap_push(j);
+    heap_push<Dense>(j);
     return;
   }
   const Slot& slot = slots_[static_cast<std::size_t>(at)];  // no slot moved since push_record
@@ -216,8 +219,14 @@ TaskIndex LazyBids::uncertain_below(const Entry& top, int depth, std::span<const
 
 LazyBids::Pick LazyBids::select(const scoring::PathState& path, std::span<const AgentIndex> z,
                                 std::span<const double> y, const BidRule& rule) {
+  return dense_slots_ ? select_in<true>(path, z, y, rule) : select_in<false>(path, z, y, rule);
+}
+
+template <bool Dense>
+LazyBids::Pick LazyBids::select_in(const scoring::PathState& path, std::span<const AgentIndex> z,
+                                   std::span<const double> y, const BidRule& rule) {
   const int depth = path.size();
-  decide_pending(z, y, rule);
+  decide_pending<Dense>(z, y, rule);
   while (true) {
     const Entry best = top();
     if (best.task == kNone) break;
@@ -226,16 +235,16 @@ LazyBids::Pick LazyBids::select(const scoring::PathState& path, std::span<const 
       // Stays not winnable while its belief and bound stay (the bound only
       // falls between truncations) and the cap does not rise (deeper
       // depths have lower caps; only a truncation raises one).
-      park(best.task, rule.capped);
+      park<Dense>(best.task, rule.capped);
       continue;
     }
     if (r.depth != depth) {
-      refresh(best.task, path);
+      refresh<Dense>(best.task, path);
       continue;
     }
     const TaskIndex u = uncertain_below(best, depth, z, y, rule);
     if (u != kNone) {
-      refresh(u, path);
+      refresh<Dense>(u, path);
       continue;
     }
     return Pick{.task = best.task, .position = r.position, .score = r.score, .bid = rule.bid(r.score)};
@@ -244,12 +253,17 @@ LazyBids::Pick LazyBids::select(const scoring::PathState& path, std::span<const 
 }
 
 void LazyBids::take(TaskIndex j) {
-  remove_candidate(j);
+  if (dense_slots_) {
+    remove_candidate<true>(j);
+  } else {
+    remove_candidate<false>(j);
+  }
   set(j, kInBundle);
 }
 
+template <bool Dense>
 void LazyBids::park(TaskIndex j, bool capped) {
-  remove_candidate(j);
+  remove_candidate<Dense>(j);
   mark_parked(j, capped);
 }
 
@@ -268,6 +282,7 @@ void LazyBids::unpark(TaskIndex j) {
   pending_.push_back(j);
 }
 
+template <bool Dense>
 void LazyBids::decide_pending(std::span<const AgentIndex> z, std::span<const double> y,
                               const BidRule& rule) {
   // What select() would do with each of them at the top: park a bound that
@@ -276,8 +291,8 @@ void LazyBids::decide_pending(std::span<const AgentIndex> z, std::span<const dou
   for (const TaskIndex j : pending_) {
     if (!has(j, kPending)) continue;
     clear(j, kPending);
-    if (winnable(j, head(j).score, z, y, rule)) {
-      heap_push(j);
+    if (winnable(j, head<Dense>(j).score, z, y, rule)) {
+      heap_push<Dense>(j);
     } else {
       mark_parked(j, rule.capped);
     }
@@ -286,6 +301,15 @@ void LazyBids::decide_pending(std::span<const AgentIndex> z, std::span<const dou
 }
 
 void LazyBids::truncate(int n, std::span<const TaskIndex> released) {
+  if (dense_slots_) {
+    truncate_in<true>(n, released);
+  } else {
+    truncate_in<false>(n, released);
+  }
+}
+
+template <bool Dense>
+void LazyBids::truncate_in(int n, std::span<const TaskIndex> released) {
   for (const TaskIndex j : released) clear(j, kInBundle);
   // The caps of the rebuilt depths may be higher: every task parked under
   // a cap is a candidate again.
@@ -297,24 +321,25 @@ void LazyBids::truncate(int n, std::span<const TaskIndex> released) {
   // prefixes that no longer exist) are exactly its tail.
   while (!records_.empty() && records_.back().depth > n) {
     const TaskIndex j = records_.back().task;
-    slots_[static_cast<std::size_t>(find_slot(j))].head = records_.back().prev;
+    slots_[static_cast<std::size_t>(find_slot<Dense>(j))].head = records_.back().prev;
     records_.pop_back();
-    release_slot(j);
-    restore(j);
+    release_slot<Dense>(j);
+    restore<Dense>(j);
   }
-  for (const TaskIndex j : released) restore(j);
+  for (const TaskIndex j : released) restore<Dense>(j);
 }
 
+template <bool Dense>
 void LazyBids::restore(TaskIndex j) {
   if (has(j, kInBundle) || !(score0_[j] > 0.0)) return;
-  const Record h = head(j);
+  const Record h = head<Dense>(j);
   if (!h.alive()) return;  // dead for this prefix too (was never put back)
   if (has(j, kPending)) return;  // decided by the next select(), with this bound
   clear(j, kParked);       // a larger bound: decided again
   if (has(j, kStatic)) return;  // keyed by its depth-0 value already
-  const int n = has(j, kSlot) ? slots_[static_cast<std::size_t>(find_slot(j))].heap_pos : -1;
+  const int n = Dense || has(j, kSlot) ? slots_[static_cast<std::size_t>(find_slot<Dense>(j))].heap_pos : -1;
   if (n < 0) {
-    heap_push(j);
+    heap_push<Dense>(j);
     return;
   }
   heap_[static_cast<std::size_t>(n)].score = h.score;  // an older, larger bound
@@ -324,7 +349,7 @@ void LazyBids::restore(TaskIndex j) {
 void LazyBids::history(TaskIndex j, std::vector<Record>& out) const {
   out.clear();
   if (!(score0_[j] > 0.0)) return;  // never a candidate
-  for (int r = has(j, kSlot) ? slots_[static_cast<std::size_t>(find_slot(j))].head : -1; r >= 0; r = records_[static_cast<std::size_t>(r)].prev) {
+  for (int r = dense_slots_ ? head_index<true>(j) : head_index<false>(j); r >= 0; r = records_[static_cast<std::size_t>(r)].prev) {
     out.push_back(records_[static_cast<std::size_t>(r)]);
   }
   out.push_back(Record{.score = score0_[j], .task = j, .position = 0, .depth = 0, .prev = -1});
@@ -343,7 +368,7 @@ int LazyBids::new_hashed_slot(TaskIndex j) {
       while (slots_[n].task != kNone) n = (n + 1) & mask;
       slots_[n] = e;
     }
-    for (Entry& e : heap_) e.slot = find_slot(e.task);
+    for (Entry& e : heap_) e.slot = find_slot<false>(e.task);
   }
   const std::size_t mask = slots_.size() - 1;
   std::size_t n = slot_hash(j) & mask;
@@ -355,7 +380,7 @@ int LazyBids::new_hashed_slot(TaskIndex j) {
 }
 
 void LazyBids::release_hashed_slot(TaskIndex j) {
-  std::size_t hole = static_cast<std::size_t>(find_slot(j));
+  std::size_t hole = static_cast<std::size_t>(find_slot<false>(j));
   if (slots_[hole].head >= 0 || slots_[hole].heap_pos >= 0) return;
   // Backward-shift deletion (linear probing, Knuth TAOCP vol. 3, 6.4
   // Algorithm R): every later slot of the run that may sit in the hole moves
@@ -400,15 +425,17 @@ void LazyBids::sift_down(int n) {
   place(n, e);
 }
 
+template <bool Dense>
 void LazyBids::heap_push(TaskIndex j) {
-  const int slot = slot_of(j);
-  heap_.push_back({head(j).score, j, slot});
+  const int slot = slot_of<Dense>(j);
+  heap_.push_back({head<Dense>(j).score, j, slot});
   slots_[static_cast<std::size_t>(slot)].heap_pos = static_cast<int>(heap_.size()) - 1;
   sift_up(static_cast<int>(heap_.size()) - 1);
 }
 
+template <bool Dense>
 void LazyBids::heap_remove(TaskIndex j) {
-  Slot& slot = slots_[static_cast<std::size_t>(find_slot(j))];
+  Slot& slot = slots_[static_cast<std::size_t>(find_slot<Dense>(j))];
   const int n = slot.heap_pos;
   assert(n >= 0);
   slot.heap_pos = -1;
@@ -419,7 +446,7 @@ void LazyBids::heap_remove(TaskIndex j) {
     sift_up(n);
     sift_down(slots_[static_cast<std::size_t>(last.slot)].heap_pos);
   }
-  release_slot(j);
+  release_slot<Dense>(j);
 }
 
 }  // namespace teamtask::cbba

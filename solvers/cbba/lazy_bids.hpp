@@ -140,14 +140,70 @@ class LazyBids {
     kCeiling = 4,   ///< score0_ is a bit-exact upper bound of c_ij at every depth
     kStatic = 8,    ///< a candidate in order_ (at or after cursor_), keyed by score0_
     kPending = 16,  ///< unparked, in pending_: select() decides it first (heap or parked again)
-    kSlot = 32,     ///< has a slot in slots_ (arena records or a heap place)
+    kSlot = 32,     ///< hashed slot table: has a slot in slots_ (arena records or a heap place)
   };
   bool has(TaskIndex j, Flag f) const { return (flags_[j] & f) != 0; }
   void set(TaskIndex j, Flag f) { flags_[j] = static_cast<unsigned char>(flags_[j] | f); }
   void clear(TaskIndex j, Flag f) { flags_[j] = static_cast<unsigned char>(flags_[j] & ~f); }
+  /// The per-task links that only re-keyed tasks need, in a small
+  /// open-addressing table instead of two arrays over every task (docs/cbba.md,
+  /// "Under 500 MB"): most candidates never leave the sorted array. Up to
+  /// kDenseSlotTasks tasks the table is one slot per task instead (slot j is
+  /// task j's: no probing, no kSlot flag; 12 bytes per task, at most 48 KB
+  /// per agent). Every function that reaches a slot is compiled once per
+  /// kind (template <bool Dense>) and the public entry points choose the
+  /// kind once, so the dense kind reads plain arrays with no test of the
+  /// kind or of kSlot (docs/cbba.md, "The port model").
+  struct Slot {
+    TaskIndex task = kNone;  ///< hashed kind: kNone when free (the dense kind leaves it unused)
+    int head = -1;           ///< newest arena record, -1: only the depth-0 one
+    int heap_pos = -1;       ///< index in heap_, -1 when not in it
+  };
+  /// The slot of task j (dense: every task has one; hashed: j has kSlot).
+  template <bool Dense>
+  int find_slot(TaskIndex j) const {
+    if constexpr (Dense) {
+      return j;
+    } else {
+      const std::size_t mask = slots_.size() - 1;
+      std::size_t n = slot_hash(j) & mask;
+      while (slots_[n].task != j) n = (n + 1) & mask;
+      return static_cast<int>(n);
+    }
+  }
+  /// The slot of task j, created when it has none (hashed: may move every slot).
+  template <bool Dense>
+  int slot_of(TaskIndex j) {
+    if constexpr (Dense) {
+      return j;  // head and heap_pos are -1 while it links nothing
+    } else {
+      return has(j, kSlot) ? find_slot<false>(j) : new_hashed_slot(j);
+    }
+  }
+  int new_hashed_slot(TaskIndex j);
+  /// Frees task j's slot when it links nothing (no record, not in the heap);
+  /// hashed: may move other slots. A dense slot that links nothing is free.
+  template <bool Dense>
+  void release_slot(TaskIndex j) {
+    if constexpr (!Dense) release_hashed_slot(j);
+  }
+  void release_hashed_slot(TaskIndex j);
+  static std::size_t slot_hash(TaskIndex j) {
+    return (static_cast<std::uint32_t>(j) * 2654435761U) >> 7;  // Knuth's multiplicative hash
+  }
+  /// Index of task j's newest arena record, -1: only the depth-0 one.
+  template <bool Dense>
+  int head_index(TaskIndex j) const {
+    if constexpr (Dense) {
+      return slots_[static_cast<std::size_t>(j)].head;
+    } else {
+      return has(j, kSlot) ? slots_[static_cast<std::size_t>(find_slot<false>(j))].head : -1;
+    }
+  }
   /// Task j's newest record (j a candidate: score0_[j] > 0).
+  template <bool Dense>
   Record head(TaskIndex j) const {
-    const int h = has(j, kSlot) ? slots_[static_cast<std::size_t>(find_slot(j))].head : -1;
+    const int h = head_index<Dense>(j);
     if (h < 0) return Record{.score = score0_[j], .task = j, .position = 0, .depth = 0, .prev = -1};
     return records_[static_cast<std::size_t>(h)];
   }
@@ -158,69 +214,37 @@ class LazyBids {
     if (h < 0) return Record{.score = score0_[e.task], .task = e.task, .position = 0, .depth = 0, .prev = -1};
     return records_[static_cast<std::size_t>(h)];
   }
-  /// The per-task links that only re-keyed tasks need, in a small
-  /// open-addressing table instead of two arrays over every task (docs/cbba.md,
-  /// "Under 500 MB"): most candidates never leave the sorted array. Up to
-  /// kDenseSlotTasks tasks the table is one slot per task instead (slot j is
-  /// task j's: no probing; 12 bytes per task, at most 48 KB per agent).
-  struct Slot {
-    TaskIndex task = kNone;  ///< kNone: free
-    int head = -1;           ///< newest arena record, -1: only the depth-0 one
-    int heap_pos = -1;       ///< index in heap_, -1 when not in it
-  };
-  /// The slot of task j (j has one: kSlot).
-  int find_slot(TaskIndex j) const {
-    if (dense_slots_) return j;
-    const std::size_t mask = slots_.size() - 1;
-    std::size_t n = slot_hash(j) & mask;
-    while (slots_[n].task != j) n = (n + 1) & mask;
-    return static_cast<int>(n);
-  }
-  /// The slot of task j, created when it has none (may move every slot).
-  int slot_of(TaskIndex j) {
-    if (has(j, kSlot)) return find_slot(j);
-    if (!dense_slots_) return new_hashed_slot(j);
-    slots_[static_cast<std::size_t>(j)].task = j;  // head and heap_pos are -1 while j has no slot
-    set(j, kSlot);
-    return j;
-  }
-  int new_hashed_slot(TaskIndex j);
-  /// Frees task j's slot when it links nothing (no record, not in the heap);
-  /// may move other slots.
-  void release_slot(TaskIndex j) {
-    if (!dense_slots_) {
-      release_hashed_slot(j);
-      return;
-    }
-    Slot& slot = slots_[static_cast<std::size_t>(j)];
-    if (slot.head >= 0 || slot.heap_pos >= 0) return;
-    slot.task = kNone;
-    clear(j, kSlot);
-  }
-  void release_hashed_slot(TaskIndex j);
-  static std::size_t slot_hash(TaskIndex j) {
-    return (static_cast<std::uint32_t>(j) * 2654435761U) >> 7;  // Knuth's multiplicative hash
-  }
   /// The best candidate by (key desc, task asc); task kNone when there is none.
   Entry top();
   /// The tasks of `entries` (ascending task, scores > 0) by (score desc,
   /// task asc) into `out` (sized), in linear time (lazy_bids.cpp).
   void sort_by_key(const std::vector<Entry>& entries, std::vector<TaskIndex>& out);
+  template <bool Dense>
+  Pick select_in(const scoring::PathState& path, std::span<const AgentIndex> z,
+                 std::span<const double> y, const BidRule& rule);
+  template <bool Dense>
+  void truncate_in(int n, std::span<const TaskIndex> released);
   /// Takes candidate j out of the candidates (static or heap).
+  template <bool Dense>
   void remove_candidate(TaskIndex j);
   /// Pushes task j's record for `depth`; returns j's slot.
+  template <bool Dense>
   int push_record(TaskIndex j, int depth, const scoring::Insertion& ins);
   /// Evaluates j on the current path (depth path.size()) and re-keys it.
+  template <bool Dense>
   void refresh(TaskIndex j, const scoring::PathState& path);
   /// Puts j back among the candidates after a truncation (if alive, not in the bundle).
+  template <bool Dense>
   void restore(TaskIndex j);
   /// Parks candidate j (out of the candidates).
+  template <bool Dense>
   void park(TaskIndex j, bool capped);
   /// Marks j parked (j is in no structure).
   void mark_parked(TaskIndex j, bool capped);
   /// j's winnability may have changed: decided again by the next select().
   void unpark(TaskIndex j);
   /// Decides every pending task: to the heap if its bound is winnable, else parked again.
+  template <bool Dense>
   void decide_pending(std::span<const AgentIndex> z, std::span<const double> y, const BidRule& rule);
   /// Is the key `bound` of candidate j its ceiling (no c_ij of j can exceed it)?
   bool at_ceiling(TaskIndex j, double bound) const { return has(j, kCeiling) && bound == score0_[j]; }
@@ -230,7 +254,9 @@ class LazyBids {
   bool winnable(TaskIndex j, double c, std::span<const AgentIndex> z, std::span<const double> y,
                 const BidRule& rule) const;
 
+  template <bool Dense>
   void heap_push(TaskIndex j);
+  template <bool Dense>
   void heap_remove(TaskIndex j);
   void sift_up(int n);
   void sift_down(int n);
