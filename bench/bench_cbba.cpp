@@ -131,6 +131,7 @@ BENCHMARK(BM_VariantSga)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_VariantCbba)
     ->Args({1, 40, 80, 80, 1})
+    ->Args({1, 40, 80, 80, 2})
     ->Args({0, 100, 200, 4, 1})
     ->Args({0, 100, 2000, 10, 1})
     ->Args({0, 100, 2000, 10, 2})

@@ -219,6 +219,7 @@ class LazyBids {
   /// The tasks of `entries` (ascending task, scores > 0) by (score desc,
   /// task asc) into `out` (sized), in linear time (lazy_bids.cpp).
   void sort_by_key(const std::vector<Entry>& entries, std::vector<TaskIndex>& out);
+  /// select() and truncate() for one slot kind (chosen by them, once per call).
   template <bool Dense>
   Pick select_in(const scoring::PathState& path, std::span<const AgentIndex> z,
                  std::span<const double> y, const BidRule& rule);
