@@ -188,10 +188,11 @@ void receive_rows(AgentState& receiver, ReceiverMemory& memory, int slot, const 
   const double* yk = msg.y.data();
   const Stamp* sk = msg.s.data();
   const Stamp* si = s.data();  // s never reallocates
-  // Decides one row that is not equal. Both row lambdas are forced inline:
-  // called out of line, their closures (a dozen references) were built on
-  // the stack at every message, about 28 instructions, even by the messages
-  // that decide no row that way (docs/cbba.md, "The port model").
+  // Decides one row that is not equal. The row lambdas (apply,
+  // decide_unless_equal, consider) are forced inline: called out of line,
+  // their closures (a dozen references) were built on the stack at every
+  // message, about 28 instructions, even by the messages that decide no row
+  // through them (docs/cbba.md, "Back under 20 M").
   auto apply = [&](TaskIndex j, const AgentState::Belief& b) __attribute__((always_inline)) {
     ++counters.decisions;
     switch (decide_row(k, zk[j], yk[j], sk, i, b.z, b.y, si)) {

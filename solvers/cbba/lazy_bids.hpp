@@ -153,7 +153,7 @@ class LazyBids {
   /// per agent). Every function that reaches a slot is compiled once per
   /// kind (template <bool Dense>) and the public entry points choose the
   /// kind once, so the dense kind reads plain arrays with no test of the
-  /// kind or of kSlot (docs/cbba.md, "The port model").
+  /// kind or of kSlot (docs/cbba.md, "Back under 20 M").
   struct Slot {
     TaskIndex task = kNone;  ///< hashed kind: kNone when free (the dense kind leaves it unused)
     int head = -1;           ///< newest arena record, -1: only the depth-0 one
