@@ -7,6 +7,7 @@ pkg_check_modules(LEMON IMPORTED_TARGET lemon)
 
 add_library(teamtask_exact
   agent_graph.cpp
+  agent_classes.cpp
   labeling_price.cpp
   labeling_dssr.cpp
   labeling_enumerate.cpp

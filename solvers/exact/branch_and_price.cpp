@@ -144,6 +144,9 @@ BranchAndPriceResult branch_and_price(const Problem& problem, Context& ctx, cons
     // Critical tasks found at the root or any earlier node stay critical
     // (docs/exact.md "Pricing: decremental state-space relaxation").
     ro.critical = &ctx.critical;
+    // Agent-task decisions make graphs differ: such agents fall into
+    // different classes at this node (agent_classes.hpp).
+    ro.share_identical_agents = options.share_identical_agents;
     const RootResult r = solve_root(problem, restrict_graphs(ctx.graphs, node.decisions), node_columns(node, ctx),
                                     nullptr, deadline, ro);
     ctx.labels += r.labels;

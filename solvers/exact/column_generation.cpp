@@ -6,6 +6,7 @@
 #include <map>
 #include <thread>
 
+#include "solvers/exact/agent_classes.hpp"
 #include "solvers/exact/labeling.hpp"
 #include "solvers/exact/master.hpp"
 
@@ -15,8 +16,10 @@ namespace {
 /// Reduced costs below this count as zero.
 constexpr double kReducedCostTolerance = 1e-7;
 
+/// The pricing of one class (agent_classes.hpp), by its representative.
 struct AgentPricing {
-  std::vector<Column> columns;
+  std::vector<Column> columns;   ///< the representative's, adjusted score > its mu + tolerance
+  std::vector<double> adjusted;  ///< adjusted score (score - pi) of each column
   double upper = -std::numeric_limits<double>::infinity();
   long long labels = 0;
   long long passes = 0;
@@ -40,13 +43,14 @@ AgentPricing price_pool(const std::vector<Column>& pool, const std::vector<doubl
                     });
   for (std::size_t r = 0; r < cut; ++r) {
     out.columns.push_back(pool[static_cast<std::size_t>(found[r].second)]);
+    out.adjusted.push_back(found[r].first);
   }
   return out;
 }
 
-/// Runs f(i) for every agent, on up to `threads` threads.
+/// Runs f(c) for every class c of agents, on up to `threads` threads.
 template <class F>
-void for_agents(int agents, int threads, F&& f) {
+void for_classes(int agents, int threads, F&& f) {
   if (threads <= 1 || agents <= 1) {
     for (int i = 0; i < agents; ++i) f(i);
     return;
@@ -65,6 +69,29 @@ void for_agents(int agents, int threads, F&& f) {
 bool prefers_elementary(const AgentGraph& g, int elementary_tasks) {
   const auto n = static_cast<long long>(g.tasks.size());
   return n <= elementary_tasks && 3LL * g.max_bundle >= n;
+}
+
+/// The critical set of a class: its members' carried sets, merged in
+/// member order (each task once; any starting set is exact, docs/exact.md
+/// "Carried critical set").
+CriticalTasks class_critical(const std::vector<CriticalTasks>& critical, const std::vector<AgentIndex>& members) {
+  CriticalTasks out = critical[static_cast<std::size_t>(members.front())];
+  for (std::size_t m = 1; m < members.size(); ++m) {
+    for (const TaskIndex k : critical[static_cast<std::size_t>(members[m])].tasks) {
+      if (std::find(out.tasks.begin(), out.tasks.end(), k) == out.tasks.end()) out.tasks.push_back(k);
+    }
+  }
+  return out;
+}
+
+/// The member with the smallest mu_i (ties: the first): the floor of the
+/// class's pricing that lets every member's improving column through.
+AgentIndex representative(const std::vector<AgentIndex>& members, const std::vector<double>& mu) {
+  AgentIndex best = members.front();
+  for (const AgentIndex i : members) {
+    if (mu[static_cast<std::size_t>(i)] < mu[static_cast<std::size_t>(best)]) best = i;
+  }
+  return best;
 }
 
 std::pair<int, std::vector<TaskIndex>> key_of(const Column& c) {
@@ -105,13 +132,21 @@ RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& gra
   std::vector<CriticalTasks> own;
   std::vector<CriticalTasks>& critical = options.critical != nullptr ? *options.critical : own;
   critical.resize(static_cast<std::size_t>(na));
+  // Agents with identical graphs at this node are priced once per round
+  // (agent_classes.hpp); one class per agent when sharing is off.
+  const std::vector<std::vector<AgentIndex>> classes = agent_classes(graphs, options.share_identical_agents);
+  const int nc = static_cast<int>(classes.size());
+  std::vector<int> class_of(static_cast<std::size_t>(na), 0);
+  for (int c = 0; c < nc; ++c) {
+    for (const AgentIndex i : classes[static_cast<std::size_t>(c)]) class_of[static_cast<std::size_t>(i)] = c;
+  }
   // Heuristic (beam) pricing while it finds columns, exact pricing otherwise.
   bool heuristic = options.beam > 0 && pool == nullptr;
   bool ended = false;  // left the loop by a break, not by max_rounds
   for (result.rounds = 0; result.rounds < options.max_rounds; ++result.rounds) {
     if (result.rounds > 0 && options.max_labels > 0 && pool == nullptr &&
-        (options.max_labels - result.labels) / na < 1) {
-      result.work_limited = true;  // not one label left per agent
+        (options.max_labels - result.labels) / nc < 1) {
+      result.work_limited = true;  // not one label left per class
       ended = true;
       break;
     }
@@ -126,70 +161,90 @@ RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& gra
     result.artificial = lp.artificial_sum();
     const std::vector<double> pi = lp.task_duals();
     const std::vector<double> mu = lp.agent_duals();
-    std::vector<AgentPricing> priced(static_cast<std::size_t>(na));
-    // Each agent's pricing may use an equal share of what max_labels leaves
+    std::vector<AgentPricing> priced(static_cast<std::size_t>(nc));
+    // Each class's pricing may use an equal share of what max_labels leaves
     // at the round's start (the same for any number of threads); the first
-    // round prices with at least one label per agent, so there is a bound.
+    // round prices with at least one label per class, so there is a bound.
     const long long budget =
         options.max_labels > 0
-            ? std::max(1LL, std::min(options.label_budget, (options.max_labels - result.labels) / na))
+            ? std::max(1LL, std::min(options.label_budget, (options.max_labels - result.labels) / nc))
             : options.label_budget;
-    std::vector<char> complete(static_cast<std::size_t>(na), 1);
-    std::vector<char> timed_out(static_cast<std::size_t>(na), 0);
-    for_agents(na, options.threads, [&](int i) {
-      const auto ui = static_cast<std::size_t>(i);
+    std::vector<char> complete(static_cast<std::size_t>(nc), 1);
+    std::vector<char> timed_out(static_cast<std::size_t>(nc), 0);
+    for_classes(nc, options.threads, [&](int c) {
+      const auto uc = static_cast<std::size_t>(c);
+      const std::vector<AgentIndex>& members = classes[uc];
+      // The floor is the smallest mu_i of the class: a column whose reduced
+      // cost is positive for some member is above it.
+      const auto ur = static_cast<std::size_t>(representative(members, mu));
       if (pool != nullptr) {
-        priced[ui] = price_pool((*pool)[ui], pi, mu[ui], options.columns_per_agent);
+        priced[uc] = price_pool((*pool)[ur], pi, mu[ur], options.columns_per_agent);
         return;
       }
-      // Agent i's critical set is touched by agent i's pricing only. Beam
-      // (heuristic) calls start from it; exact calls start from an empty
-      // set, as a call without memory, and add what they find: from the
-      // carried set an exact call needed more labels on OPTW c103 and, cut
-      // short, left a weaker bound (docs/exact.md "Carried critical set").
+      // The class's critical set is read and written by its pricing only.
+      // Beam (heuristic) calls start from it; exact calls start from an
+      // empty set, as a call without memory, and add what they find: from
+      // the carried set an exact call needed more labels on OPTW c103 and,
+      // cut short, left a weaker bound (docs/exact.md "Carried critical set").
       const int beam = heuristic ? options.beam : 0;
+      CriticalTasks carried = class_critical(critical, members);
       CriticalTasks found;
       PricingResult r =
-          prefers_elementary(graphs[ui], options.elementary_tasks)
-              ? price_elementary(graphs[ui], pi, mu[ui], options.columns_per_agent, deadline, budget, beam)
-              : price(graphs[ui], pi, mu[ui], options.columns_per_agent, deadline, budget, beam,
-                      beam > 0 ? &critical[ui] : &found);
-      std::vector<TaskIndex>& carried = critical[ui].tasks;
+          prefers_elementary(graphs[ur], options.elementary_tasks)
+              ? price_elementary(graphs[ur], pi, mu[ur], options.columns_per_agent, deadline, budget, beam)
+              : price(graphs[ur], pi, mu[ur], options.columns_per_agent, deadline, budget, beam,
+                      beam > 0 ? &carried : &found);
       for (const TaskIndex k : found.tasks) {
-        if (std::find(carried.begin(), carried.end(), k) == carried.end()) carried.push_back(k);
+        if (std::find(carried.tasks.begin(), carried.tasks.end(), k) == carried.tasks.end()) {
+          carried.tasks.push_back(k);
+        }
       }
-      complete[ui] = r.complete ? 1 : 0;
-      timed_out[ui] = r.timed_out ? 1 : 0;
-      priced[ui].upper = r.upper_bound;
-      priced[ui].labels = r.labels;
-      priced[ui].passes = r.relaxation_passes;
-      for (std::size_t c = 0; c < r.columns.size(); ++c) {
-        if (r.adjusted[c] > mu[ui] + kReducedCostTolerance) {
-          priced[ui].columns.push_back(std::move(r.columns[c]));
+      for (const AgentIndex i : members) critical[static_cast<std::size_t>(i)] = carried;
+      complete[uc] = r.complete ? 1 : 0;
+      timed_out[uc] = r.timed_out ? 1 : 0;
+      priced[uc].upper = r.upper_bound;
+      priced[uc].labels = r.labels;
+      priced[uc].passes = r.relaxation_passes;
+      for (std::size_t k = 0; k < r.columns.size(); ++k) {
+        if (r.adjusted[k] > mu[ur] + kReducedCostTolerance) {
+          priced[uc].columns.push_back(std::move(r.columns[k]));
+          priced[uc].adjusted.push_back(r.adjusted[k]);
         }
       }
     });
+    // U of a class bounds every member's best path in the form
+    // max(mu_r, best) <= max(mu_r, U) (labeling.hpp, mu_r the floor); with
+    // mu_i >= mu_r that gives max(mu_i, best) <= max(mu_i, U): each member
+    // adds its own max(mu_i, U) (docs/exact.md "Identical agents").
     double bound = 0.0;
     std::vector<double> term(static_cast<std::size_t>(na));
     for (int j = 0; j < nt; ++j) bound += pi[static_cast<std::size_t>(j)];
-    bool all_complete = true;
     for (int i = 0; i < na; ++i) {
       const auto ui = static_cast<std::size_t>(i);
-      term[ui] = std::max(mu[ui], priced[ui].upper);
+      term[ui] = std::max(mu[ui], priced[static_cast<std::size_t>(class_of[ui])].upper);
       bound += term[ui];
-      result.labels += priced[ui].labels;
-      result.passes += priced[ui].passes;
-      all_complete = all_complete && complete[ui] != 0;
-      if (timed_out[ui] != 0) result.timed_out = true;
+    }
+    bool all_complete = true;
+    for (int c = 0; c < nc; ++c) {
+      const auto uc = static_cast<std::size_t>(c);
+      result.labels += priced[uc].labels;
+      result.passes += priced[uc].passes;
+      all_complete = all_complete && complete[uc] != 0;
+      if (timed_out[uc] != 0) result.timed_out = true;
     }
     if (bound < result.bound) {
       result.bound = bound;
       result.pi = pi;
       result.term = term;
     }
+    // Each member takes the class's columns of positive reduced cost for it.
     fresh.clear();
-    for (AgentPricing& p : priced) {
-      for (Column& c : p.columns) {
+    for (int i = 0; i < na; ++i) {
+      const auto ui = static_cast<std::size_t>(i);
+      const AgentPricing& p = priced[static_cast<std::size_t>(class_of[ui])];
+      for (std::size_t k = 0; k < p.columns.size(); ++k) {
+        if (!(p.adjusted[k] > mu[ui] + kReducedCostTolerance)) continue;
+        Column c = for_member(p.columns[k], i);
         if (is_new(c)) fresh.push_back(std::move(c));
       }
     }

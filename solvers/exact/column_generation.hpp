@@ -22,7 +22,7 @@ namespace teamtask::exact {
 struct RootOptions {
   int columns_per_agent = 8;          ///< columns added per agent and round
   long long label_budget = 20'000'000;  ///< labels per pricing call (docs/exact.md "Work limits")
-  int threads = 1;                     ///< agents priced in parallel (results do not depend on it)
+  int threads = 1;                     ///< classes of agents priced in parallel (results do not depend on it)
   int max_rounds = 10'000;             ///< safety cap on rounds
   /// Beam width of the heuristic pricing tried before the exact one (0: none).
   int beam = 300;
@@ -65,6 +65,13 @@ struct RootOptions {
   /// (measured, docs/exact.md "Pricing: decremental state-space
   /// relaxation"). 0: the relaxation for every agent.
   int elementary_tasks = 40;
+  /// Agents whose graphs are identical (agent_classes.hpp: tasks, legs,
+  /// scores, windows, L_t, start, home, speed, fuel) are priced once per
+  /// round as one class, by the member with the smallest mu_i, and every
+  /// member takes the columns of positive reduced cost for it; labels,
+  /// label shares, critical sets and threads are then per class
+  /// (docs/exact.md "Identical agents"). Off: every agent priced alone.
+  bool share_identical_agents = true;
 };
 
 struct RootResult {

@@ -21,6 +21,7 @@
 #include <string>
 
 #include "model/error.hpp"
+#include "solvers/exact/agent_classes.hpp"
 #include "solvers/exact/branch_and_price.hpp"
 #include "solvers/exact/column_generation.hpp"
 #include "solvers/exact/labeling.hpp"
@@ -181,9 +182,12 @@ Context start(const Problem& problem, const Options& options, PrimalStart primal
 }
 
 bool enumerate_pool(Context& ctx, const Options& options, const Deadline& deadline) {
+  // Identical agents have the same columns: one enumeration per class.
+  const std::vector<std::vector<AgentIndex>> classes = agent_classes(ctx.graphs, options.share_identical_agents);
   // Hopeless when the number of task sets dwarfs the budget: skip the attempt.
   double sets = 0.0;
-  for (const AgentGraph& g : ctx.graphs) {
+  for (const std::vector<AgentIndex>& members : classes) {
+    const AgentGraph& g = ctx.graphs[static_cast<std::size_t>(members.front())];
     double binom = 1.0;
     const auto n = static_cast<double>(g.tasks.size());
     for (int k = 1; k <= g.max_bundle && k <= static_cast<int>(g.tasks.size()); ++k) {
@@ -197,8 +201,9 @@ bool enumerate_pool(Context& ctx, const Options& options, const Deadline& deadli
   if (left <= 0) return false;
   ctx.pool.assign(ctx.graphs.size(), {});
   const std::vector<double> zero(ctx.graphs.empty() ? 0 : static_cast<std::size_t>(ctx.graphs[0].num_tasks), 0.0);
-  for (std::size_t i = 0; i < ctx.graphs.size(); ++i) {
-    EnumerationResult r = enumerate(ctx.graphs[i], zero, -std::numeric_limits<double>::infinity(),
+  for (const std::vector<AgentIndex>& members : classes) {
+    const auto first = static_cast<std::size_t>(members.front());
+    EnumerationResult r = enumerate(ctx.graphs[first], zero, -std::numeric_limits<double>::infinity(),
                                     share, left);
     ctx.labels += r.labels;
     left -= r.labels;
@@ -207,7 +212,12 @@ bool enumerate_pool(Context& ctx, const Options& options, const Deadline& deadli
       ctx.pool.clear();
       return false;
     }
-    ctx.pool[i] = std::move(r.columns);
+    for (std::size_t m = 1; m < members.size(); ++m) {
+      std::vector<Column>& mine = ctx.pool[static_cast<std::size_t>(members[m])];
+      mine.reserve(r.columns.size());
+      for (const Column& c : r.columns) mine.push_back(for_member(c, members[m]));
+    }
+    ctx.pool[first] = std::move(r.columns);
   }
   ctx.have_pool = true;
   return true;
@@ -221,6 +231,7 @@ RootResult root(const Problem& problem, Context& ctx, const Options& options,
   if (options.max_cg_rounds > 0) ro.max_rounds = options.max_cg_rounds;
   ro.max_columns = options.max_columns;
   ro.critical = &ctx.critical;
+  ro.share_identical_agents = options.share_identical_agents;
   RootResult r = solve_root(problem, ctx.graphs, ctx.incumbent_columns,
                             ctx.have_pool ? &ctx.pool : nullptr, deadline, ro);
   ctx.labels += r.labels;
@@ -291,7 +302,6 @@ Solution solve(const Problem& problem, const Options& options) {
   detail::check(options);
   const Deadline deadline = detail::make_deadline(options);
   detail::Context ctx = detail::start(problem, options, options.start);
-  const int na = problem.num_agents();
 
   if (!options.branching) detail::enumerate_pool(ctx, options, deadline);
   detail::throw_if_stopped(deadline, "exact");
@@ -324,35 +334,53 @@ Solution solve(const Problem& problem, const Options& options) {
     bp = detail::branch_and_price(problem, ctx, options, root, deadline);
     ran_bp = true;
   } else if (!proves_optimal(bound, z) && !deadline.expired()) {
-    // Columns that can still appear in a solution better than z.
+    // Columns that can still appear in a solution better than z: agent i's
+    // with adjusted score >= thr_i. Identical agents (agent_classes.hpp)
+    // have the same columns: one enumeration per class at its smallest
+    // thr_i, filtered for the other members.
     std::vector<Column> candidates;
     bool complete = true;
     const Deadline share = deadline.share(0.6);
-    for (int i = 0; i < na && complete; ++i) {
-      const auto ui = static_cast<std::size_t>(i);
-      const double thr = z - (root.bound - root.term[ui]) - objective_tolerance(root.bound);
+    const auto threshold = [&](AgentIndex i) {
+      return z - (root.bound - root.term[static_cast<std::size_t>(i)]) - objective_tolerance(root.bound);
+    };
+    const auto adjusted = [&](const Column& c) {
+      double a = c.optimistic;
+      for (const TaskIndex j : c.order) a -= root.pi[static_cast<std::size_t>(j)];
+      return a;
+    };
+    for (const std::vector<AgentIndex>& members : agent_classes(ctx.graphs, options.share_identical_agents)) {
+      if (!complete) break;
       if (ctx.have_pool) {
-        for (const Column& c : ctx.pool[ui]) {
-          double a = c.optimistic;
-          for (const TaskIndex j : c.order) a -= root.pi[static_cast<std::size_t>(j)];
-          if (a >= thr) candidates.push_back(c);
+        for (const AgentIndex i : members) {
+          const double thr = threshold(i);
+          for (const Column& c : ctx.pool[static_cast<std::size_t>(i)]) {
+            if (adjusted(c) >= thr) candidates.push_back(c);
+          }
         }
-      } else {
-        const long long budget = detail::labels_left(ctx, options, options.gap_enumeration_budget);
-        if (budget <= 0) {
-          complete = false;
-          ctx.work_limited = true;
-          break;
+        continue;
+      }
+      const long long budget = detail::labels_left(ctx, options, options.gap_enumeration_budget);
+      if (budget <= 0) {
+        complete = false;
+        ctx.work_limited = true;
+        break;
+      }
+      double lowest = std::numeric_limits<double>::infinity();
+      for (const AgentIndex i : members) lowest = std::min(lowest, threshold(i));
+      EnumerationResult r =
+          enumerate(ctx.graphs[static_cast<std::size_t>(members.front())], root.pi, lowest, share, budget);
+      ctx.labels += r.labels;
+      complete = r.complete;
+      if (r.timed_out) ctx.time_limited = true;
+      if (!r.complete && r.labels >= budget && budget < options.gap_enumeration_budget) {
+        ctx.work_limited = true;  // stopped by max_labels, not by its own budget
+      }
+      for (const AgentIndex i : members) {
+        const double thr = threshold(i);
+        for (const Column& c : r.columns) {
+          if (thr == lowest || adjusted(c) >= thr) candidates.push_back(for_member(c, i));
         }
-        EnumerationResult r = enumerate(ctx.graphs[ui], root.pi, thr, share, budget);
-        ctx.labels += r.labels;
-        complete = r.complete;
-        if (r.timed_out) ctx.time_limited = true;
-        if (!r.complete && r.labels >= budget && budget < options.gap_enumeration_budget) {
-          ctx.work_limited = true;  // stopped by max_labels, not by its own budget
-        }
-        candidates.insert(candidates.end(), std::make_move_iterator(r.columns.begin()),
-                          std::make_move_iterator(r.columns.end()));
       }
     }
     const std::size_t cap = detail::column_cap(options, std::numeric_limits<std::size_t>::max());

@@ -33,7 +33,8 @@ struct Options {
   /// pool then replaces the labeling pricing; above it (and with 0) the solver
   /// prices columns by labeling. Pricing is faster beyond tiny instances.
   long long enumeration_budget = 50'000;
-  /// Labels allowed per agent when enumerating the columns within the gap.
+  /// Labels allowed per agent (per class of identical agents) when
+  /// enumerating the columns within the gap.
   long long gap_enumeration_budget = 4'000'000;
   /// Deterministic work limits (docs/exact.md, "Work limits"; 0: none). A
   /// run stopped by one of them gives the same status, bound and objective on
@@ -60,6 +61,12 @@ struct Options {
   /// deadlines — the mission's clairvoyant bound gives a failing UAV its
   /// failure time (docs/scenario.md "The clairvoyant bound").
   std::map<int, double> latest_start;
+  /// Agents with identical graphs (same start, home, speed, fuel, windows,
+  /// L_t, latest start; agent_classes.hpp) are priced and enumerated once
+  /// per class instead of once per agent: the same optima and valid bounds,
+  /// less work on TOP/TOPTW teams (docs/exact.md "Identical agents").
+  /// Off: every agent separately (`--separate-agents`).
+  bool share_identical_agents = true;
   /// Problems with the options (empty: valid).
   std::vector<std::string> validate() const;
 };

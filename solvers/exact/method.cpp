@@ -22,6 +22,7 @@ struct ExactOptions {
   int max_cg_rounds = 0;
   long long max_bp_nodes = 0;
   bool branching = false;
+  bool separate_agents = false;
   std::string start = "ils";
   std::vector<std::string> latest_start;
 };
@@ -51,6 +52,8 @@ std::shared_ptr<const OptionSet<ExactOptions>> exact_option_set(bool branch_and_
                "Columns of the restricted master LP and of each master MIP (0: none)");
   set->integer("max-cg-rounds", &ExactOptions::max_cg_rounds, 0, kIntMax,
                "Column-generation rounds (0: none)");
+  set->flag("separate-agents", &ExactOptions::separate_agents,
+            "Price and enumerate every agent alone, also identical ones (default: once per class of identical agents; docs/exact.md \"Identical agents\")");
   if (!branch_and_price) {
     set->list("latest-start", &ExactOptions::latest_start,
               [](const std::string& item) { (void)exact::parse_latest_start(item); }, kLatestStartHelp);
@@ -79,7 +82,8 @@ exact::Options to_exact(const ExactOptions& o, const RunContext& context) {
                      .max_bp_nodes = o.max_bp_nodes,
                      .branching = o.branching,
                      .start = o.start == "sga" ? exact::PrimalStart::sga : exact::PrimalStart::ils,
-                     .stop = context.stop};
+                     .stop = context.stop,
+                     .share_identical_agents = !o.separate_agents};
   for (const std::string& item : o.latest_start) {
     const auto [id, t] = exact::parse_latest_start(item);
     auto [it, fresh] = out.latest_start.emplace(id, t);

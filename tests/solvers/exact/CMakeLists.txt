@@ -21,9 +21,11 @@ foreach(method cbba cnp)
 endforeach()
 # exact == a compact arc/time MILP (compact_milp.cpp, CBC directly) == the
 # brute force on seeded micro-instances at the tolerance edges (micro.cpp);
-# TEAMTASK_MICRO_COUNT sets how many.
+# TEAMTASK_MICRO_COUNT sets how many. Identical agents (agent_classes.hpp) are
+# checked against the same oracles (identical_agents_test.cpp).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CBC REQUIRED IMPORTED_TARGET cbc)
 teamtask_test(test_exact_micro
   SOURCES brute_force.cpp oracle_timing.cpp tiny.cpp micro.cpp compact_milp.cpp micro_test.cpp
+          identical_agents_test.cpp
   LIBS teamtask_exact teamtask_instances teamtask_verify teamtask_io teamtask_model PkgConfig::CBC)
