@@ -47,6 +47,18 @@ Problem::Data team_data(std::uint64_t seed, int m, int max_tasks) {
   return d;
 }
 
+/// Three copies of a generated instance's first agent (every task allowed), path fuel.
+Problem generated_team(instances::Family family, std::uint64_t seed) {
+  Problem::Data d = family_problem(family, 3, 16 + static_cast<int>(seed % 3) * 4, seed, FuelModel::path).data();
+  d.compatibility.reset();
+  for (Agent& a : d.agents) {
+    const int id = a.id;
+    a = d.agents.front();
+    a.id = id;
+  }
+  return Problem(std::move(d));
+}
+
 std::vector<exact::AgentGraph> graphs_of(const Problem& p) {
   std::vector<exact::AgentGraph> out;
   for (AgentIndex i = 0; i < p.num_agents(); ++i) out.push_back(exact::build_agent_graph(p, i));
@@ -106,17 +118,21 @@ TEST(IdenticalAgents, TeamsEqualBruteForceAndTheCompactMilp) {
 }
 
 TEST(IdenticalAgents, SharingIsDeterministicAcrossThreads) {
-  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
-    const Problem p(team_data(seed * 7919 + 5, 3, 7));
+  for (const std::uint64_t seed : {1, 5}) {
+    const Problem p = generated_team(instances::Family::clustered, seed);
     SCOPED_TRACE(p.name());
-    const exact::Options one{.time_limit_s = 30.0, .threads = 1, .enumeration_budget = 0};
-    exact::Options two = one;
-    two.threads = 2;
-    const Solution a = exact::solve(p, one), b = exact::solve(p, two);
-    EXPECT_EQ(a.objective, b.objective);
-    EXPECT_EQ(a.bound, b.bound);
-    EXPECT_EQ(extra(a, "labels"), extra(b, "labels"));
-    EXPECT_EQ(extra(a, "cg_rounds"), extra(b, "cg_rounds"));
+    for (const bool branching : {false, true}) {
+      const exact::Options one{.time_limit_s = 60.0, .threads = 1, .enumeration_budget = 0, .branching = branching};
+      exact::Options two = one;
+      two.threads = 2;
+      const Solution a = exact::solve(p, one), b = exact::solve(p, two);
+      ASSERT_EQ(a.status, Status::optimal);
+      EXPECT_EQ(a.objective, b.objective);
+      EXPECT_EQ(a.bound, b.bound);
+      for (const char* key : {"labels", "cg_rounds", "lp_bound", "bp_nodes", "root_columns"}) {
+        EXPECT_EQ(extra(a, key), extra(b, key)) << key;
+      }
+    }
   }
 }
 
@@ -205,10 +221,7 @@ TEST(IdenticalAgents, AnAgentTaskDecisionSplitsTheClass) {
   EXPECT_EQ(classes[1], (std::vector<AgentIndex>{1}));
 }
 
-TEST(IdenticalAgents, BranchAndPriceSplitsClassesAndStaysExact) {
-  // Symmetric teams leave LP solutions that split tasks between identical
-  // agents; agent-task branching then gives members different graphs.
-  double agent_task = 0.0;
+TEST(IdenticalAgents, BranchAndPriceEqualsBruteForceOnTeams) {
   for (std::uint64_t seed = 1; seed <= 30; ++seed) {
     Problem::Data d = team_data(seed * 6151 + 11, 2 + static_cast<int>(seed % 2), 7);
     d.max_bundle = 2 + static_cast<int>(seed % 2);
@@ -217,16 +230,39 @@ TEST(IdenticalAgents, BranchAndPriceSplitsClassesAndStaysExact) {
     const double optimum = brute_force(p).objective;
     exact::Options o{.time_limit_s = 30.0, .enumeration_budget = 0, .branching = true};
     const Solution shared = exact::solve(p, o);
+    ASSERT_EQ(shared.status, Status::optimal);
+    EXPECT_NEAR(shared.objective, optimum, tol(optimum));
+    EXPECT_EQ(violation(p, shared), "");
+  }
+}
+
+TEST(IdenticalAgents, BranchAndPriceSplitsClassesAndStaysExact) {
+  // Teams of identical copies of a generated instance's first agent, path
+  // fuel: the LP splits task sets between identical agents, agent-task
+  // branching (branching.hpp rule 2) then gives members different graphs
+  // and the class splits at those nodes. Oracles (too many tasks for the
+  // brute force): exact without classes, by branch-and-price and by the
+  // gap enumeration.
+  const std::vector<std::pair<instances::Family, std::uint64_t>> cases{
+      {instances::Family::uniform, 6}, {instances::Family::clustered, 1},
+      {instances::Family::clustered, 3}, {instances::Family::clustered, 5}};
+  for (const auto& [family, seed] : cases) {
+    const Problem p = generated_team(family, seed);
+    SCOPED_TRACE(p.name());
+    ASSERT_EQ(exact::agent_classes(graphs_of(p), true).size(), 1u);
+    exact::Options o{.time_limit_s = 60.0, .branching = true};
+    const Solution shared = exact::solve(p, o);
     o.share_identical_agents = false;
     const Solution separate = exact::solve(p, o);
-    ASSERT_EQ(shared.status, Status::optimal);
-    ASSERT_EQ(separate.status, Status::optimal);
-    EXPECT_NEAR(shared.objective, optimum, tol(optimum));
-    EXPECT_NEAR(separate.objective, optimum, tol(optimum));
-    EXPECT_EQ(violation(p, shared), "");
-    agent_task += extra(shared, "bp_agent_task_branches");
+    const Solution gap_shared = exact::solve(p, {.time_limit_s = 60.0});
+    const Solution gap_separate = exact::solve(p, {.time_limit_s = 60.0, .share_identical_agents = false});
+    for (const Solution* s : {&shared, &separate, &gap_shared, &gap_separate}) {
+      ASSERT_EQ(s->status, Status::optimal);
+      EXPECT_NEAR(s->objective, separate.objective, tol(separate.objective));
+      EXPECT_EQ(violation(p, *s), "");
+    }
+    EXPECT_GT(extra(shared, "bp_agent_task_branches"), 0.0);  // the tree split the class
   }
-  EXPECT_GT(agent_task, 0.0);  // some tree split a class
 }
 
 }  // namespace
