@@ -50,16 +50,16 @@ AgentPricing price_pool(const std::vector<Column>& pool, const std::vector<doubl
 
 /// Runs f(c) for every class c of agents, on up to `threads` threads.
 template <class F>
-void for_classes(int agents, int threads, F&& f) {
-  if (threads <= 1 || agents <= 1) {
-    for (int i = 0; i < agents; ++i) f(i);
+void for_classes(int count, int threads, F&& f) {
+  if (threads <= 1 || count <= 1) {
+    for (int i = 0; i < count; ++i) f(i);
     return;
   }
   std::vector<std::thread> workers;
-  const int n = std::min(threads, agents);
+  const int n = std::min(threads, count);
   for (int w = 0; w < n; ++w) {
     workers.emplace_back([&, w] {
-      for (int i = w; i < agents; i += n) f(i);
+      for (int i = w; i < count; i += n) f(i);
     });
   }
   for (std::thread& t : workers) t.join();
