@@ -265,5 +265,54 @@ TEST(IdenticalAgents, BranchAndPriceSplitsClassesAndStaysExact) {
   }
 }
 
+TEST(IdenticalAgents, WorkLimitedSharingKeepsValidBoundsAndIsRepeatable) {
+  // Label shares per class (column_generation.cpp): a run stopped by
+  // max_labels keeps bound >= optimum >= objective and gives the same
+  // result for 1 and 2 threads.
+  for (const std::uint64_t seed : {1, 3}) {
+    const Problem p = generated_team(instances::Family::clustered, seed);
+    SCOPED_TRACE(p.name());
+    const double optimum = exact::solve(p, {.time_limit_s = 60.0, .share_identical_agents = false}).objective;
+    for (const long long labels : {500LL, 5'000LL, 50'000LL}) {
+      for (const bool branching : {false, true}) {
+        exact::Options o{.time_limit_s = 60.0, .enumeration_budget = 0, .max_labels = labels, .branching = branching};
+        const Solution one = exact::solve(p, o);
+        o.threads = 2;
+        const Solution two = exact::solve(p, o);
+        ASSERT_TRUE(one.bound.has_value());
+        EXPECT_GE(*one.bound, optimum - tol(optimum)) << labels;
+        EXPECT_LE(one.objective, optimum + tol(optimum)) << labels;
+        if (one.status == Status::optimal) {
+          EXPECT_NEAR(one.objective, optimum, tol(optimum));
+        }
+        EXPECT_EQ(one.status, two.status);
+        EXPECT_EQ(one.objective, two.objective);
+        EXPECT_EQ(one.bound, two.bound);
+        EXPECT_EQ(extra(one, "labels"), extra(two, "labels"));
+        EXPECT_EQ(violation(p, one), "");
+        if (labels == 500) {
+          EXPECT_EQ(extra(one, "work_limited"), 1.0);  // the limit did stop it
+        }
+      }
+    }
+  }
+}
+
+TEST(IdenticalAgents, DeadlineCutsKeepValidBounds) {
+  // Pricing of a class cut short by the clock: U includes the open labels,
+  // so each member's max(mu_i, U) still bounds (docs/exact.md "Identical agents").
+  const Problem p = generated_team(instances::Family::clustered, 5);
+  const double optimum = exact::solve(p, {.time_limit_s = 60.0, .share_identical_agents = false}).objective;
+  for (const double limit : {0.02, 0.05, 0.2}) {
+    const Solution s = exact::solve(p, {.time_limit_s = limit, .enumeration_budget = 0});
+    ASSERT_TRUE(s.bound.has_value());
+    EXPECT_GE(*s.bound, optimum - tol(optimum)) << limit;
+    EXPECT_LE(s.objective, optimum + tol(optimum)) << limit;
+    const Solution lp = exact::lp_bound(p, {.time_limit_s = limit, .enumeration_budget = 0});
+    ASSERT_TRUE(lp.bound.has_value());
+    EXPECT_GE(*lp.bound, optimum - tol(optimum)) << limit;
+  }
+}
+
 }  // namespace
 }  // namespace teamtask::testing
