@@ -20,6 +20,14 @@ bool same_agent(const Agent& a, const Agent& b) {
 
 }  // namespace
 
+// same_pricing compares every member of AgentGraph: a member added there
+// must be compared here too, or agents that differ in it would share
+// columns. The size check stops the build until this function is revisited
+// (the x86-64 layout; other ABIs skip the check).
+#if defined(__x86_64__) && defined(__linux__)
+static_assert(sizeof(AgentGraph) == 576, "AgentGraph changed: compare its new members in same_pricing, then update the size");
+#endif
+
 bool same_pricing(const AgentGraph& a, const AgentGraph& b) {
   if (a.problem != b.problem || a.problem == nullptr) return false;
   if (!same_agent(a.problem->agent(a.agent), a.problem->agent(b.agent))) return false;
