@@ -23,8 +23,8 @@ bool same_agent(const Agent& a, const Agent& b) {
 // same_pricing compares every member of AgentGraph: a member added there
 // must be compared here too, or agents that differ in it would share
 // columns. The size check stops the build until this function is revisited
-// (the x86-64 layout; other ABIs skip the check).
-#if defined(__x86_64__) && defined(__linux__)
+// (the x86-64 layout of libstdc++ in release mode; other layouts skip it).
+#if defined(__x86_64__) && defined(__linux__) && !defined(_GLIBCXX_DEBUG)
 static_assert(sizeof(AgentGraph) == 576, "AgentGraph changed: compare its new members in same_pricing, then update the size");
 #endif
 
