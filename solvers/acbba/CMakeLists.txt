@@ -3,6 +3,7 @@
 # CBBA agent state and bundle building. See docs/acbba.md.
 add_library(teamtask_acbba
   agent.cpp
+  relay.cpp
   runner.cpp)
 teamtask_target(teamtask_acbba)
 target_link_libraries(teamtask_acbba PUBLIC teamtask_model teamtask_net

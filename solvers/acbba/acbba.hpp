@@ -14,6 +14,7 @@
 #include "model/solution.hpp"
 #include "net/network.hpp"
 #include "solvers/acbba/decide.hpp"
+#include "solvers/acbba/relay.hpp"
 
 namespace teamtask::acbba {
 
@@ -37,6 +38,12 @@ struct Options {
   /// topology change and nothing in flight on a connected network while the
   /// agents still disagree (docs/acbba.md "Quiescence").
   int quiet_periods = 10;
+  /// Relaying (docs/acbba.md "Relay pruning"): `pruned` skips a relay of
+  /// an entry whose sender's broadcast reached every neighbour of the
+  /// relaying agent on the instance's network; with link flaps or a
+  /// scripted topology change the agents do not know the links of the
+  /// moment and every rebroadcast goes out, as with `flood`.
+  Relay relay = Relay::flood;
   /// Also release bundle choices that a changed belief made stale (cbba::release_stale).
   bool release_stale = true;
   /// Test hook (net::Network::set_drop): a hop transmission for which it

@@ -9,6 +9,11 @@ namespace teamtask::acbba {
 
 long long message_bytes(std::size_t entries) { return 16 + 24 * static_cast<long long>(entries); }
 
+namespace {
+/// covered_entry_ of a task with no covered relay pending (no real entry has stamp -1).
+constexpr Entry kNotCovered{kNone, 0.0, -1.0};
+}  // namespace
+
 Agent::Agent(const Problem& problem, AgentIndex self, bool release_stale, ValueIds& ids)
     : problem_(&problem),
       state_(problem, self),
@@ -64,6 +69,8 @@ bool Agent::receive(AgentIndex k, std::span<const WireEntry> entries, double now
         view = w.entry;
         view_ids_[t] = w.id;
         changed = true;
+        // Relay pruning: remember whether the sender's broadcast covered this relay.
+        if (!covering_.empty()) covered_entry_[t] = covering_[static_cast<std::size_t>(k)] != 0 ? w.entry : kNotCovered;
         break;
       case Change::update_time:
         if (view.time != past) {
@@ -130,14 +137,31 @@ bool Agent::flush(double now, std::vector<WireEntry>& out) {
     const bool empty_now = queued_[t] == static_cast<char>(Rebroadcast::empty_now);
     if (empty_now) e = {kNone, 0.0, empty_time_[t]};
     queued_[t] = 0;
+    // Relay pruning: the entry is the one a covering sender broadcast, and
+    // nothing here changed it since, so every neighbour had that broadcast
+    // (loss is the heartbeat's business, as below): it counts as sent.
+    bool covered = false;
+    if (!covering_.empty()) {
+      covered = !empty_now && e == covered_entry_[t];
+      covered_entry_[t] = kNotCovered;
+    }
     // An entry this agent broadcast already went to every neighbour; loss
     // and down links are the heartbeat's business (docs/acbba.md "Agents").
     if (e == last_sent_[t]) continue;
     last_sent_[t] = e;
+    if (covered) {
+      ++pruned_relays_;
+      continue;
+    }
     out.push_back({j, empty_now ? ids_->fresh() : view_ids_[t], e});
   }
   queue_.clear();
   return changed;
+}
+
+void Agent::prune_relays(std::vector<char> covering) {
+  covering_ = std::move(covering);
+  covered_entry_.assign(covering_.empty() ? 0 : static_cast<std::size_t>(state_.num_tasks()), kNotCovered);
 }
 
 void Agent::seed(std::span<const Entry> view, double now) {

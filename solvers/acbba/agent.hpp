@@ -78,7 +78,15 @@ class Agent {
   /// docs/acbba.md "Heartbeat"): the agent's own bids and those it relays.
   void heartbeat(std::vector<WireEntry>& out) const;
 
+  /// Relay pruning (relay.hpp, docs/acbba.md "Relay pruning"): per sender,
+  /// 1 when a relay of that sender's entry would reach no agent the
+  /// sender's broadcast did not (covering_senders). Empty: every
+  /// rebroadcast goes out (flooding, the default before the call).
+  void prune_relays(std::vector<char> covering);
+
   long long rebuilds() const { return rebuilds_; }
+  /// Relays skipped by relay pruning (entries not sent).
+  long long pruned_relays() const { return pruned_relays_; }
   long long decisions() const { return decisions_; }
   long long stale_releases() const { return stale_releases_; }
 
@@ -111,6 +119,12 @@ class Agent {
   std::vector<double> empty_time_;   ///< [task] stamp of a queued empty_now
   std::vector<TaskIndex> queue_;     ///< queued tasks, in queue order
   std::vector<Entry> last_sent_;     ///< [task] the entry last broadcast (stamp -1: never)
+  /// Relay pruning: [sender] 1 when the sender covers this agent's
+  /// neighbours (empty: flooding); [task] the entry taken since the last
+  /// flush from a covering sender (stamp -1: none), which a relay need not repeat.
+  std::vector<char> covering_;
+  std::vector<Entry> covered_entry_;
+  long long pruned_relays_ = 0;
   bool dirty_ = true;                ///< the initial build is due
   long long rebuilds_ = 0;
   long long decisions_ = 0;

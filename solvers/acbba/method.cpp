@@ -37,6 +37,7 @@ struct AcbbaOptions {
   double max_time = 0.0;
   long long max_messages = 0;
   std::string batch = "auto";
+  std::string relay = "flood";
   bool no_stale_release = false;
   bool retime = false;
 };
@@ -60,6 +61,10 @@ std::vector<Method> register_acbba() {
             "auto, or simulated s an agent waits after a delivery before it rebuilds and "
             "broadcasts, batching what arrives meanwhile (auto: the latency's spread, 0 for a fixed "
             "latency; docs/acbba.md \"Batching\")");
+  set->choice("relay", &AcbbaOptions::relay, {"flood", "pruned"},
+              "flood: every rebroadcast of the table goes out; pruned: an agent skips relaying an "
+              "entry whose sender's broadcast reached all its neighbours (on a full network: every "
+              "relay; RFC 3626 multipoint relays), flooding when links flap (docs/acbba.md \"Relay pruning\")");
   set->flag("no-stale-release", &AcbbaOptions::no_stale_release,
             "The seed's release rule alone, without the release of stale choices (docs/cbba.md)");
   add_retime(*set);
@@ -72,6 +77,7 @@ std::vector<Method> register_acbba() {
                          .max_time_s = o.max_time,
                          .max_messages = o.max_messages,
                          .batch_s = o.batch == "auto" ? -1.0 : parse_finite_non_negative(o.batch, "--batch"),
+                         .relay = o.relay == "pruned" ? acbba::Relay::pruned : acbba::Relay::flood,
                          .release_stale = !o.no_stale_release,
                          .stop = context.stop};
         return acbba::solve(p, a);

@@ -174,6 +174,9 @@ Solution solve(const Problem& problem, const Options& options, std::vector<std::
   std::vector<Agent> agents;
   agents.reserve(static_cast<std::size_t>(na));
   for (AgentIndex i = 0; i < na; ++i) agents.emplace_back(problem, i, options.release_stale, value_ids);
+  if (options.relay == Relay::pruned && topology_is_static(options.network)) {
+    for (const std::size_t a : active) agents[a].prune_relays(covering_senders(network.graph(), static_cast<AgentIndex>(a)));
+  }
   const double clock = options.clock_start;  // stamps: clock + network time (exact when clock = 0)
   for (std::size_t a = 0; a < options.initial.size(); ++a) {
     if (!options.initial[a].empty()) agents[a].seed(options.initial[a], clock);
@@ -354,6 +357,7 @@ Solution solve(const Problem& problem, const Options& options, std::vector<std::
   long long rebuilds = 0;
   long long decisions = 0;
   long long stale = 0;
+  long long pruned = 0;
   std::vector<const cbba::AgentState*> states;
   for (AgentIndex i = 0; i < na; ++i) {
     const Agent& a = agents[static_cast<std::size_t>(i)];
@@ -361,6 +365,7 @@ Solution solve(const Problem& problem, const Options& options, std::vector<std::
     rebuilds += a.rebuilds();
     decisions += a.decisions();
     stale += a.stale_releases();
+    pruned += a.pruned_relays();
   }
   // Converged: every agent holds the same winners, so no task is in two
   // bundles; not converged: as CBBA, contested tasks stay with the highest
@@ -388,6 +393,7 @@ Solution solve(const Problem& problem, const Options& options, std::vector<std::
   extra["reordered"] = static_cast<double>(reordered);
   extra["discarded"] = static_cast<double>(discarded);
   extra["stale_releases"] = static_cast<double>(stale);
+  extra["pruned_relays"] = static_cast<double>(pruned);
   extra["conflicts_dropped"] = static_cast<double>(conflicts);
   extra["repairs"] = static_cast<double>(repairs);
   extra["broadcasts"] = static_cast<double>(totals.sent);
@@ -402,6 +408,7 @@ Solution solve(const Problem& problem, const Options& options, std::vector<std::
   solution.options["heartbeat"] = std::to_string(period);
   solution.options["max_time"] = std::to_string(max_time);
   solution.options["latency"] = net::to_string(options.network.latency);
+  solution.options["relay"] = options.relay == Relay::pruned ? "pruned" : "flood";
   solution.options["release_stale"] = options.release_stale ? "true" : "false";
   if (views != nullptr) {
     views->assign(n_agents, std::vector<Entry>(n_tasks));

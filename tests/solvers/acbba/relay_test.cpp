@@ -1,0 +1,186 @@
+// Relay pruning (docs/acbba.md "Relay pruning"; RFC 3626 multipoint relays):
+// which senders cover a receiver on each graph shape; an agent does not
+// relay a covering sender's entry and does relay an uncovered one; pruned
+// runs converge conflict-free and verified, through the heartbeats when
+// hops are lost; with link flaps pruning falls back to flooding, the same run.
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "instances/generate.hpp"
+#include "net/graph.hpp"
+#include "solvers/acbba/acbba.hpp"
+#include "solvers/acbba/agent.hpp"
+#include "solvers/acbba/relay.hpp"
+#include "verify/check.hpp"
+
+namespace teamtask::acbba {
+namespace {
+
+using instances::Family;
+using instances::NetworkShape;
+
+net::Graph graph_of(int n, const std::vector<std::pair<AgentIndex, AgentIndex>>& links) {
+  net::Graph g(n);
+  for (const auto& [a, b] : links) g.link(a, b);
+  return g;
+}
+
+TEST(AcbbaRelay, EverySenderCoversOnACompleteGraph) {
+  const net::Graph g = net::Graph::complete(5);
+  for (AgentIndex i = 0; i < 5; ++i) {
+    const std::vector<char> c = covering_senders(g, i);
+    for (AgentIndex k = 0; k < 5; ++k) EXPECT_EQ(c[static_cast<std::size_t>(k)], k == i ? 0 : 1) << i << " " << k;
+  }
+  // The same graph built link by link (not known complete) gives the same answer.
+  net::Graph linked(5);
+  for (AgentIndex a = 0; a < 5; ++a) {
+    for (AgentIndex b = a + 1; b < 5; ++b) linked.link(a, b);
+  }
+  for (AgentIndex i = 0; i < 5; ++i) EXPECT_EQ(covering_senders(linked, i), covering_senders(g, i)) << i;
+}
+
+TEST(AcbbaRelay, OnALineOnlyTheEndsAreCovered) {
+  const net::Graph line = graph_of(4, {{0, 1}, {1, 2}, {2, 3}});
+  EXPECT_EQ(covering_senders(line, 0), (std::vector<char>{0, 1, 0, 0}));  // its only neighbour is the sender
+  EXPECT_EQ(covering_senders(line, 1), (std::vector<char>{0, 0, 0, 0}));  // 2 never hears 0, nor 0 hears 2
+  EXPECT_EQ(covering_senders(line, 2), (std::vector<char>{0, 0, 0, 0}));
+  EXPECT_EQ(covering_senders(line, 3), (std::vector<char>{0, 0, 1, 0}));
+}
+
+TEST(AcbbaRelay, AStarsLeavesRelayNothingAndItsCentreEverything) {
+  const net::Graph star = graph_of(4, {{0, 1}, {0, 2}, {0, 3}});
+  EXPECT_EQ(covering_senders(star, 0), (std::vector<char>{0, 0, 0, 0}));
+  EXPECT_EQ(covering_senders(star, 2), (std::vector<char>{1, 0, 0, 0}));
+  // A triangle 0-1-2 with a tail 2-3: 1 is covered by 0 and by 2; 2 by
+  // nobody (0 and 1 do not reach 3, 3 reaches neither); 3 by 2.
+  const net::Graph tail = graph_of(4, {{0, 1}, {1, 2}, {0, 2}, {2, 3}});
+  EXPECT_EQ(covering_senders(tail, 1), (std::vector<char>{1, 0, 1, 0}));
+  EXPECT_EQ(covering_senders(tail, 2), (std::vector<char>{0, 0, 0, 0}));
+  EXPECT_EQ(covering_senders(tail, 3), (std::vector<char>{0, 0, 1, 0}));
+}
+
+/// Agent 1 of a 3-agent instance takes agent 2's winning claim on task 0 and
+/// flushes: the entries it broadcasts, with the given covering (empty: flooding).
+std::vector<WireEntry> relay_of_a_claim(std::vector<char> covering) {
+  const Problem p = instances::generate({.family = Family::uniform, .agents = 3, .tasks = 6, .seed = 1});
+  ValueIds ids;
+  Agent agent(p, 1, true, ids);
+  if (!covering.empty()) agent.prune_relays(std::move(covering));
+  std::vector<WireEntry> out;
+  agent.flush(0.0, out);  // the initial bundle
+  const WireEntry claim{.task = 0, .id = ids.fresh(), .entry = {2, 1e9, 0.5}};
+  EXPECT_TRUE(agent.receive(2, std::span<const WireEntry>(&claim, 1), 1.0));
+  EXPECT_EQ(agent.entry(0), claim.entry);
+  out.clear();
+  agent.flush(1.0, out);
+  return out;
+}
+
+bool sends_task(const std::vector<WireEntry>& out, TaskIndex j, const Entry& e) {
+  return std::any_of(out.begin(), out.end(), [&](const WireEntry& w) { return w.task == j && w.entry == e; });
+}
+
+TEST(AcbbaRelay, ACoveredRelayIsNotSentAnUncoveredOneIs) {
+  const Entry claim{2, 1e9, 0.5};
+  EXPECT_TRUE(sends_task(relay_of_a_claim({}), 0, claim));           // flooding: the table's rebroadcast
+  EXPECT_TRUE(sends_task(relay_of_a_claim({0, 0, 0}), 0, claim));    // 2 does not cover 1 (a line 0-1-2)
+  EXPECT_FALSE(sends_task(relay_of_a_claim({1, 0, 1}), 0, claim));   // complete graph: pruned
+}
+
+/// Converged, conflict-free, verified, no conflict resolution needed.
+void expect_valid(const Problem& p, const Solution& s, const std::string& what) {
+  EXPECT_EQ(s.status, Status::converged) << what;
+  EXPECT_EQ(s.stats.extra.at("disagreements"), 0.0) << what;
+  EXPECT_EQ(s.stats.extra.at("conflicts_dropped"), 0.0) << what;
+  const auto report = verify::check(p, to_record(p, s));
+  EXPECT_TRUE(report.ok()) << what << ": " << (report.ok() ? "" : report.violation->message);
+}
+
+// On a full network every relay is pruned: the updates are the bidders' own
+// entries and withdrawals, far fewer transmissions than flooding.
+TEST(AcbbaRelay, AFullNetworkSendsNoRelay) {
+  const Problem p = instances::generate({.family = Family::uniform, .agents = 10, .tasks = 30, .seed = 1});
+  for (const char* latency : {"0.01", "0.01~0.005"}) {
+    Options o;
+    o.network.latency = net::parse_latency(latency);
+    o.relay = Relay::flood;
+    const Solution flood = solve(p, o);
+    o.relay = Relay::pruned;
+    const Solution pruned = solve(p, o);
+    expect_valid(p, pruned, latency);
+    EXPECT_EQ(flood.stats.extra.at("pruned_relays"), 0.0) << latency;
+    EXPECT_GT(pruned.stats.extra.at("pruned_relays"), 0.0) << latency;
+    EXPECT_LT(pruned.stats.extra.at("update_messages"), flood.stats.extra.at("update_messages")) << latency;
+  }
+}
+
+// On a line no middle agent is covered: the entries still cross the line.
+TEST(AcbbaRelay, ALineStillRelays) {
+  const Problem p =
+      instances::generate({.family = Family::uniform, .agents = 6, .tasks = 20, .seed = 2, .network = NetworkShape::line});
+  Options o;
+  o.relay = Relay::pruned;
+  const Solution s = solve(p, o);
+  expect_valid(p, s, "line");
+  // Only the two ends prune (their one neighbour is always the sender).
+  EXPECT_GT(s.stats.extra.at("pruned_relays"), 0.0);
+}
+
+// With 30 % loss a pruned relay is not there to make up for a lost hop;
+// the heartbeats repair it and the runs converge.
+TEST(AcbbaRelay, WithLossTheRunStillConvergesThroughHeartbeats) {
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    const Problem p = instances::generate({.family = Family::uniform, .agents = 8, .tasks = 24, .seed = seed});
+    Options o;
+    o.network.latency = net::parse_latency("1~0.5");
+    o.network.loss = 0.3;
+    o.network.seed = seed;
+    o.relay = Relay::pruned;
+    const Solution s = solve(p, o);
+    expect_valid(p, s, "seed " + std::to_string(seed));
+    EXPECT_GT(s.stats.extra.at("lost"), 0.0);
+    EXPECT_GT(s.stats.extra.at("pruned_relays"), 0.0);
+  }
+}
+
+// Every update of agent 2 to agent 1 is lost on a full network: 1 hears
+// 2's bids only from the others, who prune their relays of them, and from
+// 2's heartbeats; it converges all the same.
+TEST(AcbbaRelay, ALinkThatLosesEveryUpdateIsRepairedByHeartbeats) {
+  const Problem p = instances::generate({.family = Family::uniform, .agents = 5, .tasks = 20, .seed = 3});
+  Options o;
+  o.relay = Relay::pruned;
+  o.drop = [](const net::Envelope& e, AgentIndex from, AgentIndex to) {
+    return e.kind == kUpdateKind && from == 2 && to == 1;
+  };
+  const Solution s = solve(p, o);
+  expect_valid(p, s, "drop 2 -> 1");
+  EXPECT_GT(s.stats.extra.at("lost"), 0.0);
+}
+
+// Link flaps: the agents do not know the links of the moment, so pruning
+// falls back to flooding; the run is the flooding run, statistic for statistic.
+TEST(AcbbaRelay, WithLinkFlapsItIsTheFloodingRun) {
+  const Problem p =
+      instances::generate({.family = Family::uniform, .agents = 8, .tasks = 24, .seed = 2, .network = NetworkShape::ring});
+  Options o;
+  o.network.latency = net::parse_latency("1~0.5");
+  o.network.loss = 0.05;
+  o.network.flaps = net::parse_link_flaps("40:5");
+  o.relay = Relay::flood;
+  const Solution flood = solve(p, o);
+  o.relay = Relay::pruned;
+  const Solution pruned = solve(p, o);
+  EXPECT_EQ(pruned.plans, flood.plans);
+  EXPECT_EQ(pruned.stats.messages, flood.stats.messages);
+  EXPECT_EQ(pruned.stats.bytes, flood.stats.bytes);
+  EXPECT_EQ(pruned.stats.extra, flood.stats.extra);
+  EXPECT_EQ(pruned.stats.extra.at("pruned_relays"), 0.0);
+}
+
+}  // namespace
+}  // namespace teamtask::acbba
