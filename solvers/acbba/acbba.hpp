@@ -43,7 +43,7 @@ struct Options {
   /// relaying agent on the instance's network; with link flaps or a
   /// scripted topology change the agents do not know the links of the
   /// moment and every rebroadcast goes out, as with `flood`.
-  Relay relay = Relay::flood;
+  Relay relay = Relay::pruned;
   /// Also release bundle choices that a changed belief made stale (cbba::release_stale).
   bool release_stale = true;
   /// Test hook (net::Network::set_drop): a hop transmission for which it

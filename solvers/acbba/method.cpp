@@ -37,7 +37,7 @@ struct AcbbaOptions {
   double max_time = 0.0;
   long long max_messages = 0;
   std::string batch = "auto";
-  std::string relay = "flood";
+  std::string relay = "pruned";
   bool no_stale_release = false;
   bool retime = false;
 };

@@ -10,6 +10,11 @@ std::vector<char> covering_senders(const net::Graph& graph, AgentIndex receiver)
   const std::vector<AgentIndex>& mine = graph.neighbours(receiver);
   // A complete graph (every agent has n - 1 neighbours): every neighbour covers.
   const bool complete = static_cast<long long>(mine.size()) == n - 1 && graph.links() == static_cast<long long>(n) * (n - 1) / 2;
+  // A receiver whose only neighbour is the sender (a leaf) keeps its relay:
+  // it reaches the sender alone, as the sender's one word of what the leaf
+  // holds, and pruning it changed which lossy runs livelock on lines and
+  // trees for no saving worth having (docs/acbba.md "Relay pruning").
+  if (mine.size() < 2) return covers;
   for (const AgentIndex k : mine) {
     if (complete) {
       covers[static_cast<std::size_t>(k)] = 1;

@@ -22,9 +22,10 @@ enum class Relay {
   pruned,  ///< a relay of the sender's entry is skipped when the sender covers every neighbour
 };
 
-/// Per sender k (size graph.size()): 1 when k is a neighbour of `receiver`
-/// and N(receiver) \ {k} is a subset of N(k), so a relay of k's entry by
-/// `receiver` would reach no agent k's broadcast did not.
+/// Per sender k (size graph.size()): 1 when k is a neighbour of `receiver`,
+/// `receiver` has another neighbour, and N(receiver) \ {k} is a subset of
+/// N(k), so a relay of k's entry by `receiver` would reach no agent k's
+/// broadcast did not. A leaf (the sender its only neighbour) is never covered.
 std::vector<char> covering_senders(const net::Graph& graph, AgentIndex receiver);
 
 /// Is the topology the agents know (the instance's network) the one the

@@ -5,6 +5,7 @@
 // hops are lost; with link flaps pruning falls back to flooding, the same run.
 
 #include <algorithm>
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -43,24 +44,26 @@ TEST(AcbbaRelay, EverySenderCoversOnACompleteGraph) {
   for (AgentIndex i = 0; i < 5; ++i) EXPECT_EQ(covering_senders(linked, i), covering_senders(g, i)) << i;
 }
 
-TEST(AcbbaRelay, OnALineOnlyTheEndsAreCovered) {
+TEST(AcbbaRelay, OnALineNobodyIsCovered) {
   const net::Graph line = graph_of(4, {{0, 1}, {1, 2}, {2, 3}});
-  EXPECT_EQ(covering_senders(line, 0), (std::vector<char>{0, 1, 0, 0}));  // its only neighbour is the sender
+  EXPECT_EQ(covering_senders(line, 0), (std::vector<char>{0, 0, 0, 0}));  // a leaf keeps its relay to the sender
   EXPECT_EQ(covering_senders(line, 1), (std::vector<char>{0, 0, 0, 0}));  // 2 never hears 0, nor 0 hears 2
   EXPECT_EQ(covering_senders(line, 2), (std::vector<char>{0, 0, 0, 0}));
-  EXPECT_EQ(covering_senders(line, 3), (std::vector<char>{0, 0, 1, 0}));
+  EXPECT_EQ(covering_senders(line, 3), (std::vector<char>{0, 0, 0, 0}));
 }
 
-TEST(AcbbaRelay, AStarsLeavesRelayNothingAndItsCentreEverything) {
+TEST(AcbbaRelay, OnAStarNobodyIsCoveredInATriangleEveryone) {
   const net::Graph star = graph_of(4, {{0, 1}, {0, 2}, {0, 3}});
   EXPECT_EQ(covering_senders(star, 0), (std::vector<char>{0, 0, 0, 0}));
-  EXPECT_EQ(covering_senders(star, 2), (std::vector<char>{1, 0, 0, 0}));
+  EXPECT_EQ(covering_senders(star, 2), (std::vector<char>{0, 0, 0, 0}));  // a leaf
+  const net::Graph triangle = graph_of(3, {{0, 1}, {1, 2}, {0, 2}});
+  EXPECT_EQ(covering_senders(triangle, 1), (std::vector<char>{1, 0, 1}));
   // A triangle 0-1-2 with a tail 2-3: 1 is covered by 0 and by 2; 2 by
-  // nobody (0 and 1 do not reach 3, 3 reaches neither); 3 by 2.
+  // nobody (0 and 1 do not reach 3, 3 reaches neither); 3, a leaf, by nobody.
   const net::Graph tail = graph_of(4, {{0, 1}, {1, 2}, {0, 2}, {2, 3}});
   EXPECT_EQ(covering_senders(tail, 1), (std::vector<char>{1, 0, 1, 0}));
   EXPECT_EQ(covering_senders(tail, 2), (std::vector<char>{0, 0, 0, 0}));
-  EXPECT_EQ(covering_senders(tail, 3), (std::vector<char>{0, 0, 1, 0}));
+  EXPECT_EQ(covering_senders(tail, 3), (std::vector<char>{0, 0, 0, 0}));
 }
 
 /// Agent 1 of a 3-agent instance takes agent 2's winning claim on task 0 and
@@ -118,16 +121,23 @@ TEST(AcbbaRelay, AFullNetworkSendsNoRelay) {
   }
 }
 
-// On a line no middle agent is covered: the entries still cross the line.
-TEST(AcbbaRelay, ALineStillRelays) {
-  const Problem p =
-      instances::generate({.family = Family::uniform, .agents = 6, .tasks = 20, .seed = 2, .network = NetworkShape::line});
-  Options o;
-  o.relay = Relay::pruned;
-  const Solution s = solve(p, o);
-  expect_valid(p, s, "line");
-  // Only the two ends prune (their one neighbour is always the sender).
-  EXPECT_GT(s.stats.extra.at("pruned_relays"), 0.0);
+// On a line (and a star, a tree) nobody is covered: every relay goes out,
+// the run is the flooding run, statistic for statistic.
+TEST(AcbbaRelay, ALineStillRelaysEverything) {
+  for (const NetworkShape shape : {NetworkShape::line, NetworkShape::star, NetworkShape::tree}) {
+    const Problem p = instances::generate({.family = Family::uniform, .agents = 6, .tasks = 20, .seed = 2, .network = shape});
+    Options o;
+    o.network.latency = net::parse_latency("1~0.5");
+    o.network.loss = 0.1;
+    o.relay = Relay::flood;
+    const Solution flood = solve(p, o);
+    o.relay = Relay::pruned;
+    const Solution pruned = solve(p, o);
+    expect_valid(p, pruned, instances::to_string(shape));
+    EXPECT_EQ(pruned.plans, flood.plans) << instances::to_string(shape);
+    EXPECT_EQ(pruned.stats.extra, flood.stats.extra) << instances::to_string(shape);
+    EXPECT_EQ(pruned.stats.extra.at("pruned_relays"), 0.0) << instances::to_string(shape);
+  }
 }
 
 // With 30 % loss a pruned relay is not there to make up for a lost hop;
@@ -180,6 +190,87 @@ TEST(AcbbaRelay, WithLinkFlapsItIsTheFloodingRun) {
   EXPECT_EQ(pruned.stats.bytes, flood.stats.bytes);
   EXPECT_EQ(pruned.stats.extra, flood.stats.extra);
   EXPECT_EQ(pruned.stats.extra.at("pruned_relays"), 0.0);
+}
+
+}  // namespace
+}  // namespace teamtask::acbba
+
+namespace teamtask::acbba {
+namespace {
+
+// Flooding against pruning run by run (docs/acbba.md "Relay pruning"; run by
+// hand: test_acbba --gtest_also_run_disabled_tests --gtest_filter='*RelayComparison*'):
+// 6 families x 6 shapes x 3 sizes x seeds 1-10, per condition of the sweep,
+// the runs where pruning converges sooner / later in simulated time and
+// sends fewer / more transmissions; both always valid.
+TEST(AcbbaRelay, DISABLED_RelayComparison) {
+  struct Row {
+    const char* name;
+    const char* latency;
+    double loss;
+    const char* flaps;
+    int runs = 0, both = 0, only_flood = 0, only_pruned = 0, sooner = 0, later = 0, fewer = 0, more = 0;
+    double flood_time = 0.0, pruned_time = 0.0, flood_messages = 0.0, pruned_messages = 0.0;
+  };
+  Row rows[] = {{"lossless", "1", 0.0, "none"}, {"jitter", "1~0.9", 0.0, "none"}, {"loss10", "1~0.5", 0.1, "none"},
+                {"loss30", "exp:0.2:1", 0.3, "none"}, {"flaps", "1~0.5", 0.05, "40:5"}};
+  for (const Family f : {Family::uniform, Family::clustered, Family::tight_windows, Family::heterogeneous,
+                         Family::return_deadline, Family::tethered}) {
+    for (const NetworkShape shape : {NetworkShape::full, NetworkShape::range, NetworkShape::line, NetworkShape::ring,
+                                     NetworkShape::star, NetworkShape::tree}) {
+      for (const auto& [agents, tasks] : {std::pair{3, 8}, std::pair{6, 20}, std::pair{10, 30}}) {
+        for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+          const Problem p = instances::generate({.family = f,
+                                                 .agents = agents,
+                                                 .tasks = f == Family::tethered ? agents : tasks,
+                                                 .seed = seed,
+                                                 .network = shape,
+                                                 .range = 6000.0});
+          if (!net::Graph::of(p).connected()) continue;
+          for (Row& r : rows) {
+            Options o;
+            o.network.latency = net::parse_latency(r.latency);
+            o.network.loss = r.loss;
+            o.network.flaps = net::parse_link_flaps(r.flaps);
+            o.network.seed = seed;
+            o.max_messages = 20000;
+            o.relay = Relay::flood;
+            const Solution a = solve(p, o);
+            o.relay = Relay::pruned;
+            const Solution b = solve(p, o);
+            EXPECT_TRUE(verify::check(p, to_record(p, b)).ok()) << p.name() << " " << r.name;
+            ++r.runs;
+            const bool ca = a.status == Status::converged;
+            const bool cb = b.status == Status::converged;
+            r.only_flood += ca && !cb ? 1 : 0;
+            r.only_pruned += cb && !ca ? 1 : 0;
+            if (!ca || !cb) continue;
+            ++r.both;
+            const double ta = a.stats.extra.at("simulated_time_s");
+            const double tb = b.stats.extra.at("simulated_time_s");
+            const auto ma = static_cast<double>(a.stats.messages.value_or(0));
+            const auto mb = static_cast<double>(b.stats.messages.value_or(0));
+            r.sooner += tb < ta ? 1 : 0;
+            r.later += tb > ta ? 1 : 0;
+            r.fewer += mb < ma ? 1 : 0;
+            r.more += mb > ma ? 1 : 0;
+            r.flood_time += ta;
+            r.pruned_time += tb;
+            r.flood_messages += ma;
+            r.pruned_messages += mb;
+          }
+        }
+      }
+    }
+  }
+  std::cout << "| condition | runs | converged only flooding / only pruned | both: sooner / later | fewer / more "
+               "transmissions | mean time flood -> pruned | mean transmissions flood -> pruned |\n";
+  for (const Row& r : rows) {
+    std::cout << "| " << r.name << " | " << r.runs << " | " << r.only_flood << " / " << r.only_pruned << " | "
+              << r.sooner << " / " << r.later << " | " << r.fewer << " / " << r.more << " | "
+              << r.flood_time / r.both << " -> " << r.pruned_time / r.both << " | " << r.flood_messages / r.both
+              << " -> " << r.pruned_messages / r.both << " |\n";
+  }
 }
 
 }  // namespace
