@@ -9,11 +9,6 @@ namespace teamtask::acbba {
 
 long long message_bytes(std::size_t entries) { return 16 + 24 * static_cast<long long>(entries); }
 
-namespace {
-/// covered_entry_ of a task with no covered relay pending (no real entry has stamp -1).
-constexpr Entry kNotCovered{kNone, 0.0, -1.0};
-}  // namespace
-
 Agent::Agent(const Problem& problem, AgentIndex self, bool release_stale, ValueIds& ids)
     : problem_(&problem),
       state_(problem, self),
@@ -25,12 +20,17 @@ Agent::Agent(const Problem& problem, AgentIndex self, bool release_stale, ValueI
       empty_time_(static_cast<std::size_t>(problem.num_tasks()), 0.0),
       last_sent_(static_cast<std::size_t>(problem.num_tasks()), Entry{kNone, 0.0, -1.0}) {}
 
+void Agent::rename(std::size_t t) {
+  view_ids_[t] = ids_->fresh();
+  if (!covered_.empty()) covered_[t] = 0;  // changed here: no longer the covering sender's entry
+}
+
 void Agent::set_belief(TaskIndex j, AgentIndex winner, double bid) {
   state_.set_belief(j, winner, bid);
   Entry& v = view_[static_cast<std::size_t>(j)];
   v.winner = winner;
   v.bid = bid;
-  view_ids_[static_cast<std::size_t>(j)] = ids_->fresh();
+  rename(static_cast<std::size_t>(j));
 }
 
 void Agent::mirror_log(long long since) {
@@ -39,7 +39,7 @@ void Agent::mirror_log(long long since) {
     Entry& v = view_[static_cast<std::size_t>(j)];
     v.winner = state_.z()[j];
     v.bid = state_.y()[j];
-    view_ids_[static_cast<std::size_t>(j)] = ids_->fresh();
+    rename(static_cast<std::size_t>(j));
   }
 }
 
@@ -70,19 +70,19 @@ bool Agent::receive(AgentIndex k, std::span<const WireEntry> entries, double now
         view_ids_[t] = w.id;
         changed = true;
         // Relay pruning: remember whether the sender's broadcast covered this relay.
-        if (!covering_.empty()) covered_entry_[t] = covering_[static_cast<std::size_t>(k)] != 0 ? w.entry : kNotCovered;
+        if (!covering_.empty()) covered_[t] = covering_[static_cast<std::size_t>(k)];
         break;
       case Change::update_time:
         if (view.time != past) {
           view.time = past;
-          view_ids_[t] = ids_->fresh();
+          rename(t);
           changed = true;
         }
         break;
       case Change::reset:
         state_.set_belief(j, kNone, 0.0);
         view = {kNone, 0.0, past};
-        view_ids_[t] = ids_->fresh();
+        rename(t);
         changed = true;
         break;
     }
@@ -118,7 +118,7 @@ bool Agent::flush(double now, std::vector<WireEntry>& out) {
       if (same) continue;
       if (view_[t].time != now) {
         view_[t].time = now;
-        view_ids_[t] = ids_->fresh();
+        rename(t);
         changed = true;
       }
       enqueue(j, Rebroadcast::own, now);
@@ -142,8 +142,8 @@ bool Agent::flush(double now, std::vector<WireEntry>& out) {
     // (loss is the heartbeat's business, as below): it counts as sent.
     bool covered = false;
     if (!covering_.empty()) {
-      covered = !empty_now && e == covered_entry_[t];
-      covered_entry_[t] = kNotCovered;
+      covered = !empty_now && covered_[t] != 0;
+      covered_[t] = 0;
     }
     // An entry this agent broadcast already went to every neighbour; loss
     // and down links are the heartbeat's business (docs/acbba.md "Agents").
@@ -161,7 +161,7 @@ bool Agent::flush(double now, std::vector<WireEntry>& out) {
 
 void Agent::prune_relays(std::vector<char> covering) {
   covering_ = std::move(covering);
-  covered_entry_.assign(covering_.empty() ? 0 : static_cast<std::size_t>(state_.num_tasks()), kNotCovered);
+  covered_.assign(covering_.empty() ? 0 : static_cast<std::size_t>(state_.num_tasks()), 0);
 }
 
 void Agent::seed(std::span<const Entry> view, double now) {
@@ -174,7 +174,7 @@ void Agent::seed(std::span<const Entry> view, double now) {
       if (e.winner != kNone) set_belief(j, e.winner, e.bid);
       view_[t].time = e.time;
     }
-    view_ids_[t] = ids_->fresh();
+    rename(t);
     if (view_[t].winner != kNone || view_[t].time > 0.0) enqueue(j, Rebroadcast::own, now);
   }
 }

@@ -100,6 +100,8 @@ class Agent {
     queued_[t] = static_cast<char>(kind);
     if (kind == Rebroadcast::empty_now) empty_time_[t] = now;
   }
+  /// A new name for view_[t], which this agent just changed (ValueId).
+  void rename(std::size_t t);
   /// Sets (z_ij, y_ij) through the CBBA state and mirrors it in view_.
   void set_belief(TaskIndex j, AgentIndex winner, double bid);
   /// Mirrors in view_ the (z, y) changes logged since event `since` (made by
@@ -120,10 +122,11 @@ class Agent {
   std::vector<TaskIndex> queue_;     ///< queued tasks, in queue order
   std::vector<Entry> last_sent_;     ///< [task] the entry last broadcast (stamp -1: never)
   /// Relay pruning: [sender] 1 when the sender covers this agent's
-  /// neighbours (empty: flooding); [task] the entry taken since the last
-  /// flush from a covering sender (stamp -1: none), which a relay need not repeat.
+  /// neighbours (empty: flooding); [task] 1 when the entry held was taken
+  /// since the last flush from a covering sender and nothing here changed
+  /// it since (rename() clears it), so a relay need not repeat it.
   std::vector<char> covering_;
-  std::vector<Entry> covered_entry_;
+  std::vector<char> covered_;
   long long pruned_relays_ = 0;
   bool dirty_ = true;                ///< the initial build is due
   long long rebuilds_ = 0;

@@ -208,6 +208,20 @@ Solution solve(const Problem& problem, const Options& options, std::vector<std::
   bool checked = false;  // agreement checked since the last change
   bool converged = false;
   bool quiet = false;
+  // Freed bodies keep their storage for later broadcasts (no allocation and
+  // no fresh pages per message; the run is the same).
+  std::vector<std::vector<WireEntry>> spare;
+  auto free_body = [&](std::size_t b) {
+    bodies[b].clear();
+    spare.push_back(std::move(bodies[b]));
+    bodies[b] = {};
+  };
+  auto spare_body = [&]() {
+    if (spare.empty()) return std::vector<WireEntry>();
+    std::vector<WireEntry> body = std::move(spare.back());
+    spare.pop_back();
+    return body;
+  };
   std::vector<WireEntry> out;
   std::vector<long long> sent_by(static_cast<std::size_t>(na), 0);  // broadcasts per sender
   std::vector<long long> sequence;                                   // by payload: the sender's number
@@ -237,10 +251,11 @@ Solution solve(const Problem& problem, const Options& options, std::vector<std::
                     .origin = from,
                     .bytes = message_bytes(out.size()),
                     .payload = static_cast<std::uint64_t>(bodies.size())};
-    bodies.push_back(out);
+    bodies.push_back(std::move(out));
+    out = spare_body();
     copies.push_back(0);
     network.send(e, net::Routing::neighbours);
-    if (copies.back() == 0) std::vector<WireEntry>().swap(bodies.back());  // no neighbour up
+    if (copies.back() == 0) free_body(bodies.size() - 1);  // no neighbour up
   };
   // After a delivery that left work: rebuild and broadcast `batch` later (docs/acbba.md "Batching").
   auto schedule_flush = [&](const Agent& agent, AgentIndex at, double now) {
@@ -277,7 +292,7 @@ Solution solve(const Problem& problem, const Options& options, std::vector<std::
     }
     for (const std::uint64_t b : finished) {
       // A held copy keeps its body (counted in copies until it is applied).
-      if (copies[static_cast<std::size_t>(b)] == 0) std::vector<WireEntry>().swap(bodies[static_cast<std::size_t>(b)]);
+      if (copies[static_cast<std::size_t>(b)] == 0) free_body(static_cast<std::size_t>(b));
     }
     finished.clear();
     const std::optional<net::Event> event = network.next(max_time);
