@@ -26,6 +26,10 @@ struct Options {
   /// view (every entry with a winner or a stamp > 0) at k * period;
   /// 0 = default_heartbeat(network.latency) (docs/acbba.md "Heartbeat").
   double heartbeat_s = 0.0;
+  /// Heartbeats only from idle agents: an agent that broadcast an update
+  /// within the last period skips its heartbeat. Fewer heartbeats while
+  /// the agents are busy, slower repair of losses (docs/acbba.md "Idle heartbeats").
+  bool idle_heartbeat = false;
   /// Simulated-time budget; 0 = 1000 heartbeat periods.
   double max_time_s = 0.0;
   /// Budget of hop transmissions; 0 = kDefaultMaxMessages.

@@ -39,6 +39,7 @@ struct AcbbaOptions {
   std::string batch = "auto";
   std::string relay = "pruned";
   bool no_stale_release = false;
+  bool idle_heartbeat = false;
   bool retime = false;
 };
 
@@ -50,6 +51,9 @@ std::vector<Method> register_acbba() {
   set->number("heartbeat", &AcbbaOptions::heartbeat, 0.0, kMaxTimeLimit, false, false,
               "Heartbeat period in simulated s: every agent re-broadcasts its whole view, empty entries "
               "included (0: 10 x the mean latency, 1 s when that is 0; docs/acbba.md)");
+  set->flag("idle-heartbeat", &AcbbaOptions::idle_heartbeat,
+            "An agent that broadcast an update within the last heartbeat period skips its heartbeat: "
+            "fewer heartbeats while busy, slower repair of lost messages (docs/acbba.md \"Idle heartbeats\")");
   set->number("max-time", &AcbbaOptions::max_time, 0.0, kMaxTimeLimit, false, false,
               "Simulated-time budget in s (0: 1000 heartbeat periods); not_converged when reached");
   set->integer("max-messages", &AcbbaOptions::max_messages, 0, std::numeric_limits<long long>::max(),
@@ -74,6 +78,7 @@ std::vector<Method> register_acbba() {
       [](const Problem& p, const AcbbaOptions& o, const RunContext& context) {
         acbba::Options a{.network = network_config(o),
                          .heartbeat_s = o.heartbeat,
+                         .idle_heartbeat = o.idle_heartbeat,
                          .max_time_s = o.max_time,
                          .max_messages = o.max_messages,
                          .batch_s = o.batch == "auto" ? -1.0 : parse_finite_non_negative(o.batch, "--batch"),

@@ -244,8 +244,11 @@ Solution solve(const Problem& problem, const Options& options, std::vector<std::
   const long long max_messages = options.max_messages > 0 ? options.max_messages : kDefaultMaxMessages;
   long long reordered = 0;
   long long discarded = 0;
+  // Per agent: when it last broadcast an update (Options::idle_heartbeat).
+  std::vector<double> last_update(static_cast<std::size_t>(na), -net::kForever);
   auto broadcast = [&](AgentIndex from, int kind) {
     if (out.empty()) return;
+    if (kind == kUpdate) last_update[static_cast<std::size_t>(from)] = network.now();
     sequence.push_back(sent_by[static_cast<std::size_t>(from)]++);
     net::Envelope e{.kind = kind,
                     .origin = from,
@@ -341,7 +344,10 @@ Solution solve(const Problem& problem, const Options& options, std::vector<std::
       last_topology_change = now;
     } else if (event->kind == net::Event::Kind::timer && event->tag == kBeat) {
       out.clear();
-      agent.heartbeat(out);
+      // Idle heartbeats: an agent that broadcast an update within the last
+      // period skips this one (docs/acbba.md "Heartbeat").
+      const bool busy = options.idle_heartbeat && now - last_update[static_cast<std::size_t>(at)] < period;
+      if (!busy) agent.heartbeat(out);
       if (!out.empty()) ++heartbeats;
       broadcast(at, kHeartbeat);
       network.set_timer(at, now + period, kBeat);

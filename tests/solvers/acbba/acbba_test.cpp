@@ -70,13 +70,15 @@ struct Tally {
 /// Runs every condition on one instance (budget 20 000 transmissions per
 /// run); checks validity of every run (conflict-free, verify accepts) and
 /// that a converged run needed no conflict resolution or repair.
-void sweep_instance(const Problem& p, std::uint64_t seed, const std::string& shape, Tally (&tally)[5], Relay relay) {
+void sweep_instance(const Problem& p, std::uint64_t seed, const std::string& shape, Tally (&tally)[5], Relay relay,
+                    bool idle_heartbeat) {
   for (std::size_t n = 0; n < std::size(kConditions); ++n) {
     const Condition& c = kConditions[n];
     const std::string what = p.name() + " " + shape + " " + c.name;
     Options o = options_for(c, seed);
     o.max_messages = 20000;
     o.relay = relay;
+    o.idle_heartbeat = idle_heartbeat;
     const Solution s = solve(p, o);
     Tally& t = tally[n];
     ++t.runs;
@@ -96,7 +98,8 @@ void sweep_instance(const Problem& p, std::uint64_t seed, const std::string& sha
 }
 
 /// Sizes x seeds of one family and shape (connected instances only).
-void sweep(Family family, NetworkShape shape, std::uint64_t seeds, Tally (&tally)[5], Relay relay = Options{}.relay) {
+void sweep(Family family, NetworkShape shape, std::uint64_t seeds, Tally (&tally)[5], Relay relay = Options{}.relay,
+           bool idle_heartbeat = false) {
   for (const auto& [agents, tasks] : {std::pair{3, 8}, std::pair{6, 20}, std::pair{10, 30}}) {
     for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
       const Problem p = instances::generate({.family = family,
@@ -106,7 +109,7 @@ void sweep(Family family, NetworkShape shape, std::uint64_t seeds, Tally (&tally
                                              .network = shape,
                                              .range = 6000.0});
       if (!net::Graph::of(p).connected()) continue;
-      sweep_instance(p, seed, instances::to_string(shape), tally, relay);
+      sweep_instance(p, seed, instances::to_string(shape), tally, relay, idle_heartbeat);
     }
   }
 }
@@ -138,19 +141,22 @@ double median(std::vector<double> v) {
 // The bigger sweep quoted in docs/acbba.md (run by hand:
 // test_acbba --gtest_also_run_disabled_tests --gtest_filter='*BigSweep*';
 // TEAMTASK_ACBBA_SEEDS sets the seeds per size, default 10;
-// TEAMTASK_ACBBA_RELAY=flood or pruned the relaying, default Options{}.relay).
+// TEAMTASK_ACBBA_RELAY=flood or pruned the relaying, default Options{}.relay;
+// TEAMTASK_ACBBA_IDLE_HEARTBEAT=1 idle heartbeats).
 TEST(AcbbaSweep, DISABLED_BigSweep) {
   const char* env = std::getenv("TEAMTASK_ACBBA_SEEDS");
   const std::uint64_t seeds = env != nullptr ? std::stoull(env) : 10;
   const char* relay_env = std::getenv("TEAMTASK_ACBBA_RELAY");
   Relay relay = Options{}.relay;
   if (relay_env != nullptr) relay = std::string(relay_env) == "flood" ? Relay::flood : Relay::pruned;
+  const char* idle_env = std::getenv("TEAMTASK_ACBBA_IDLE_HEARTBEAT");
+  const bool idle = idle_env != nullptr && std::string(idle_env) == "1";
   Tally tally[5];
   for (const Family f : {Family::uniform, Family::clustered, Family::tight_windows, Family::heterogeneous,
                          Family::return_deadline, Family::tethered}) {
     for (const NetworkShape s : {NetworkShape::full, NetworkShape::range, NetworkShape::line, NetworkShape::ring,
                                  NetworkShape::star, NetworkShape::tree}) {
-      sweep(f, s, seeds, tally, relay);
+      sweep(f, s, seeds, tally, relay, idle);
     }
   }
   std::cout << "| condition | converged / runs | median simulated time | median transmissions |\n";

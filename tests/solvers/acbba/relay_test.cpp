@@ -275,3 +275,36 @@ TEST(AcbbaRelay, DISABLED_RelayComparison) {
 
 }  // namespace
 }  // namespace teamtask::acbba
+
+namespace teamtask::acbba {
+namespace {
+
+// Idle heartbeats (docs/acbba.md "Idle heartbeats"): while every agent is
+// busy on a full network with jitter no heartbeat goes out; the run still
+// converges to a valid plan, and with 30 % loss the heartbeats of the idle
+// agents repair what was lost.
+TEST(AcbbaIdleHeartbeat, BusyAgentsSkipTheirHeartbeatsAndTheRunsStillConverge) {
+  // Big enough to be busy past the first heartbeat (0.1 s).
+  const Problem p = instances::generate({.family = Family::uniform, .agents = 30, .tasks = 300, .seed = 1, .max_bundle = 10});
+  Options o;
+  o.network.latency = net::parse_latency("0.01~0.005");
+  const Solution every = solve(p, o);
+  o.idle_heartbeat = true;
+  const Solution idle = solve(p, o);
+  expect_valid(p, idle, "idle, jitter");
+  EXPECT_LT(idle.stats.extra.at("heartbeat_messages"), every.stats.extra.at("heartbeat_messages"));
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    const Problem q = instances::generate({.family = Family::uniform, .agents = 8, .tasks = 24, .seed = seed});
+    Options lossy;
+    lossy.network.latency = net::parse_latency("1~0.5");
+    lossy.network.loss = 0.3;
+    lossy.network.seed = seed;
+    lossy.idle_heartbeat = true;
+    const Solution s = solve(q, lossy);
+    expect_valid(q, s, "idle, loss, seed " + std::to_string(seed));
+    EXPECT_GT(s.stats.extra.at("heartbeat_messages"), 0.0);
+  }
+}
+
+}  // namespace
+}  // namespace teamtask::acbba
