@@ -27,8 +27,9 @@ struct Options {
   /// 0 = default_heartbeat(network.latency) (docs/acbba.md "Heartbeat").
   double heartbeat_s = 0.0;
   /// Heartbeats only from idle agents: an agent that broadcast an update
-  /// within the last period skips its heartbeat. Fewer heartbeats while
-  /// the agents are busy, slower repair of losses (docs/acbba.md "Idle heartbeats").
+  /// within the last period skips its heartbeat, unless it has given up a
+  /// gap (seen a loss). Fewer heartbeats while the agents are busy, slower
+  /// repair of the first losses (docs/acbba.md "Idle heartbeats").
   bool idle_heartbeat = false;
   /// Simulated-time budget; 0 = 1000 heartbeat periods.
   double max_time_s = 0.0;

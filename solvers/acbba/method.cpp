@@ -52,8 +52,9 @@ std::vector<Method> register_acbba() {
               "Heartbeat period in simulated s: every agent re-broadcasts its whole view, empty entries "
               "included (0: 10 x the mean latency, 1 s when that is 0; docs/acbba.md)");
   set->flag("idle-heartbeat", &AcbbaOptions::idle_heartbeat,
-            "An agent that broadcast an update within the last heartbeat period skips its heartbeat: "
-            "fewer heartbeats while busy, slower repair of lost messages (docs/acbba.md \"Idle heartbeats\")");
+            "An agent that broadcast an update within the last heartbeat period, and has seen no loss, "
+            "skips its heartbeat: fewer heartbeats while busy, slower repair of the first losses "
+            "(docs/acbba.md \"Idle heartbeats\")");
   set->number("max-time", &AcbbaOptions::max_time, 0.0, kMaxTimeLimit, false, false,
               "Simulated-time budget in s (0: 1000 heartbeat periods); not_converged when reached");
   set->integer("max-messages", &AcbbaOptions::max_messages, 0, std::numeric_limits<long long>::max(),

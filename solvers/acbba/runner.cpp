@@ -246,6 +246,9 @@ Solution solve(const Problem& problem, const Options& options, std::vector<std::
   long long discarded = 0;
   // Per agent: when it last broadcast an update (Options::idle_heartbeat).
   std::vector<double> last_update(static_cast<std::size_t>(na), -net::kForever);
+  // Per agent: it has given up a gap (a message it never received), the
+  // in-order layer's evidence of loss (Options::idle_heartbeat).
+  std::vector<char> saw_loss(static_cast<std::size_t>(na), 0);
   auto broadcast = [&](AgentIndex from, int kind) {
     if (out.empty()) return;
     if (kind == kUpdate) last_update[static_cast<std::size_t>(from)] = network.now();
@@ -334,6 +337,7 @@ Solution solve(const Problem& problem, const Options& options, std::vector<std::
       const auto from = static_cast<AgentIndex>(event->tag - kGap);
       InOrder& link = link_of(at, from);
       if (now >= link.give_up && !link.ahead.empty()) {
+        saw_loss[static_cast<std::size_t>(at)] = 1;
         link.expected = link.ahead.begin()->first;
         if (drain(agent, from, link, now)) changed_at(now);
         link.give_up = net::kForever;
@@ -345,8 +349,9 @@ Solution solve(const Problem& problem, const Options& options, std::vector<std::
     } else if (event->kind == net::Event::Kind::timer && event->tag == kBeat) {
       out.clear();
       // Idle heartbeats: an agent that broadcast an update within the last
-      // period skips this one (docs/acbba.md "Heartbeat").
-      const bool busy = options.idle_heartbeat && now - last_update[static_cast<std::size_t>(at)] < period;
+      // period and has seen no loss skips this one (docs/acbba.md "Idle heartbeats").
+      const bool busy = options.idle_heartbeat && now - last_update[static_cast<std::size_t>(at)] < period &&
+                        saw_loss[static_cast<std::size_t>(at)] == 0;
       if (!busy) agent.heartbeat(out);
       if (!out.empty()) ++heartbeats;
       broadcast(at, kHeartbeat);
