@@ -14,6 +14,7 @@
 #include "model/solution.hpp"
 #include "net/network.hpp"
 #include "solvers/acbba/decide.hpp"
+#include "solvers/acbba/relay.hpp"
 
 namespace teamtask::acbba {
 
@@ -25,6 +26,11 @@ struct Options {
   /// view (every entry with a winner or a stamp > 0) at k * period;
   /// 0 = default_heartbeat(network.latency) (docs/acbba.md "Heartbeat").
   double heartbeat_s = 0.0;
+  /// Heartbeats only from idle agents: an agent that broadcast an update
+  /// within the last period skips its heartbeat, unless it has given up a
+  /// gap (seen a loss). Fewer heartbeats while the agents are busy, slower
+  /// repair of the first losses (docs/acbba.md "Idle heartbeats").
+  bool idle_heartbeat = false;
   /// Simulated-time budget; 0 = 1000 heartbeat periods.
   double max_time_s = 0.0;
   /// Budget of hop transmissions; 0 = kDefaultMaxMessages.
@@ -37,6 +43,12 @@ struct Options {
   /// topology change and nothing in flight on a connected network while the
   /// agents still disagree (docs/acbba.md "Quiescence").
   int quiet_periods = 10;
+  /// Relaying (docs/acbba.md "Relay pruning"): `pruned` skips a relay of
+  /// an entry whose sender's broadcast reached every neighbour of the
+  /// relaying agent on the instance's network; with link flaps or a
+  /// scripted topology change the agents do not know the links of the
+  /// moment and every rebroadcast goes out, as with `flood`.
+  Relay relay = Relay::pruned;
   /// Also release bundle choices that a changed belief made stale (cbba::release_stale).
   bool release_stale = true;
   /// Test hook (net::Network::set_drop): a hop transmission for which it

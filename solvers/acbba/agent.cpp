@@ -20,12 +20,17 @@ Agent::Agent(const Problem& problem, AgentIndex self, bool release_stale, ValueI
       empty_time_(static_cast<std::size_t>(problem.num_tasks()), 0.0),
       last_sent_(static_cast<std::size_t>(problem.num_tasks()), Entry{kNone, 0.0, -1.0}) {}
 
+void Agent::rename(std::size_t t) {
+  view_ids_[t] = ids_->fresh();
+  if (!covered_.empty()) covered_[t] = 0;  // changed here: no longer the covering sender's entry
+}
+
 void Agent::set_belief(TaskIndex j, AgentIndex winner, double bid) {
   state_.set_belief(j, winner, bid);
   Entry& v = view_[static_cast<std::size_t>(j)];
   v.winner = winner;
   v.bid = bid;
-  view_ids_[static_cast<std::size_t>(j)] = ids_->fresh();
+  rename(static_cast<std::size_t>(j));
 }
 
 void Agent::mirror_log(long long since) {
@@ -34,7 +39,7 @@ void Agent::mirror_log(long long since) {
     Entry& v = view_[static_cast<std::size_t>(j)];
     v.winner = state_.z()[j];
     v.bid = state_.y()[j];
-    view_ids_[static_cast<std::size_t>(j)] = ids_->fresh();
+    rename(static_cast<std::size_t>(j));
   }
 }
 
@@ -64,18 +69,20 @@ bool Agent::receive(AgentIndex k, std::span<const WireEntry> entries, double now
         view = w.entry;
         view_ids_[t] = w.id;
         changed = true;
+        // Relay pruning: remember whether the sender's broadcast covered this relay.
+        if (!covering_.empty()) covered_[t] = covering_[static_cast<std::size_t>(k)];
         break;
       case Change::update_time:
         if (view.time != past) {
           view.time = past;
-          view_ids_[t] = ids_->fresh();
+          rename(t);
           changed = true;
         }
         break;
       case Change::reset:
         state_.set_belief(j, kNone, 0.0);
         view = {kNone, 0.0, past};
-        view_ids_[t] = ids_->fresh();
+        rename(t);
         changed = true;
         break;
     }
@@ -111,7 +118,7 @@ bool Agent::flush(double now, std::vector<WireEntry>& out) {
       if (same) continue;
       if (view_[t].time != now) {
         view_[t].time = now;
-        view_ids_[t] = ids_->fresh();
+        rename(t);
         changed = true;
       }
       enqueue(j, Rebroadcast::own, now);
@@ -130,14 +137,31 @@ bool Agent::flush(double now, std::vector<WireEntry>& out) {
     const bool empty_now = queued_[t] == static_cast<char>(Rebroadcast::empty_now);
     if (empty_now) e = {kNone, 0.0, empty_time_[t]};
     queued_[t] = 0;
+    // Relay pruning: the entry is the one a covering sender broadcast, and
+    // nothing here changed it since, so every neighbour had that broadcast
+    // (loss is the heartbeat's business, as below): it counts as sent.
+    bool covered = false;
+    if (!covering_.empty()) {
+      covered = !empty_now && covered_[t] != 0;
+      covered_[t] = 0;
+    }
     // An entry this agent broadcast already went to every neighbour; loss
     // and down links are the heartbeat's business (docs/acbba.md "Agents").
     if (e == last_sent_[t]) continue;
     last_sent_[t] = e;
+    if (covered) {
+      ++pruned_relays_;
+      continue;
+    }
     out.push_back({j, empty_now ? ids_->fresh() : view_ids_[t], e});
   }
   queue_.clear();
   return changed;
+}
+
+void Agent::prune_relays(std::vector<char> covering) {
+  covering_ = std::move(covering);
+  covered_.assign(covering_.empty() ? 0 : static_cast<std::size_t>(state_.num_tasks()), 0);
 }
 
 void Agent::seed(std::span<const Entry> view, double now) {
@@ -150,7 +174,7 @@ void Agent::seed(std::span<const Entry> view, double now) {
       if (e.winner != kNone) set_belief(j, e.winner, e.bid);
       view_[t].time = e.time;
     }
-    view_ids_[t] = ids_->fresh();
+    rename(t);
     if (view_[t].winner != kNone || view_[t].time > 0.0) enqueue(j, Rebroadcast::own, now);
   }
 }

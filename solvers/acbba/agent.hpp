@@ -78,7 +78,15 @@ class Agent {
   /// docs/acbba.md "Heartbeat"): the agent's own bids and those it relays.
   void heartbeat(std::vector<WireEntry>& out) const;
 
+  /// Relay pruning (relay.hpp, docs/acbba.md "Relay pruning"): per sender,
+  /// 1 when a relay of that sender's entry would reach no agent the
+  /// sender's broadcast did not (covering_senders). Empty: every
+  /// rebroadcast goes out (flooding, the default before the call).
+  void prune_relays(std::vector<char> covering);
+
   long long rebuilds() const { return rebuilds_; }
+  /// Relays skipped by relay pruning (entries not sent).
+  long long pruned_relays() const { return pruned_relays_; }
   long long decisions() const { return decisions_; }
   long long stale_releases() const { return stale_releases_; }
 
@@ -92,6 +100,8 @@ class Agent {
     queued_[t] = static_cast<char>(kind);
     if (kind == Rebroadcast::empty_now) empty_time_[t] = now;
   }
+  /// A new name for view_[t], which this agent just changed (ValueId).
+  void rename(std::size_t t);
   /// Sets (z_ij, y_ij) through the CBBA state and mirrors it in view_.
   void set_belief(TaskIndex j, AgentIndex winner, double bid);
   /// Mirrors in view_ the (z, y) changes logged since event `since` (made by
@@ -111,6 +121,13 @@ class Agent {
   std::vector<double> empty_time_;   ///< [task] stamp of a queued empty_now
   std::vector<TaskIndex> queue_;     ///< queued tasks, in queue order
   std::vector<Entry> last_sent_;     ///< [task] the entry last broadcast (stamp -1: never)
+  /// Relay pruning: [sender] 1 when the sender covers this agent's
+  /// neighbours (empty: flooding); [task] 1 when the entry held was taken
+  /// since the last flush from a covering sender and nothing here changed
+  /// it since (rename() clears it), so a relay need not repeat it.
+  std::vector<char> covering_;
+  std::vector<char> covered_;
+  long long pruned_relays_ = 0;
   bool dirty_ = true;                ///< the initial build is due
   long long rebuilds_ = 0;
   long long decisions_ = 0;

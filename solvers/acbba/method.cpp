@@ -37,7 +37,9 @@ struct AcbbaOptions {
   double max_time = 0.0;
   long long max_messages = 0;
   std::string batch = "auto";
+  std::string relay = "pruned";
   bool no_stale_release = false;
+  bool idle_heartbeat = false;
   bool retime = false;
 };
 
@@ -49,6 +51,10 @@ std::vector<Method> register_acbba() {
   set->number("heartbeat", &AcbbaOptions::heartbeat, 0.0, kMaxTimeLimit, false, false,
               "Heartbeat period in simulated s: every agent re-broadcasts its whole view, empty entries "
               "included (0: 10 x the mean latency, 1 s when that is 0; docs/acbba.md)");
+  set->flag("idle-heartbeat", &AcbbaOptions::idle_heartbeat,
+            "An agent that broadcast an update within the last heartbeat period, and has seen no loss, "
+            "skips its heartbeat: fewer heartbeats while busy, slower repair of the first losses "
+            "(docs/acbba.md \"Idle heartbeats\")");
   set->number("max-time", &AcbbaOptions::max_time, 0.0, kMaxTimeLimit, false, false,
               "Simulated-time budget in s (0: 1000 heartbeat periods); not_converged when reached");
   set->integer("max-messages", &AcbbaOptions::max_messages, 0, std::numeric_limits<long long>::max(),
@@ -60,6 +66,10 @@ std::vector<Method> register_acbba() {
             "auto, or simulated s an agent waits after a delivery before it rebuilds and "
             "broadcasts, batching what arrives meanwhile (auto: the latency's spread, 0 for a fixed "
             "latency; docs/acbba.md \"Batching\")");
+  set->choice("relay", &AcbbaOptions::relay, {"flood", "pruned"},
+              "flood: every rebroadcast of the table goes out; pruned: an agent skips relaying an "
+              "entry whose sender's broadcast reached all its neighbours (on a full network: every "
+              "relay; RFC 3626 multipoint relays), flooding when links flap (docs/acbba.md \"Relay pruning\")");
   set->flag("no-stale-release", &AcbbaOptions::no_stale_release,
             "The seed's release rule alone, without the release of stale choices (docs/cbba.md)");
   add_retime(*set);
@@ -69,9 +79,11 @@ std::vector<Method> register_acbba() {
       [](const Problem& p, const AcbbaOptions& o, const RunContext& context) {
         acbba::Options a{.network = network_config(o),
                          .heartbeat_s = o.heartbeat,
+                         .idle_heartbeat = o.idle_heartbeat,
                          .max_time_s = o.max_time,
                          .max_messages = o.max_messages,
                          .batch_s = o.batch == "auto" ? -1.0 : parse_finite_non_negative(o.batch, "--batch"),
+                         .relay = o.relay == "pruned" ? acbba::Relay::pruned : acbba::Relay::flood,
                          .release_stale = !o.no_stale_release,
                          .stop = context.stop};
         return acbba::solve(p, a);

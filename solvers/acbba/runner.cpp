@@ -174,6 +174,9 @@ Solution solve(const Problem& problem, const Options& options, std::vector<std::
   std::vector<Agent> agents;
   agents.reserve(static_cast<std::size_t>(na));
   for (AgentIndex i = 0; i < na; ++i) agents.emplace_back(problem, i, options.release_stale, value_ids);
+  if (options.relay == Relay::pruned && topology_is_static(options.network)) {
+    for (const std::size_t a : active) agents[a].prune_relays(covering_senders(network.graph(), static_cast<AgentIndex>(a)));
+  }
   const double clock = options.clock_start;  // stamps: clock + network time (exact when clock = 0)
   for (std::size_t a = 0; a < options.initial.size(); ++a) {
     if (!options.initial[a].empty()) agents[a].seed(options.initial[a], clock);
@@ -205,6 +208,20 @@ Solution solve(const Problem& problem, const Options& options, std::vector<std::
   bool checked = false;  // agreement checked since the last change
   bool converged = false;
   bool quiet = false;
+  // Freed bodies keep their storage for later broadcasts (no allocation and
+  // no fresh pages per message; the run is the same).
+  std::vector<std::vector<WireEntry>> spare;
+  auto free_body = [&](std::size_t b) {
+    bodies[b].clear();
+    spare.push_back(std::move(bodies[b]));
+    bodies[b] = {};
+  };
+  auto spare_body = [&]() {
+    if (spare.empty()) return std::vector<WireEntry>();
+    std::vector<WireEntry> body = std::move(spare.back());
+    spare.pop_back();
+    return body;
+  };
   std::vector<WireEntry> out;
   std::vector<long long> sent_by(static_cast<std::size_t>(na), 0);  // broadcasts per sender
   std::vector<long long> sequence;                                   // by payload: the sender's number
@@ -227,17 +244,24 @@ Solution solve(const Problem& problem, const Options& options, std::vector<std::
   const long long max_messages = options.max_messages > 0 ? options.max_messages : kDefaultMaxMessages;
   long long reordered = 0;
   long long discarded = 0;
+  // Per agent: when it last broadcast an update (Options::idle_heartbeat).
+  std::vector<double> last_update(static_cast<std::size_t>(na), -net::kForever);
+  // Per agent: it has given up a gap (a message it never received), the
+  // in-order layer's evidence of loss (Options::idle_heartbeat).
+  std::vector<char> saw_loss(static_cast<std::size_t>(na), 0);
   auto broadcast = [&](AgentIndex from, int kind) {
     if (out.empty()) return;
+    if (kind == kUpdate) last_update[static_cast<std::size_t>(from)] = network.now();
     sequence.push_back(sent_by[static_cast<std::size_t>(from)]++);
     net::Envelope e{.kind = kind,
                     .origin = from,
                     .bytes = message_bytes(out.size()),
                     .payload = static_cast<std::uint64_t>(bodies.size())};
-    bodies.push_back(out);
+    bodies.push_back(std::move(out));
+    out = spare_body();
     copies.push_back(0);
     network.send(e, net::Routing::neighbours);
-    if (copies.back() == 0) std::vector<WireEntry>().swap(bodies.back());  // no neighbour up
+    if (copies.back() == 0) free_body(bodies.size() - 1);  // no neighbour up
   };
   // After a delivery that left work: rebuild and broadcast `batch` later (docs/acbba.md "Batching").
   auto schedule_flush = [&](const Agent& agent, AgentIndex at, double now) {
@@ -274,7 +298,7 @@ Solution solve(const Problem& problem, const Options& options, std::vector<std::
     }
     for (const std::uint64_t b : finished) {
       // A held copy keeps its body (counted in copies until it is applied).
-      if (copies[static_cast<std::size_t>(b)] == 0) std::vector<WireEntry>().swap(bodies[static_cast<std::size_t>(b)]);
+      if (copies[static_cast<std::size_t>(b)] == 0) free_body(static_cast<std::size_t>(b));
     }
     finished.clear();
     const std::optional<net::Event> event = network.next(max_time);
@@ -313,6 +337,7 @@ Solution solve(const Problem& problem, const Options& options, std::vector<std::
       const auto from = static_cast<AgentIndex>(event->tag - kGap);
       InOrder& link = link_of(at, from);
       if (now >= link.give_up && !link.ahead.empty()) {
+        saw_loss[static_cast<std::size_t>(at)] = 1;
         link.expected = link.ahead.begin()->first;
         if (drain(agent, from, link, now)) changed_at(now);
         link.give_up = net::kForever;
@@ -323,7 +348,11 @@ Solution solve(const Problem& problem, const Options& options, std::vector<std::
       last_topology_change = now;
     } else if (event->kind == net::Event::Kind::timer && event->tag == kBeat) {
       out.clear();
-      agent.heartbeat(out);
+      // Idle heartbeats: an agent that broadcast an update within the last
+      // period and has seen no loss skips this one (docs/acbba.md "Idle heartbeats").
+      const bool busy = options.idle_heartbeat && now - last_update[static_cast<std::size_t>(at)] < period &&
+                        saw_loss[static_cast<std::size_t>(at)] == 0;
+      if (!busy) agent.heartbeat(out);
       if (!out.empty()) ++heartbeats;
       broadcast(at, kHeartbeat);
       network.set_timer(at, now + period, kBeat);
@@ -354,6 +383,7 @@ Solution solve(const Problem& problem, const Options& options, std::vector<std::
   long long rebuilds = 0;
   long long decisions = 0;
   long long stale = 0;
+  long long pruned = 0;
   std::vector<const cbba::AgentState*> states;
   for (AgentIndex i = 0; i < na; ++i) {
     const Agent& a = agents[static_cast<std::size_t>(i)];
@@ -361,6 +391,7 @@ Solution solve(const Problem& problem, const Options& options, std::vector<std::
     rebuilds += a.rebuilds();
     decisions += a.decisions();
     stale += a.stale_releases();
+    pruned += a.pruned_relays();
   }
   // Converged: every agent holds the same winners, so no task is in two
   // bundles; not converged: as CBBA, contested tasks stay with the highest
@@ -388,6 +419,7 @@ Solution solve(const Problem& problem, const Options& options, std::vector<std::
   extra["reordered"] = static_cast<double>(reordered);
   extra["discarded"] = static_cast<double>(discarded);
   extra["stale_releases"] = static_cast<double>(stale);
+  extra["pruned_relays"] = static_cast<double>(pruned);
   extra["conflicts_dropped"] = static_cast<double>(conflicts);
   extra["repairs"] = static_cast<double>(repairs);
   extra["broadcasts"] = static_cast<double>(totals.sent);
@@ -402,6 +434,7 @@ Solution solve(const Problem& problem, const Options& options, std::vector<std::
   solution.options["heartbeat"] = std::to_string(period);
   solution.options["max_time"] = std::to_string(max_time);
   solution.options["latency"] = net::to_string(options.network.latency);
+  solution.options["relay"] = options.relay == Relay::pruned ? "pruned" : "flood";
   solution.options["release_stale"] = options.release_stale ? "true" : "false";
   if (views != nullptr) {
     views->assign(n_agents, std::vector<Entry>(n_tasks));
