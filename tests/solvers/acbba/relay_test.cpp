@@ -142,13 +142,19 @@ TEST(AcbbaRelay, ALineStillRelaysEverything) {
 
 // With 30 % loss a pruned relay is not there to make up for a lost hop;
 // the heartbeats repair it and the runs converge.
+/// A slow, jittered network that loses 30 % of the transmissions.
+Options lossy_network(std::uint64_t seed) {
+  Options o;
+  o.network.latency = net::parse_latency("1~0.5");
+  o.network.loss = 0.3;
+  o.network.seed = seed;
+  return o;
+}
+
 TEST(AcbbaRelay, WithLossTheRunStillConvergesThroughHeartbeats) {
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
     const Problem p = instances::generate({.family = Family::uniform, .agents = 8, .tasks = 24, .seed = seed});
-    Options o;
-    o.network.latency = net::parse_latency("1~0.5");
-    o.network.loss = 0.3;
-    o.network.seed = seed;
+    Options o = lossy_network(seed);
     o.relay = Relay::pruned;
     const Solution s = solve(p, o);
     expect_valid(p, s, "seed " + std::to_string(seed));
@@ -295,10 +301,7 @@ TEST(AcbbaIdleHeartbeat, BusyAgentsSkipTheirHeartbeatsAndTheRunsStillConverge) {
   EXPECT_LT(idle.stats.extra.at("heartbeat_messages"), every.stats.extra.at("heartbeat_messages"));
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
     const Problem q = instances::generate({.family = Family::uniform, .agents = 8, .tasks = 24, .seed = seed});
-    Options lossy;
-    lossy.network.latency = net::parse_latency("1~0.5");
-    lossy.network.loss = 0.3;
-    lossy.network.seed = seed;
+    Options lossy = lossy_network(seed);
     lossy.idle_heartbeat = true;
     const Solution s = solve(q, lossy);
     expect_valid(q, s, "idle, loss, seed " + std::to_string(seed));
