@@ -5,7 +5,7 @@ set(CLI_ENV "TEAMTASK=$<TARGET_FILE:teamtask>;TEST_DATA=${TEAMTASK_TEST_DATA};BE
 
 foreach(scenario help_exits_0 cnp_network_options compatibility_unused_types usage_error_exits_2 unknown_method_exits_2 generate_is_deterministic
     every_family_solves_and_verifies tampered_objective_fails_verify missing_agent_fails_verify
-    import_c101 import_top networks_generate count_writes_folder campaign_writes_results
+    import_c101 import_top optw_listed_incumbent_beaten networks_generate count_writes_folder campaign_writes_results
     campaign_survives_kill campaign_jobs_equal_single campaign_mpi_equals_single campaign_bad_config_exits_2
     campaign_unverified_exits_1 campaign_above_optimum_exits_1 campaign_resume_finished_never_hangs campaign_mpi_rank_dies
     gap_flags_objective_above_reference campaign_records_format_and_runs

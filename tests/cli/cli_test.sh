@@ -112,6 +112,19 @@ assert d["distance"] == {"round": "floor", "decimals": 1}, d.get("distance")
 PY
     expect 0 "$TEAMTASK" solve "$work/c101.json" --method sga --out "$work/s.json"
     expect 0 "$TEAMTASK" verify "$work/c101.json" "$work/s.json" ;;
+  optw_listed_incumbent_beaten)
+    # r108's listed value (optw_m1_values.csv) is an unproved incumbent, 294;
+    # exact found this route of 308 (docs/exact.md "Benchmarks"), which the
+    # checker must accept on the imported instance.
+    expect 0 "$TEAMTASK" import --format toptw "$BENCHMARKS/optw_toptw/c_r_rc_100_100/r108.txt" --vehicles 1 --out "$work/r108.json"
+    grep -qx 'r108,1,294,incumbent_not_proven,' "$BENCHMARKS/optw_toptw/optw_m1_values.csv" || fail "r108's listed value changed"
+    cat >"$work/r108.sol.json" <<'EOF2'
+{"format": "teamtask-solution/1", "instance": "r108", "method": "exact", "status": "feasible", "objective": 308,
+ "agents": [{"id": 0, "path": [89, 5, 16, 86, 44, 85, 93, 59, 95, 94, 13, 58, 28],
+             "times": [9, 31, 52.1, 68.4, 86.4, 105.8, 118.6, 131.6, 145.6, 158.7, 173.1, 189.1, 211.1]}]}
+EOF2
+    expect 0 "$TEAMTASK" verify "$work/r108.json" "$work/r108.sol.json"
+    grep -q "objective 308" "$work/out" || fail "r108's route does not score 308" ;;
   import_top)
     expect 0 "$TEAMTASK" import --format top "$BENCHMARKS/top_chao/Set_21_234/p2.2.a.txt" --vehicles 2 --out "$work/top.json"
     expect 0 "$TEAMTASK" solve "$work/top.json" --method sga --out "$work/s.json"
