@@ -435,6 +435,7 @@ Solution solve(const Problem& problem, const Options& options, std::vector<std::
   solution.options["max_time"] = std::to_string(max_time);
   solution.options["latency"] = net::to_string(options.network.latency);
   solution.options["relay"] = options.relay == Relay::pruned ? "pruned" : "flood";
+  solution.options["idle_heartbeat"] = options.idle_heartbeat ? "true" : "false";
   solution.options["release_stale"] = options.release_stale ? "true" : "false";
   if (views != nullptr) {
     views->assign(n_agents, std::vector<Entry>(n_tasks));

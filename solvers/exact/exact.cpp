@@ -291,6 +291,7 @@ void record_limits(Solution& out, const Options& options, const Context& ctx) {
   if (options.max_cg_rounds > 0) out.options["max_cg_rounds"] = std::to_string(options.max_cg_rounds);
   if (options.max_bp_nodes > 0) out.options["max_bp_nodes"] = std::to_string(options.max_bp_nodes);
   if (options.branching) out.options["branching"] = "true";
+  if (!options.share_identical_agents) out.options["separate_agents"] = "true";
   out.options["start"] = ctx.ils_objective ? "ils" : "sga";  // what ran (lp-bound: always SGA)
 }
 
