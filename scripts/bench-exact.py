@@ -27,6 +27,8 @@ import os
 import subprocess
 import sys
 import tempfile
+
+from benchmark_values import top_best_known
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -59,12 +61,7 @@ def instances(sets, ms, only_top):
                         ref, kind = published.get(name, ("", "")) if s == "optw100" and m == 1 else ("", "")
                         yield s, name, os.path.join(OPTW, d, fname), "toptw", m, ref, kind
         elif s == "top":
-            bks = {}
-            with open(os.path.join(BENCH, "top_chao", "bks_chao_DarioDaF.txt")) as f:
-                for line in f:
-                    parts = line.split()
-                    if len(parts) == 2:
-                        bks[parts[0]] = parts[1]
+            bks = top_best_known()
             dirs = only_top or sorted(d for d in os.listdir(os.path.join(BENCH, "top_chao")) if d.startswith("Set_"))
             for d in dirs:
                 for fname in sorted(os.listdir(os.path.join(BENCH, "top_chao", d))):

@@ -18,6 +18,8 @@ import subprocess
 import sys
 import tempfile
 
+from benchmark_values import top_best_known
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BENCH = os.path.join(ROOT, "data", "benchmarks")
 TOP_SAMPLE = [
@@ -85,12 +87,7 @@ def main():
                     e = solve(tt, work, "toptw", path, m, "exact", a.exact) if a.exact > 0 else None
                     row("toptw", name, m, "", "", s, e)
         if a.only in ("", "top"):
-            bks = {}
-            with open(os.path.join(BENCH, "top_chao", "bks_chao_DarioDaF.txt")) as f:
-                for line in f:
-                    parts = line.split()
-                    if len(parts) == 2:
-                        bks[parts[0]] = parts[1]
+            bks = top_best_known()
             for rel in TOP_SAMPLE:
                 name = os.path.basename(rel)
                 s = solve(tt, work, "top", os.path.join(BENCH, "top_chao", rel), None, "ils", a.time_limit)
