@@ -18,6 +18,13 @@
 
 namespace teamtask::acbba {
 
+/// What a heartbeat carries (docs/acbba.md "Heartbeat", "Digest heartbeats").
+enum class HeartbeatMode {
+  full,    ///< the whole view: every touched entry
+  digest,  ///< one hash per block of kDigestBlock tasks; a receiver whose block
+           ///< differs broadcasts the block's entries
+};
+
 struct Options {
   /// The network (latency, bandwidth, loss, link flaps, seed); routing is
   /// always one-hop broadcast to the current neighbours.
@@ -31,6 +38,13 @@ struct Options {
   /// gap (seen a loss). Fewer heartbeats while the agents are busy, slower
   /// repair of the first losses (docs/acbba.md "Idle heartbeats").
   bool idle_heartbeat = false;
+  /// Whole-view or digest heartbeats (docs/acbba.md "Digest heartbeats").
+  HeartbeatMode heartbeat_mode = HeartbeatMode::full;
+  /// Digest mode: a receiver answers a mismatched block only when its own
+  /// block has not changed for this many simulated seconds (its recent
+  /// changes are still on their way as updates); < 0 = hold_time(latency,
+  /// period), the in-order layer's bound on a message in flight.
+  double digest_settle_s = -1.0;
   /// Simulated-time budget; 0 = 1000 heartbeat periods.
   double max_time_s = 0.0;
   /// Budget of hop transmissions; 0 = kDefaultMaxMessages.
@@ -52,7 +66,7 @@ struct Options {
   /// Also release bundle choices that a changed belief made stale (cbba::release_stale).
   bool release_stale = true;
   /// Test hook (net::Network::set_drop): a hop transmission for which it
-  /// returns true is lost. Envelope kinds: kUpdateKind, kHeartbeatKind.
+  /// returns true is lost. Envelope kinds: kUpdateKind, kHeartbeatKind, kBlockKind.
   std::function<bool(const net::Envelope&, AgentIndex from, AgentIndex to)> drop;
   /// Test hook: compare every received entry with the held one by value,
   /// without the names that skip most of them (agent.hpp ValueId); the run
@@ -81,9 +95,11 @@ struct Options {
 };
 
 /// The message kinds on the network (net::Envelope::kind; statistics
-/// `update_*`, `heartbeat_*`).
+/// `update_*`, `heartbeat_*`, `block_*`). Digest mode: the heartbeat is the
+/// digest, a block answer (a broadcast of the blocks that differ) is kBlockKind.
 inline constexpr int kUpdateKind = 0;
 inline constexpr int kHeartbeatKind = 1;
+inline constexpr int kBlockKind = 2;
 
 /// The default heartbeat period: 10 x net::mean(latency), 1 s when that mean is 0.
 double default_heartbeat(const net::Latency& latency);

@@ -1,6 +1,7 @@
 #include "solvers/acbba/agent.hpp"
 
 #include <algorithm>
+#include <limits>
 
 #include "solvers/cbba/bundle.hpp"
 #include "solvers/cbba/release.hpp"
@@ -18,10 +19,14 @@ Agent::Agent(const Problem& problem, AgentIndex self, bool release_stale, ValueI
       ids_(&ids),
       queued_(static_cast<std::size_t>(problem.num_tasks()), 0),
       empty_time_(static_cast<std::size_t>(problem.num_tasks()), 0.0),
-      last_sent_(static_cast<std::size_t>(problem.num_tasks()), Entry{kNone, 0.0, -1.0}) {}
+      last_sent_(static_cast<std::size_t>(problem.num_tasks()), Entry{kNone, 0.0, -1.0}),
+      block_hash_(digest_blocks(problem.num_tasks()), 0),
+      block_fresh_(digest_blocks(problem.num_tasks()), 0),
+      block_changed_(digest_blocks(problem.num_tasks()), -std::numeric_limits<double>::infinity()) {}
 
 void Agent::rename(std::size_t t) {
   view_ids_[t] = ids_->fresh();
+  touch_block(t);
   if (!covered_.empty()) covered_[t] = 0;  // changed here: no longer the covering sender's entry
 }
 
@@ -46,6 +51,7 @@ void Agent::mirror_log(long long since) {
 
 bool Agent::receive(AgentIndex k, std::span<const WireEntry> entries, double now) {
   const AgentIndex i = self();
+  clock_ = now;
   bool changed = false;
   for (const WireEntry& w : entries) {
     const TaskIndex j = w.task;
@@ -68,6 +74,7 @@ bool Agent::receive(AgentIndex k, std::span<const WireEntry> entries, double now
         state_.set_belief(j, w.entry.winner, w.entry.bid);
         view = w.entry;
         view_ids_[t] = w.id;
+        touch_block(t);
         changed = true;
         // Relay pruning: remember whether the sender's broadcast covered this relay.
         if (!covering_.empty()) covered_[t] = covering_[static_cast<std::size_t>(k)];
@@ -94,6 +101,7 @@ bool Agent::receive(AgentIndex k, std::span<const WireEntry> entries, double now
 
 bool Agent::flush(double now, std::vector<WireEntry>& out) {
   bool changed = false;
+  clock_ = now;
   if (dirty_) {
     dirty_ = false;
     const AgentIndex i = self();
@@ -165,6 +173,7 @@ void Agent::prune_relays(std::vector<char> covering) {
 }
 
 void Agent::seed(std::span<const Entry> view, double now) {
+  clock_ = now;
   for (TaskIndex j = 0; j < state_.num_tasks(); ++j) {
     const Entry& e = view[static_cast<std::size_t>(j)];
     const auto t = static_cast<std::size_t>(j);
@@ -182,7 +191,30 @@ void Agent::seed(std::span<const Entry> view, double now) {
 void Agent::heartbeat(std::vector<WireEntry>& out) const {
   for (TaskIndex j = 0; j < state_.num_tasks(); ++j) {
     const Entry& v = view_[static_cast<std::size_t>(j)];
-    if (v.winner != kNone || v.time > 0.0) out.push_back({j, view_ids_[static_cast<std::size_t>(j)], v});
+    if (touched(v)) out.push_back({j, view_ids_[static_cast<std::size_t>(j)], v});
+  }
+}
+
+std::uint64_t Agent::block_digest(std::size_t b) {
+  if (block_fresh_[b] == 0) {
+    const std::size_t first = b * kDigestBlock;
+    const std::size_t count = std::min<std::size_t>(kDigestBlock, view_.size() - first);
+    block_hash_[b] = acbba::block_digest(std::span<const Entry>(view_).subspan(first, count), static_cast<int>(first));
+    block_fresh_[b] = 1;
+  }
+  return block_hash_[b];
+}
+
+void Agent::digest(std::vector<std::uint64_t>& out) {
+  out.clear();
+  for (std::size_t b = 0; b < block_hash_.size(); ++b) out.push_back(block_digest(b));
+}
+
+void Agent::block_entries(std::size_t b, std::vector<WireEntry>& out) const {
+  const std::size_t first = b * kDigestBlock;
+  const std::size_t end = std::min<std::size_t>(first + kDigestBlock, view_.size());
+  for (std::size_t t = first; t < end; ++t) {
+    if (touched(view_[t])) out.push_back({static_cast<TaskIndex>(t), view_ids_[t], view_[t]});
   }
 }
 

@@ -10,6 +10,7 @@
 
 #include "model/problem.hpp"
 #include "solvers/acbba/decide.hpp"
+#include "solvers/acbba/digest.hpp"
 #include "solvers/cbba/agent_state.hpp"
 
 namespace teamtask::acbba {
@@ -78,6 +79,16 @@ class Agent {
   /// docs/acbba.md "Heartbeat"): the agent's own bids and those it relays.
   void heartbeat(std::vector<WireEntry>& out) const;
 
+  /// Digest heartbeats (digest.hpp, docs/acbba.md "Digest heartbeats"): the
+  /// digest of block b of the view (cached; recomputed after a change).
+  std::uint64_t block_digest(std::size_t b);
+  /// The digests of every block, in block order.
+  void digest(std::vector<std::uint64_t>& out);
+  /// When block b of the view last changed (-infinity: never).
+  double block_changed_at(std::size_t b) const { return block_changed_[b]; }
+  /// Appends the touched entries of block b (a block answer), stamps unchanged.
+  void block_entries(std::size_t b, std::vector<WireEntry>& out) const;
+
   /// Relay pruning (relay.hpp, docs/acbba.md "Relay pruning"): per sender,
   /// 1 when a relay of that sender's entry would reach no agent the
   /// sender's broadcast did not (covering_senders). Empty: every
@@ -102,6 +113,12 @@ class Agent {
   }
   /// A new name for view_[t], which this agent just changed (ValueId).
   void rename(std::size_t t);
+  /// view_[t] changed at clock_: its block's digest is stale.
+  void touch_block(std::size_t t) {
+    const std::size_t b = t / kDigestBlock;
+    block_fresh_[b] = 0;
+    block_changed_[b] = clock_;
+  }
   /// Sets (z_ij, y_ij) through the CBBA state and mirrors it in view_.
   void set_belief(TaskIndex j, AgentIndex winner, double bid);
   /// Mirrors in view_ the (z, y) changes logged since event `since` (made by
@@ -128,6 +145,13 @@ class Agent {
   std::vector<char> covering_;
   std::vector<char> covered_;
   long long pruned_relays_ = 0;
+  /// Digest heartbeats: [block] the cached digest, whether it is up to date,
+  /// and when the block last changed; clock_ is the time of the call in
+  /// progress (receive, flush, seed).
+  std::vector<std::uint64_t> block_hash_;
+  std::vector<char> block_fresh_;
+  std::vector<double> block_changed_;
+  double clock_ = 0.0;
   bool dirty_ = true;                ///< the initial build is due
   long long rebuilds_ = 0;
   long long decisions_ = 0;

@@ -40,6 +40,8 @@ struct AcbbaOptions {
   std::string relay = "pruned";
   bool no_stale_release = false;
   bool idle_heartbeat = false;
+  std::string heartbeat_mode = "full";
+  std::string digest_settle = "auto";
   bool retime = false;
 };
 
@@ -55,6 +57,17 @@ std::vector<Method> register_acbba() {
             "An agent that broadcast an update within the last heartbeat period, and has seen no loss, "
             "skips its heartbeat: fewer heartbeats while busy, slower repair of the first losses "
             "(docs/acbba.md \"Idle heartbeats\")");
+  set->choice("heartbeat-mode", &AcbbaOptions::heartbeat_mode, {"full", "digest"},
+              "full: a heartbeat carries the whole view; digest: one 64-bit hash per block of 64 tasks, "
+              "and a neighbour whose block differs answers with the block's entries (anti-entropy; "
+              "docs/acbba.md \"Digest heartbeats\")");
+  set->text("digest-settle", &AcbbaOptions::digest_settle,
+            [](const std::string& v) {
+              if (v != "auto") (void)parse_finite_non_negative(v, "--digest-settle");
+            },
+            "auto, or simulated s: with --heartbeat-mode digest an agent answers a differing block only "
+            "when its own block has not changed for that long (auto: the hold time, 3 x the mean latency; "
+            "docs/acbba.md \"Digest heartbeats\")");
   set->number("max-time", &AcbbaOptions::max_time, 0.0, kMaxTimeLimit, false, false,
               "Simulated-time budget in s (0: 1000 heartbeat periods); not_converged when reached");
   set->integer("max-messages", &AcbbaOptions::max_messages, 0, std::numeric_limits<long long>::max(),
@@ -80,6 +93,11 @@ std::vector<Method> register_acbba() {
         acbba::Options a{.network = network_config(o),
                          .heartbeat_s = o.heartbeat,
                          .idle_heartbeat = o.idle_heartbeat,
+                         .heartbeat_mode = o.heartbeat_mode == "digest" ? acbba::HeartbeatMode::digest
+                                                                        : acbba::HeartbeatMode::full,
+                         .digest_settle_s = o.digest_settle == "auto"
+                                                ? -1.0
+                                                : parse_finite_non_negative(o.digest_settle, "--digest-settle"),
                          .max_time_s = o.max_time,
                          .max_messages = o.max_messages,
                          .batch_s = o.batch == "auto" ? -1.0 : parse_finite_non_negative(o.batch, "--batch"),

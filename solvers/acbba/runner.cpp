@@ -16,6 +16,7 @@
 #include "scoring/path_score.hpp"
 #include "solvers/acbba/acbba.hpp"
 #include "solvers/acbba/agent.hpp"
+#include "solvers/acbba/digest.hpp"
 #include "solvers/cbba/plans.hpp"
 
 namespace teamtask::acbba {
@@ -31,6 +32,7 @@ std::vector<std::string> Options::validate() const {
   if (max_messages < 0) problems.emplace_back("acbba: max_messages must be >= 0 (0: the default budget)");
   if (quiet_periods < 1) problems.emplace_back("acbba: quiet_periods must be >= 1");
   if (!std::isfinite(batch_s)) problems.emplace_back("acbba: the batching delay must be finite (< 0: default)");
+  if (!std::isfinite(digest_settle_s)) problems.emplace_back("acbba: the digest settle time must be finite (< 0: default)");
   return problems;
 }
 
@@ -43,6 +45,7 @@ namespace {
 
 constexpr int kUpdate = kUpdateKind;
 constexpr int kHeartbeat = kHeartbeatKind;
+constexpr int kBlock = kBlockKind;
 enum Tag : std::uint64_t { kFlush = 0, kBeat = 1, kGap = 2 };  // kGap + sender: a hold expired
 
 /// In-order delivery per sender (docs/acbba.md "Reordering"): every broadcast
@@ -168,7 +171,8 @@ Solution solve(const Problem& problem, const Options& options, std::vector<std::
   const double period = options.heartbeat_s > 0.0 ? options.heartbeat_s : default_heartbeat(options.network.latency);
   const double max_time = options.max_time_s > 0.0 ? options.max_time_s : 1000.0 * period;
 
-  net::Network network(std::move(graph), options.network, {"update", "heartbeat"});
+  net::Network network(std::move(graph), options.network, {"update", "heartbeat", "block"});
+  const bool digest_mode = options.heartbeat_mode == HeartbeatMode::digest;
   if (options.drop) network.set_drop(options.drop);
   ValueIds value_ids(!options.compare_by_value);  // before the agents, which keep a pointer to it
   std::vector<Agent> agents;
@@ -208,12 +212,18 @@ Solution solve(const Problem& problem, const Options& options, std::vector<std::
   bool checked = false;  // agreement checked since the last change
   bool converged = false;
   bool quiet = false;
+  // By payload, digest mode: a heartbeat's digests (empty: entries).
+  std::vector<std::vector<std::uint64_t>> digests;
+  // Digest mode, per (agent, block): when the agent last broadcast the block as an answer.
+  const std::size_t n_blocks = digest_blocks(problem.num_tasks());
+  std::vector<double> answered_at(digest_mode ? static_cast<std::size_t>(na) * n_blocks : 0, -net::kForever);
   // Freed bodies keep their storage for later broadcasts (no allocation and
   // no fresh pages per message; the run is the same).
   std::vector<std::vector<WireEntry>> spare;
   auto free_body = [&](std::size_t b) {
+    if (!digests[b].empty()) digests[b] = {};
     bodies[b].clear();
-    spare.push_back(std::move(bodies[b]));
+    if (bodies[b].capacity() > 0) spare.push_back(std::move(bodies[b]));  // a digest has no entries
     bodies[b] = {};
   };
   auto spare_body = [&]() {
@@ -240,6 +250,10 @@ Solution solve(const Problem& problem, const Options& options, std::vector<std::
     return links[static_cast<std::size_t>(slot)];
   };
   const double hold = hold_time(options.network.latency, period);
+  const double settle = options.digest_settle_s >= 0.0 ? options.digest_settle_s : hold;
+  long long digest_mismatches = 0;  // blocks found different from a received digest
+  long long digest_unsettled = 0;   // of those, not answered: the receiver's block changed within `settle`
+  long long answers_skipped = 0;    // of those, not answered: answered within the last half period
   const double batch = options.batch_s >= 0.0 ? options.batch_s : default_batch(options.network.latency);
   const long long max_messages = options.max_messages > 0 ? options.max_messages : kDefaultMaxMessages;
   long long reordered = 0;
@@ -253,6 +267,7 @@ Solution solve(const Problem& problem, const Options& options, std::vector<std::
     if (out.empty()) return;
     if (kind == kUpdate) last_update[static_cast<std::size_t>(from)] = network.now();
     sequence.push_back(sent_by[static_cast<std::size_t>(from)]++);
+    digests.emplace_back();
     net::Envelope e{.kind = kind,
                     .origin = from,
                     .bytes = message_bytes(out.size()),
@@ -262,6 +277,55 @@ Solution solve(const Problem& problem, const Options& options, std::vector<std::
     copies.push_back(0);
     network.send(e, net::Routing::neighbours);
     if (copies.back() == 0) free_body(bodies.size() - 1);  // no neighbour up
+  };
+  // Digest mode: the heartbeat is the view's block digests (docs/acbba.md "Digest heartbeats").
+  std::vector<std::uint64_t> digest_out;
+  auto broadcast_digest = [&](AgentIndex from) {
+    sequence.push_back(sent_by[static_cast<std::size_t>(from)]++);
+    net::Envelope e{.kind = kHeartbeat,
+                    .origin = from,
+                    .bytes = digest_bytes(digest_out.size()),
+                    .payload = static_cast<std::uint64_t>(bodies.size())};
+    digests.push_back(digest_out);
+    bodies.emplace_back();
+    copies.push_back(0);
+    network.send(e, net::Routing::neighbours);
+    if (copies.back() == 0) free_body(bodies.size() - 1);  // no neighbour up
+  };
+  // Digest mode: agent `at` compares the digests of `from` with its own view
+  // and broadcasts the entries of every block that differs, unless its own
+  // block changed within `settle` (its change is on its way as an update)
+  // or it broadcast that block within the last half period (the answer
+  // went to every neighbour; docs/acbba.md "Digest heartbeats"). An answer
+  // is a broadcast in the sender's sequence, so the in-order layer orders it
+  // with the sender's updates and heartbeats.
+  auto answer_digest = [&](Agent& agent, AgentIndex at, const std::vector<std::uint64_t>& theirs, double now) {
+    out.clear();
+    for (std::size_t b = 0; b < theirs.size(); ++b) {
+      if (theirs[b] == agent.block_digest(b)) continue;
+      ++digest_mismatches;
+      if (clock + now - agent.block_changed_at(b) < settle) {
+        ++digest_unsettled;
+        continue;
+      }
+      double& answered = answered_at[static_cast<std::size_t>(at) * n_blocks + b];
+      if (now - answered < 0.5 * period) {
+        ++answers_skipped;
+        continue;
+      }
+      answered = now;
+      agent.block_entries(b, out);
+    }
+    broadcast(at, kBlock);
+  };
+  // Applies a broadcast of `from` that the in-order layer lets through: a
+  // digest is answered, entries go through the table; true when the agent changed.
+  auto apply = [&](Agent& agent, AgentIndex at, AgentIndex from, std::size_t b, double now) {
+    if (!digests[b].empty()) {
+      answer_digest(agent, at, digests[b], now);
+      return false;
+    }
+    return agent.receive(from, bodies[b], clock + now);
   };
   // After a delivery that left work: rebuild and broadcast `batch` later (docs/acbba.md "Batching").
   auto schedule_flush = [&](const Agent& agent, AgentIndex at, double now) {
@@ -275,7 +339,7 @@ Solution solve(const Problem& problem, const Options& options, std::vector<std::
     bool changed = false;
     while (!link.ahead.empty() && link.ahead.begin()->first == link.expected) {
       const std::size_t b = link.ahead.begin()->second;
-      changed = agent.receive(from, bodies[b], clock + now) || changed;
+      changed = apply(agent, agent.self(), from, b, now) || changed;
       if (--copies[b] == 0) finished.push_back(b);
       link.ahead.erase(link.ahead.begin());
       ++link.expected;
@@ -319,7 +383,7 @@ Solution solve(const Problem& problem, const Options& options, std::vector<std::
         ++copies[payload];  // held: the body stays until drain() applies it
         if (link.give_up == net::kForever) open_gap(link, at, from, now);
       } else {
-        if (agent.receive(from, bodies[payload], clock + now)) changed_at(now);
+        if (apply(agent, at, from, payload, now)) changed_at(now);
         ++link.expected;
         if (drain(agent, from, link, now)) changed_at(now);
         link.give_up = net::kForever;
@@ -352,9 +416,17 @@ Solution solve(const Problem& problem, const Options& options, std::vector<std::
       // period and has seen no loss skips this one (docs/acbba.md "Idle heartbeats").
       const bool busy = options.idle_heartbeat && now - last_update[static_cast<std::size_t>(at)] < period &&
                         saw_loss[static_cast<std::size_t>(at)] == 0;
-      if (!busy) agent.heartbeat(out);
-      if (!out.empty()) ++heartbeats;
-      broadcast(at, kHeartbeat);
+      if (digest_mode) {
+        if (!busy) {
+          agent.digest(digest_out);
+          ++heartbeats;
+          broadcast_digest(at);
+        }
+      } else {
+        if (!busy) agent.heartbeat(out);
+        if (!out.empty()) ++heartbeats;
+        broadcast(at, kHeartbeat);
+      }
       network.set_timer(at, now + period, kBeat);
     }
     if (network.transmissions() >= max_messages) break;
@@ -420,6 +492,9 @@ Solution solve(const Problem& problem, const Options& options, std::vector<std::
   extra["discarded"] = static_cast<double>(discarded);
   extra["stale_releases"] = static_cast<double>(stale);
   extra["pruned_relays"] = static_cast<double>(pruned);
+  extra["digest_mismatches"] = static_cast<double>(digest_mismatches);
+  extra["digest_unsettled"] = static_cast<double>(digest_unsettled);
+  extra["digest_answers_skipped"] = static_cast<double>(answers_skipped);
   extra["conflicts_dropped"] = static_cast<double>(conflicts);
   extra["repairs"] = static_cast<double>(repairs);
   extra["broadcasts"] = static_cast<double>(totals.sent);
@@ -436,6 +511,7 @@ Solution solve(const Problem& problem, const Options& options, std::vector<std::
   solution.options["latency"] = net::to_string(options.network.latency);
   solution.options["relay"] = options.relay == Relay::pruned ? "pruned" : "flood";
   solution.options["idle_heartbeat"] = options.idle_heartbeat ? "true" : "false";
+  solution.options["heartbeat_mode"] = digest_mode ? "digest" : "full";
   solution.options["release_stale"] = options.release_stale ? "true" : "false";
   if (views != nullptr) {
     views->assign(n_agents, std::vector<Entry>(n_tasks));

@@ -3,6 +3,6 @@
 # jitter, loss and link flaps; determinism); comparison with SGA; the value
 # names skip only what comparing by value skips.
 teamtask_test(test_acbba
-  SOURCES decide_test.cpp acbba_test.cpp recovery_test.cpp continuation_test.cpp value_ids_test.cpp relay_test.cpp
+  SOURCES decide_test.cpp acbba_test.cpp recovery_test.cpp continuation_test.cpp value_ids_test.cpp relay_test.cpp digest_test.cpp
   LIBS teamtask_acbba teamtask_cbba teamtask_sga teamtask_scoring teamtask_instances teamtask_verify
        teamtask_model teamtask_net)

@@ -71,7 +71,7 @@ struct Tally {
 /// run); checks validity of every run (conflict-free, verify accepts) and
 /// that a converged run needed no conflict resolution or repair.
 void sweep_instance(const Problem& p, std::uint64_t seed, const std::string& shape, Tally (&tally)[5], Relay relay,
-                    bool idle_heartbeat) {
+                    bool idle_heartbeat, HeartbeatMode mode) {
   for (std::size_t n = 0; n < std::size(kConditions); ++n) {
     const Condition& c = kConditions[n];
     const std::string what = p.name() + " " + shape + " " + c.name;
@@ -79,6 +79,9 @@ void sweep_instance(const Problem& p, std::uint64_t seed, const std::string& sha
     o.max_messages = 20000;
     o.relay = relay;
     o.idle_heartbeat = idle_heartbeat;
+    o.heartbeat_mode = mode;
+    // TEAMTASK_ACBBA_DIGEST_SETTLE: Options::digest_settle_s (by hand, BigSweep).
+    if (const char* settle = std::getenv("TEAMTASK_ACBBA_DIGEST_SETTLE")) o.digest_settle_s = std::stod(settle);
     const Solution s = solve(p, o);
     Tally& t = tally[n];
     ++t.runs;
@@ -99,7 +102,7 @@ void sweep_instance(const Problem& p, std::uint64_t seed, const std::string& sha
 
 /// Sizes x seeds of one family and shape (connected instances only).
 void sweep(Family family, NetworkShape shape, std::uint64_t seeds, Tally (&tally)[5], Relay relay = Options{}.relay,
-           bool idle_heartbeat = false) {
+           bool idle_heartbeat = false, HeartbeatMode mode = Options{}.heartbeat_mode) {
   for (const auto& [agents, tasks] : {std::pair{3, 8}, std::pair{6, 20}, std::pair{10, 30}}) {
     for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
       const Problem p = instances::generate({.family = family,
@@ -109,7 +112,7 @@ void sweep(Family family, NetworkShape shape, std::uint64_t seeds, Tally (&tally
                                              .network = shape,
                                              .range = 6000.0});
       if (!net::Graph::of(p).connected()) continue;
-      sweep_instance(p, seed, instances::to_string(shape), tally, relay, idle_heartbeat);
+      sweep_instance(p, seed, instances::to_string(shape), tally, relay, idle_heartbeat, mode);
     }
   }
 }
@@ -132,6 +135,32 @@ TEST_P(AcbbaOnEveryShape, ConvergesConflictFreeAndVerified) {
   }
 }
 
+// The same sweep with digest heartbeats (docs/acbba.md "Digest heartbeats"):
+// every run of every family and shape is conflict-free and verified, with
+// loss and link flaps; every lossless run converges, and at least 99 % of
+// the lossy ones of each condition (3 of the 317 runs with flaps are
+// livelocks, the kind of "Measured agreement"; the whole-view heartbeat
+// converges in all 317).
+TEST(AcbbaDigest, ConvergesConflictFreeAndVerifiedOnEveryShape) {
+  Tally tally[5];
+  for (const Family f : {Family::uniform, Family::clustered, Family::tight_windows, Family::heterogeneous,
+                         Family::return_deadline, Family::tethered}) {
+    for (const NetworkShape s : {NetworkShape::full, NetworkShape::range, NetworkShape::line, NetworkShape::ring,
+                                 NetworkShape::star, NetworkShape::tree}) {
+      sweep(f, s, 3, tally, Options{}.relay, false, HeartbeatMode::digest);
+    }
+  }
+  for (std::size_t n = 0; n < std::size(kConditions); ++n) {
+    const Tally& t = tally[n];
+    EXPECT_GE(t.runs, 300) << kConditions[n].name;  // 317: the connected instances
+    if (kConditions[n].loss == 0.0) {
+      EXPECT_EQ(t.converged, t.runs) << kConditions[n].name;
+    } else {
+      EXPECT_GE(t.converged * 100, t.runs * 99) << kConditions[n].name;
+    }
+  }
+}
+
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -142,7 +171,9 @@ double median(std::vector<double> v) {
 // test_acbba --gtest_also_run_disabled_tests --gtest_filter='*BigSweep*';
 // TEAMTASK_ACBBA_SEEDS sets the seeds per size, default 10;
 // TEAMTASK_ACBBA_RELAY=flood or pruned the relaying, default Options{}.relay;
-// TEAMTASK_ACBBA_IDLE_HEARTBEAT=1 idle heartbeats).
+// TEAMTASK_ACBBA_IDLE_HEARTBEAT=1 idle heartbeats;
+// TEAMTASK_ACBBA_HEARTBEAT=digest or full the heartbeat mode, default Options{}.heartbeat_mode;
+// TEAMTASK_ACBBA_DIGEST_SETTLE the digest settle time, default Options{}.digest_settle_s).
 TEST(AcbbaSweep, DISABLED_BigSweep) {
   const char* env = std::getenv("TEAMTASK_ACBBA_SEEDS");
   const std::uint64_t seeds = env != nullptr ? std::stoull(env) : 10;
@@ -151,12 +182,15 @@ TEST(AcbbaSweep, DISABLED_BigSweep) {
   if (relay_env != nullptr) relay = std::string(relay_env) == "flood" ? Relay::flood : Relay::pruned;
   const char* idle_env = std::getenv("TEAMTASK_ACBBA_IDLE_HEARTBEAT");
   const bool idle = idle_env != nullptr && std::string(idle_env) == "1";
+  const char* mode_env = std::getenv("TEAMTASK_ACBBA_HEARTBEAT");
+  HeartbeatMode mode = Options{}.heartbeat_mode;
+  if (mode_env != nullptr) mode = std::string(mode_env) == "digest" ? HeartbeatMode::digest : HeartbeatMode::full;
   Tally tally[5];
   for (const Family f : {Family::uniform, Family::clustered, Family::tight_windows, Family::heterogeneous,
                          Family::return_deadline, Family::tethered}) {
     for (const NetworkShape s : {NetworkShape::full, NetworkShape::range, NetworkShape::line, NetworkShape::ring,
                                  NetworkShape::star, NetworkShape::tree}) {
-      sweep(f, s, seeds, tally, relay, idle);
+      sweep(f, s, seeds, tally, relay, idle, mode);
     }
   }
   std::cout << "| condition | converged / runs | median simulated time | median transmissions |\n";
