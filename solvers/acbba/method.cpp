@@ -52,22 +52,23 @@ std::vector<Method> register_acbba() {
   add_network_options(*set);
   set->number("heartbeat", &AcbbaOptions::heartbeat, 0.0, kMaxTimeLimit, false, false,
               "Heartbeat period in simulated s: every agent re-broadcasts its whole view, empty entries "
-              "included (0: 10 x the mean latency, 1 s when that is 0; docs/acbba.md)");
+              "included, or its block digests with --heartbeat-mode digest (0: 10 x the mean latency, 1 s "
+              "when that is 0; docs/acbba.md)");
   set->flag("idle-heartbeat", &AcbbaOptions::idle_heartbeat,
             "An agent that broadcast an update within the last heartbeat period, and has seen no loss, "
             "skips its heartbeat: fewer heartbeats while busy, slower repair of the first losses "
             "(docs/acbba.md \"Idle heartbeats\")");
   set->choice("heartbeat-mode", &AcbbaOptions::heartbeat_mode, {"full", "digest"},
               "full: a heartbeat carries the whole view; digest: one 64-bit hash per block of 64 tasks, "
-              "and a neighbour whose block differs answers with the block's entries (anti-entropy; "
-              "docs/acbba.md \"Digest heartbeats\")");
+              "and a neighbour whose block differs (and has settled) broadcasts the block's entries "
+              "(anti-entropy; docs/acbba.md \"Digest heartbeats\")");
   set->text("digest-settle", &AcbbaOptions::digest_settle,
             [](const std::string& v) {
               if (v != "auto") (void)parse_finite_non_negative(v, "--digest-settle");
             },
             "auto, or simulated s: with --heartbeat-mode digest an agent answers a differing block only "
-            "when its own block has not changed for that long (auto: the hold time, 3 x the mean latency; "
-            "docs/acbba.md \"Digest heartbeats\")");
+            "when its own block has not changed for that long (auto: the hold time, 3 x the mean latency, "
+            "a tenth of the period when that mean is 0; docs/acbba.md \"Digest heartbeats\")");
   set->number("max-time", &AcbbaOptions::max_time, 0.0, kMaxTimeLimit, false, false,
               "Simulated-time budget in s (0: 1000 heartbeat periods); not_converged when reached");
   set->integer("max-messages", &AcbbaOptions::max_messages, 0, std::numeric_limits<long long>::max(),

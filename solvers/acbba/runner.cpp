@@ -251,8 +251,8 @@ Solution solve(const Problem& problem, const Options& options, std::vector<std::
   };
   const double hold = hold_time(options.network.latency, period);
   const double settle = options.digest_settle_s >= 0.0 ? options.digest_settle_s : hold;
-  long long digest_mismatches = 0;  // blocks found different from a received digest
-  long long digest_unsettled = 0;   // of those, not answered: the receiver's block changed within `settle`
+  long long digest_unsettled = 0;   // received block digests not compared: the receiver's block changed within `settle`
+  long long digest_mismatches = 0;  // compared blocks found different
   long long answers_skipped = 0;    // of those, not answered: answered within the last half period
   const double batch = options.batch_s >= 0.0 ? options.batch_s : default_batch(options.network.latency);
   const long long max_messages = options.max_messages > 0 ? options.max_messages : kDefaultMaxMessages;
@@ -302,12 +302,14 @@ Solution solve(const Problem& problem, const Options& options, std::vector<std::
   auto answer_digest = [&](Agent& agent, AgentIndex at, const std::vector<std::uint64_t>& theirs, double now) {
     out.clear();
     for (std::size_t b = 0; b < theirs.size(); ++b) {
-      if (theirs[b] == agent.block_digest(b)) continue;
-      ++digest_mismatches;
+      // Unsettled: not answered whatever the digests, so not even compared
+      // (the block's digest is recomputed only when it is compared).
       if (clock + now - agent.block_changed_at(b) < settle) {
         ++digest_unsettled;
         continue;
       }
+      if (theirs[b] == agent.block_digest(b)) continue;
+      ++digest_mismatches;
       double& answered = answered_at[static_cast<std::size_t>(at) * n_blocks + b];
       if (now - answered < 0.5 * period) {
         ++answers_skipped;
