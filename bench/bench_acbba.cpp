@@ -35,8 +35,9 @@ const Problem& instance(int agents, int tasks, int max_bundle) {
 }
 
 /// range(0), range(1), range(2): agents, tasks, L_t; range(3): 0 fixed 10 ms, 1 10 ms +- 5 ms;
-/// range(4): relaying, 0 flood, 1 pruned (the default), 2 pruned with idle heartbeats
-/// (docs/acbba.md "Relay pruning", "Idle heartbeats").
+/// range(4): relaying, 0 flood, 1 pruned (the default), 2 pruned with idle heartbeats,
+/// 3 pruned with digest heartbeats (docs/acbba.md "Relay pruning", "Idle heartbeats",
+/// "Digest heartbeats").
 void BM_Acbba(benchmark::State& state) {
   const Problem& p = instance(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)),
                               static_cast<int>(state.range(2)));
@@ -45,6 +46,7 @@ void BM_Acbba(benchmark::State& state) {
   const auto relay = state.range(4);
   o.relay = relay == 0 ? teamtask::acbba::Relay::flood : teamtask::acbba::Relay::pruned;
   o.idle_heartbeat = relay == 2;
+  if (relay == 3) o.heartbeat_mode = teamtask::acbba::HeartbeatMode::digest;
   long long messages = 0;
   for (auto _ : state) {
     const teamtask::Solution s = teamtask::acbba::solve(p, o);
@@ -65,5 +67,6 @@ void BM_CbbaReference(benchmark::State& state) {
 BENCHMARK(BM_Acbba)->Args({20, 40, 4, 0, 1})->Args({20, 40, 4, 1, 1})
     ->Args({100, 2000, 10, 0, 0})->Args({100, 2000, 10, 1, 0})->Args({100, 2000, 10, 0, 1})->Args({100, 2000, 10, 1, 1})
     ->Args({100, 2000, 10, 0, 2})->Args({100, 2000, 10, 1, 2})
+    ->Args({100, 2000, 10, 0, 3})->Args({100, 2000, 10, 1, 3})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CbbaReference)->Args({20, 40, 4})->Args({100, 2000, 10})->Unit(benchmark::kMillisecond);
