@@ -164,6 +164,29 @@ TEST(AcbbaDigest, DigestsAreCountedAsHeartbeatsAndAnswersOnTheirOwn) {
   EXPECT_EQ(f.stats.extra.at("digest_mismatches"), 0.0);
 }
 
+// While updates are still propagating, digests differ from the views they
+// reach; without the settle time every such difference is answered (a storm
+// of block answers), with it the busy blocks are not answered
+// (docs/acbba.md "Digest heartbeats": 100 x 2000 jitter, 85 338 block
+// transmissions against 495). Here no answer at all is needed, and the
+// digest run sends a fraction of the full run's bytes.
+TEST(AcbbaDigest, TheSettleTimeKeepsBusyAgentsFromAnsweringDigests) {
+  const Problem p = instances::generate({.family = Family::uniform, .agents = 20, .tasks = 300, .seed = 1, .max_bundle = 6});
+  Options o;
+  o.network.latency = net::parse_latency("0.01~0.005");
+  o.heartbeat_mode = HeartbeatMode::digest;
+  const Solution settled = solve(p, o);
+  o.digest_settle_s = 0.0;
+  const Solution eager = solve(p, o);
+  o.heartbeat_mode = HeartbeatMode::full;
+  const Solution full = solve(p, o);
+  for (const Solution* s : {&settled, &eager, &full}) expect_valid(p, *s, s->options.at("heartbeat_mode"));
+  EXPECT_GT(settled.stats.extra.at("digest_unsettled"), 0.0);
+  EXPECT_EQ(eager.stats.extra.at("digest_unsettled"), 0.0);
+  EXPECT_GT(eager.stats.extra.at("block_bytes"), 10.0 * settled.stats.extra.at("block_bytes"));
+  EXPECT_LT(4 * settled.stats.bytes.value_or(0), full.stats.bytes.value_or(0));
+}
+
 TEST(AcbbaDigest, SameSeedSameRun) {
   const Problem p = instances::generate({.agents = 8, .tasks = 100, .seed = 4, .network = NetworkShape::ring});
   for (const double loss : {0.0, 0.1, 0.3}) {
