@@ -30,7 +30,8 @@ struct Options {
   /// always one-hop broadcast to the current neighbours.
   net::Config network;
   /// Heartbeat period (simulated s): every agent re-broadcasts its whole
-  /// view (every entry with a winner or a stamp > 0) at k * period;
+  /// view (every entry with a winner or a stamp > 0), or its block digests
+  /// (heartbeat_mode), at k * period;
   /// 0 = default_heartbeat(network.latency) (docs/acbba.md "Heartbeat").
   double heartbeat_s = 0.0;
   /// Heartbeats only from idle agents: an agent that broadcast an update
