@@ -12,6 +12,7 @@ add_library(teamtask_exact
   labeling_dssr.cpp
   labeling_enumerate.cpp
   master_lp.cpp
+  subset_row.cpp
   master_cbc.cpp
   column_generation.cpp
   branching.cpp

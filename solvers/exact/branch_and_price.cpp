@@ -147,6 +147,9 @@ BranchAndPriceResult branch_and_price(const Problem& problem, Context& ctx, cons
     // Agent-task decisions make graphs differ: such agents fall into
     // different classes at this node (agent_classes.hpp).
     ro.share_identical_agents = options.share_identical_agents;
+    // The root's subset-row cuts hold for every integer solution: every
+    // node's master starts with them (no separation below the root).
+    ro.cuts = root.cut_duals.cuts;
     const RootResult r = solve_root(problem, restrict_graphs(ctx.graphs, node.decisions), node_columns(node, ctx),
                                     nullptr, deadline, ro);
     ctx.labels += r.labels;

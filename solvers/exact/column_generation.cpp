@@ -25,14 +25,15 @@ struct AgentPricing {
   long long passes = 0;
 };
 
-AgentPricing price_pool(const std::vector<Column>& pool, const std::vector<double>& pi, double mu,
-                        int max_columns) {
+AgentPricing price_pool(const std::vector<Column>& pool, const std::vector<double>& pi, const CutDuals& cuts,
+                        double mu, int max_columns) {
   AgentPricing out;
   std::vector<std::pair<double, int>> found;
   for (int k = 0; k < static_cast<int>(pool.size()); ++k) {
     const Column& c = pool[static_cast<std::size_t>(k)];
     double a = c.optimistic;
     for (const TaskIndex j : c.order) a -= pi[static_cast<std::size_t>(j)];
+    if (!cuts.empty()) a -= cut_penalty(cuts, c.order);
     out.upper = std::max(out.upper, a);
     if (a > mu + kReducedCostTolerance) found.emplace_back(a, k);
   }
@@ -127,6 +128,7 @@ RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& gra
     if (options.forced[j] != 0) lp.force_task(static_cast<int>(j), options.forced_penalty);
   }
   lp.add(fresh);
+  lp.add_cuts(options.cuts);
   lp.set_iteration_limit(options.lp_iteration_limit);
   // Each agent's critical set lives as long as the caller's, or this call.
   std::vector<CriticalTasks> own;
@@ -161,6 +163,8 @@ RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& gra
     result.artificial = lp.artificial_sum();
     const std::vector<double> pi = lp.task_duals();
     const std::vector<double> mu = lp.agent_duals();
+    const CutDuals sigma = lp.cut_duals();
+    const CutDuals* cuts = sigma.empty() ? nullptr : &sigma;
     std::vector<AgentPricing> priced(static_cast<std::size_t>(nc));
     // Each class's pricing may use an equal share of what max_labels leaves
     // at the round's start (the same for any number of threads); the first
@@ -178,7 +182,7 @@ RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& gra
       // cost is positive for some member is above it.
       const auto ur = static_cast<std::size_t>(representative(members, mu));
       if (pool != nullptr) {
-        priced[uc] = price_pool((*pool)[ur], pi, mu[ur], options.columns_per_agent);
+        priced[uc] = price_pool((*pool)[ur], pi, sigma, mu[ur], options.columns_per_agent);
         return;
       }
       // The class's critical set is read and written by its pricing only.
@@ -191,9 +195,9 @@ RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& gra
       CriticalTasks found;
       PricingResult r =
           prefers_elementary(graphs[ur], options.elementary_tasks)
-              ? price_elementary(graphs[ur], pi, mu[ur], options.columns_per_agent, deadline, budget, beam)
+              ? price_elementary(graphs[ur], pi, mu[ur], options.columns_per_agent, deadline, budget, beam, cuts)
               : price(graphs[ur], pi, mu[ur], options.columns_per_agent, deadline, budget, beam,
-                      beam > 0 ? &carried : &found);
+                      beam > 0 ? &carried : &found, cuts);
       for (const TaskIndex k : found.tasks) {
         if (std::find(carried.tasks.begin(), carried.tasks.end(), k) == carried.tasks.end()) {
           carried.tasks.push_back(k);
@@ -219,6 +223,8 @@ RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& gra
     double bound = 0.0;
     std::vector<double> term(static_cast<std::size_t>(na));
     for (int j = 0; j < nt; ++j) bound += pi[static_cast<std::size_t>(j)];
+    // Each cut's right side is 1: its dual enters once (docs/exact.md "Subset-row cuts").
+    for (const double s : sigma.sigma) bound += s;
     for (int i = 0; i < na; ++i) {
       const auto ui = static_cast<std::size_t>(i);
       term[ui] = std::max(mu[ui], priced[static_cast<std::size_t>(class_of[ui])].upper);
@@ -236,6 +242,7 @@ RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& gra
       result.bound = bound;
       result.pi = pi;
       result.term = term;
+      result.cut_duals = sigma;
     }
     // Each member takes the class's columns of positive reduced cost for it.
     fresh.clear();
@@ -252,6 +259,21 @@ RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& gra
     if (fresh.empty() && heuristic && !deadline.expired()) {
       heuristic = false;  // let the exact pricing prove it (or find more)
       continue;
+    }
+    if (fresh.empty() && all_complete && options.separate_cuts && !deadline.expired() &&
+        result.cut_rounds < options.max_cut_rounds && lp.cuts().size() < static_cast<std::size_t>(options.max_cuts)) {
+      // Converged: cut the LP solution off and go on (Jepsen et al. 2008).
+      SeparationOptions so = options.separation;
+      so.max_cuts = std::min(so.max_cuts, options.max_cuts - static_cast<int>(lp.cuts().size()));
+      const std::vector<SubsetRowCut> found = separate_subset_rows(nt, lp.columns(), result.values, lp.cuts(), so);
+      if (!found.empty()) {
+        if (result.cut_rounds == 0) result.bound_before_cuts = result.bound;
+        lp.add_cuts(found);
+        result.cuts_added += static_cast<int>(found.size());
+        ++result.cut_rounds;
+        heuristic = options.beam > 0 && pool == nullptr;
+        continue;
+      }
     }
     if (fresh.empty()) {
       result.converged = all_complete;
@@ -276,6 +298,11 @@ RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& gra
   }
   if (!ended) result.work_limited = true;  // max_rounds
   result.columns = lp.columns();
+  if (result.cut_duals.cuts.size() < lp.cuts().size()) {
+    // Cuts added after the best bound's round: their dual there was 0.
+    result.cut_duals.cuts = lp.cuts();
+    result.cut_duals.sigma.resize(lp.cuts().size(), 0.0);
+  }
   if (!result.values.empty() || (result.lp_status == 0 && result.rounds > 0)) {
     result.values.resize(result.columns.size(), 0.0);
   }

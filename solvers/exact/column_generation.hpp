@@ -7,8 +7,12 @@
 // where U_i(pi) bounds agent i's best score minus pi over its tasks: for any
 // pi, mu >= 0 and any conflict-free solution x, value(x) <= L(pi, mu), so the
 // bound holds even when pricing was cut short (U_i from open labels); with
-// exact pricing at convergence it equals the LP optimum.
+// exact pricing at convergence it equals the LP optimum. With subset-row
+// cuts in the master (subset_row.hpp) and their duals sigma >= 0,
+//   L(pi, mu, sigma) = sum_j pi_j + sum_c sigma_c + sum_i max(mu_i, U_i(pi, sigma))
+// where U_i also subtracts each path's cut penalty (docs/exact.md "Subset-row cuts").
 
+#include <limits>
 #include <vector>
 
 #include "model/problem.hpp"
@@ -16,6 +20,7 @@
 #include "solvers/exact/column.hpp"
 #include "solvers/exact/deadline.hpp"
 #include "solvers/exact/labeling.hpp"
+#include "solvers/exact/subset_row.hpp"
 
 namespace teamtask::exact {
 
@@ -72,6 +77,16 @@ struct RootOptions {
   /// label shares, critical sets and threads are then per class
   /// (docs/exact.md "Identical agents"). Off: every agent priced alone.
   bool share_identical_agents = true;
+  /// Subset-row cuts in the master from the start (branch-and-price nodes:
+  /// the root's cuts, valid for every integer solution).
+  std::vector<SubsetRowCut> cuts;
+  /// Separate subset-row cuts whenever the generation converges (exact
+  /// pricing, no improving column), then go on generating; off: the LP
+  /// bound of the plain set packing (docs/exact.md "Subset-row cuts").
+  bool separate_cuts = false;
+  SeparationOptions separation;     ///< violation threshold, cuts per round
+  int max_cuts = 150;               ///< cuts in the master at most (separation stops there)
+  int max_cut_rounds = 10;          ///< separation rounds that added cuts, at most
 };
 
 struct RootResult {
@@ -94,6 +109,13 @@ struct RootResult {
   /// it); empty when no master LP was optimal. Used for branching.
   std::vector<double> values;
   double artificial = 0.0;       ///< artificial columns' total value in that LP
+  /// The master's cuts (RootOptions::cuts first) and, in `sigma`, their
+  /// duals of the best bound (0 for cuts added after it).
+  CutDuals cut_duals;
+  int cuts_added = 0;            ///< cuts separated by this call
+  int cut_rounds = 0;            ///< separation rounds that added cuts
+  /// The best bound when the first cuts were separated (+infinity: none were).
+  double bound_before_cuts = std::numeric_limits<double>::infinity();
 };
 
 /// Column generation from `initial` columns. `pool`, when given, holds every

@@ -88,13 +88,15 @@ constexpr double kPoolSetsPerLabel = 4.0;
 
 namespace detail {
 
-void keep_best(std::vector<Column>& columns, const std::vector<double>& pi, std::size_t keep) {
+void keep_best(std::vector<Column>& columns, const std::vector<double>& pi, std::size_t keep,
+               const CutDuals& cuts) {
   if (columns.size() <= keep) return;
   std::vector<std::pair<double, std::size_t>> order;
   order.reserve(columns.size());
   for (std::size_t k = 0; k < columns.size(); ++k) {
     double a = columns[k].optimistic;
     for (const TaskIndex j : columns[k].order) a -= pi[static_cast<std::size_t>(j)];
+    if (!cuts.empty()) a -= cut_penalty(cuts, columns[k].order);
     order.emplace_back(-a, k);
   }
   std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(keep), order.end());
@@ -232,6 +234,7 @@ RootResult root(const Problem& problem, Context& ctx, const Options& options,
   ro.max_columns = options.max_columns;
   ro.critical = &ctx.critical;
   ro.share_identical_agents = options.share_identical_agents;
+  ro.separate_cuts = options.cuts == Cuts::subset_row;
   RootResult r = solve_root(problem, ctx.graphs, ctx.incumbent_columns,
                             ctx.have_pool ? &ctx.pool : nullptr, deadline, ro);
   ctx.labels += r.labels;
@@ -292,6 +295,7 @@ void record_limits(Solution& out, const Options& options, const Context& ctx) {
   if (options.max_bp_nodes > 0) out.options["max_bp_nodes"] = std::to_string(options.max_bp_nodes);
   if (options.branching) out.options["branching"] = "true";
   if (!options.share_identical_agents) out.options["separate_agents"] = "true";
+  if (options.cuts == Cuts::subset_row) out.options["cuts"] = "subset-row";
   out.options["start"] = ctx.ils_objective ? "ils" : "sga";  // what ran (lp-bound: always SGA)
 }
 
@@ -313,7 +317,7 @@ Solution solve(const Problem& problem, const Options& options) {
   require_consistent(root.bound, ctx.incumbent.objective, "exact: the Lagrangian bound");
   if (deadline.remaining() > kMinMipSeconds) {
     std::vector<Column> first = root.columns;
-    detail::keep_best(first, root.pi, detail::column_cap(options, first.size()));
+    detail::keep_best(first, root.pi, detail::column_cap(options, first.size()), root.cut_duals);
     detail::improve(problem, ctx, options, first, deadline.share(0.2).remaining(), "exact");
   } else {
     ctx.time_limited = true;
@@ -345,9 +349,13 @@ Solution solve(const Problem& problem, const Options& options) {
     const auto threshold = [&](AgentIndex i) {
       return z - (root.bound - root.term[static_cast<std::size_t>(i)]) - objective_tolerance(root.bound);
     };
+    // The reduced cost of the bound's duals, cuts included: with cuts, the
+    // enumeration below runs on pi alone (a cut penalty depends on the task
+    // set only, so it yields a superset) and this filters it.
     const auto adjusted = [&](const Column& c) {
       double a = c.optimistic;
       for (const TaskIndex j : c.order) a -= root.pi[static_cast<std::size_t>(j)];
+      if (!root.cut_duals.empty()) a -= cut_penalty(root.cut_duals, c.order);
       return a;
     };
     for (const std::vector<AgentIndex>& members : agent_classes(ctx.graphs, options.share_identical_agents)) {
@@ -380,7 +388,7 @@ Solution solve(const Problem& problem, const Options& options) {
       for (const AgentIndex i : members) {
         const double thr = threshold(i);
         for (const Column& c : r.columns) {
-          if (thr == lowest || adjusted(c) >= thr) candidates.push_back(for_member(c, i));
+          if ((thr == lowest && root.cut_duals.empty()) || adjusted(c) >= thr) candidates.push_back(for_member(c, i));
         }
       }
     }
@@ -392,9 +400,9 @@ Solution solve(const Problem& problem, const Options& options) {
     if (!complete) {
       // Still useful for a better incumbent: the most promising columns and
       // what the root generated.
-      detail::keep_best(candidates, root.pi, std::min(kIncompleteMipColumns, cap));
+      detail::keep_best(candidates, root.pi, std::min(kIncompleteMipColumns, cap), root.cut_duals);
       candidates.insert(candidates.end(), root.columns.begin(), root.columns.end());
-      detail::keep_best(candidates, root.pi, cap);
+      detail::keep_best(candidates, root.pi, cap, root.cut_duals);
     }
     gap_columns = static_cast<long long>(candidates.size());
     t_gap = deadline.elapsed();
@@ -455,6 +463,13 @@ Solution solve(const Problem& problem, const Options& options) {
     out.stats.extra["bp_heuristic_mips"] = static_cast<double>(bp.heuristic_mips);
   }
   out.stats.extra["lp_bound"] = root.bound;
+  if (options.cuts != Cuts::none) {
+    out.stats.extra["cuts_added"] = root.cuts_added;
+    out.stats.extra["cut_rounds"] = root.cut_rounds;
+    // The root bound before the first cuts (= lp_bound when none were found).
+    out.stats.extra["lp_bound_before_cuts"] =
+        std::isfinite(root.bound_before_cuts) ? root.bound_before_cuts : root.bound;
+  }
   out.stats.extra["cg_rounds"] = root.rounds;
   out.stats.extra["cg_pricing_passes"] = static_cast<double>(root.passes);
   out.stats.extra["root_columns"] = static_cast<double>(root.columns.size());

@@ -26,6 +26,12 @@ enum class PrimalStart {
   ils,  ///< the better of SGA's and the ILS's (docs/ils.md) from it
 };
 
+/// Cutting planes added to the root master (`--cuts`, docs/exact.md "Subset-row cuts").
+enum class Cuts {
+  none,        ///< the plain set-packing LP
+  subset_row,  ///< subset-row cuts over task triples (Jepsen et al. 2008)
+};
+
 struct Options {
   double time_limit_s = 60.0;  ///< wall-clock limit of the whole solve (s), > 0
   int threads = 1;             ///< pricing threads (results do not depend on it), >= 1
@@ -67,6 +73,9 @@ struct Options {
   /// less work on TOP/TOPTW teams (docs/exact.md "Identical agents").
   /// Off: every agent separately (`--separate-agents`).
   bool share_identical_agents = true;
+  /// Subset-row cuts separated at the root once its generation converges,
+  /// kept in every branch-and-price node's master (`--cuts`).
+  Cuts cuts = Cuts::none;
   /// Problems with the options (empty: valid).
   std::vector<std::string> validate() const;
 };

@@ -28,6 +28,7 @@
 #include "solvers/exact/agent_graph.hpp"
 #include "solvers/exact/column.hpp"
 #include "solvers/exact/deadline.hpp"
+#include "solvers/exact/subset_row.hpp"
 
 namespace teamtask::exact {
 
@@ -58,15 +59,18 @@ struct CriticalTasks {
 /// heuristic: complete = false when labels were left, the bound stays valid).
 /// `carried` (may be null: start from an empty critical set) is read and
 /// extended; any starting set gives the same best path and a valid bound.
+/// `cuts` (may be null): subset-row cut duals; a path's adjusted score then
+/// also subtracts sigma_c floor(|P ∩ S_c| / 2) (subset_row.hpp; each label
+/// pays sigma_c on its second visit to S_c, docs/exact.md "Subset-row cuts").
 PricingResult price(const AgentGraph& g, std::span<const double> pi, double floor,
                     int max_columns, const Deadline& deadline, long long label_budget,
-                    int beam = 0, CriticalTasks* carried = nullptr);
+                    int beam = 0, CriticalTasks* carried = nullptr, const CutDuals* cuts = nullptr);
 
 /// The same contract as price(), by one elementary labeling pass (every
 /// task critical): slower, kept as the oracle of the relaxation's tests.
 PricingResult price_elementary(const AgentGraph& g, std::span<const double> pi, double floor,
                                int max_columns, const Deadline& deadline, long long label_budget,
-                               int beam = 0);
+                               int beam = 0, const CutDuals* cuts = nullptr);
 
 struct EnumerationResult {
   std::vector<Column> columns;  ///< one per task set: best order, exact score

@@ -56,7 +56,7 @@ class ColumnMerge {
 
 PricingResult price(const AgentGraph& g, std::span<const double> pi, double floor,
                     int max_columns, const Deadline& deadline, long long label_budget, int beam,
-                    CriticalTasks* carried) {
+                    CriticalTasks* carried, const CutDuals* cuts) {
   detail::CriticalSet critical = detail::CriticalSet::none(g);
   if (carried != nullptr) {
     // Tasks a branching decision removed from the graph take no bit here
@@ -71,7 +71,7 @@ PricingResult price(const AgentGraph& g, std::span<const double> pi, double floo
   out.relaxation_passes = 0;
   for (;;) {
     detail::RelaxedPricing pass = detail::price_relaxed(g, pi, floor, max_columns, deadline,
-                                                        label_budget - out.labels, beam, critical);
+                                                        label_budget - out.labels, beam, critical, cuts);
     ++out.relaxation_passes;
     out.labels += pass.result.labels;
     out.timed_out = out.timed_out || pass.result.timed_out;
@@ -105,10 +105,10 @@ PricingResult price(const AgentGraph& g, std::span<const double> pi, double floo
 
 PricingResult price_elementary(const AgentGraph& g, std::span<const double> pi, double floor,
                                int max_columns, const Deadline& deadline, long long label_budget,
-                               int beam) {
+                               int beam, const CutDuals* cuts) {
   const detail::CriticalSet critical = detail::CriticalSet::all(g);
   PricingResult r =
-      detail::price_relaxed(g, pi, floor, max_columns, deadline, label_budget, beam, critical).result;
+      detail::price_relaxed(g, pi, floor, max_columns, deadline, label_budget, beam, critical, cuts).result;
   r.critical_tasks = critical.size;
   return r;
 }

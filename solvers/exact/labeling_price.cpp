@@ -9,13 +9,16 @@
 // or their non-increasing envelopes when the agent re-times,
 // agent_graph.hpp), so every elementary completion of L (its tasks outside
 // set(L), none of them L's last) is a completion of M that scores at least
-// as much. With Theta = every task, every path is elementary.
+// as much. With Theta = every task, every path is elementary. Subset-row
+// cuts (labeling_cuts.hpp) add a parity per cut and weaken the score test
+// by the duals of the cuts where M is odd and L even.
 
 #include <algorithm>
 #include <functional>
 #include <optional>
 #include <queue>
 
+#include "solvers/exact/labeling_cuts.hpp"
 #include "solvers/exact/labeling_detail.hpp"
 #include "solvers/exact/labeling_relaxed.hpp"
 
@@ -63,10 +66,11 @@ std::vector<std::pair<double, int>> drain(Heap& heap) {
 class Pricer {
  public:
   Pricer(const AgentGraph& g, std::span<const double> pi, double floor, int max_columns,
-         const Deadline& deadline, long long budget, int beam, const CriticalSet& critical)
+         const Deadline& deadline, long long budget, int beam, const CriticalSet& critical,
+         const CutDuals* cuts)
       : g_(g), pi_(pi), floor_(floor), max_columns_(std::max(1, max_columns)), beam_(beam),
         deadline_(deadline), budget_(budget), critical_(critical), bits_(std::max(1, critical.size)),
-        buckets_(static_cast<std::size_t>(g.num_tasks)) {}
+        parity_(g, cuts), buckets_(static_cast<std::size_t>(g.num_tasks)) {}
 
   RelaxedPricing run() {
     set_.assign(static_cast<std::size_t>(bits_.words()), 0);
@@ -84,7 +88,9 @@ class Pricer {
     for (const TaskIndex k : g_.tasks) {
       if (stopped_) break;
       Label l;
-      if (detail::extend(g_, pi_, nullptr, kNone, k, l)) add(l, nullptr, level);
+      if (!detail::extend(g_, pi_, nullptr, kNone, k, l)) continue;
+      parity_.first(k);
+      add(l, nullptr, level);
     }
     first_level_done_ = !stopped_;
     std::vector<int> next;
@@ -200,6 +206,7 @@ class Pricer {
     for (const TaskIndex k : candidates_) {
       Label child;
       if (!detail::extend(g_, pi_, &parent, id, k, child)) continue;
+      child.adjusted -= parity_.extend(id, k);  // sigma of the cuts k makes even
       // A Theta task outside the set was never visited; others may repeat.
       child.elementary = parent.elementary && (slot(k) >= 0 || !on_path(id, k));
       add(child, bits_.at(id), next);
@@ -244,12 +251,14 @@ class Pricer {
       const int other = bucket[b];
       const Label& m = labels_[static_cast<std::size_t>(other)];
       if (m.count <= l.count && m.ready <= l.ready && m.adjusted >= l.adjusted &&
-          bits_.subset(bits_.at(other), set)) {
+          bits_.subset(bits_.at(other), set) &&
+          (!parity_.active() || m.adjusted - parity_.odd_over_scratch(other) >= l.adjusted)) {
         check_clock();
         return;  // dominated (its closing is no better than m's either)
       }
       if (l.count <= m.count && l.ready <= m.ready && l.adjusted >= m.adjusted &&
-          bits_.subset(set, bits_.at(other))) {
+          bits_.subset(set, bits_.at(other)) &&
+          (!parity_.active() || l.adjusted - parity_.scratch_over(other) >= m.adjusted)) {
         labels_[static_cast<std::size_t>(other)].alive = false;
         bucket[b] = bucket.back();
         bucket.pop_back();
@@ -260,6 +269,7 @@ class Pricer {
     const int id = static_cast<int>(labels_.size());
     labels_.push_back(l);
     std::copy(set, set + bits_.words(), bits_.add());
+    parity_.store();
     bucket.push_back(id);
     if (record) {
       best_.emplace(*record, id);
@@ -348,6 +358,7 @@ class Pricer {
   long long budget_;
   const CriticalSet& critical_;
   BitStore bits_;
+  CutParity parity_;  ///< subset-row cut parities of the stored labels
   std::vector<Label> labels_;
   std::vector<std::vector<int>> buckets_;  ///< per last task: alive labels
   /// min-heaps of (closed adjusted score, label) of the best paths found,
@@ -368,8 +379,8 @@ class Pricer {
 
 RelaxedPricing price_relaxed(const AgentGraph& g, std::span<const double> pi, double floor,
                              int max_columns, const Deadline& deadline, long long label_budget,
-                             int beam, const CriticalSet& critical) {
-  return Pricer(g, pi, floor, max_columns, deadline, label_budget, beam, critical).run();
+                             int beam, const CriticalSet& critical, const CutDuals* cuts) {
+  return Pricer(g, pi, floor, max_columns, deadline, label_budget, beam, critical, cuts).run();
 }
 
 }  // namespace teamtask::exact::detail

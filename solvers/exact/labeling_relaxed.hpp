@@ -18,6 +18,7 @@
 #include "solvers/exact/agent_graph.hpp"
 #include "solvers/exact/deadline.hpp"
 #include "solvers/exact/labeling.hpp"
+#include "solvers/exact/subset_row.hpp"
 
 namespace teamtask::exact::detail {
 
@@ -46,6 +47,6 @@ struct RelaxedPricing {
 
 RelaxedPricing price_relaxed(const AgentGraph& g, std::span<const double> pi, double floor,
                              int max_columns, const Deadline& deadline, long long label_budget,
-                             int beam, const CriticalSet& critical);
+                             int beam, const CriticalSet& critical, const CutDuals* cuts = nullptr);
 
 }  // namespace teamtask::exact::detail

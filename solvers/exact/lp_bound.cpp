@@ -10,7 +10,10 @@
 
 namespace teamtask::exact {
 
-Solution lp_bound(const Problem& problem, const Options& options) {
+Solution lp_bound(const Problem& problem, const Options& given) {
+  // The LP relaxation of the plain set packing: no cuts (they are exact's).
+  Options options = given;
+  options.cuts = Cuts::none;
   require_exact_moving(problem, "lp-bound");
   require_exact_scores(problem, "lp-bound");
   detail::check(options);

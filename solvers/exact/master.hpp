@@ -3,6 +3,7 @@
 //   max sum_k score_k x_k
 //   s.t. sum_{k contains j} x_k <= 1   for every task j
 //        sum_{k of agent i} x_k <= 1   for every agent i
+//        sum_k floor(|k ∩ S_c| / 2) x_k <= 1   for every subset-row cut c (LP only)
 // as an LP over Clp (column generation) and as a MIP over CBC. Small adapters
 // of our own: the rest of the solver never sees COIN pointers or logs.
 
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "solvers/exact/column.hpp"
+#include "solvers/exact/subset_row.hpp"
 
 namespace teamtask::exact {
 
@@ -28,6 +30,10 @@ class MasterLp {
   void force_task(int task, double penalty);
   /// Sum of the artificial columns' values after solve() (0 without forced rows).
   double artificial_sum() const;
+  /// Appends subset-row cut rows (subset_row.hpp) over the columns so far;
+  /// columns added later get their coefficients too.
+  void add_cuts(const std::vector<SubsetRowCut>& cuts);
+  const std::vector<SubsetRowCut>& cuts() const { return cuts_; }
   /// Appends a column (x_k in [0, 1]).
   void add(const Column& column);
   /// Appends columns in one batch.
@@ -48,6 +54,8 @@ class MasterLp {
   std::vector<double> task_duals() const;
   /// Duals of the agent rows (>= 0, clipped) after solve().
   std::vector<double> agent_duals() const;
+  /// Duals sigma_c of the cut rows (>= 0, clipped) after solve(), with the cuts.
+  CutDuals cut_duals() const;
   /// x_k after solve().
   std::vector<double> values() const;
 
@@ -57,6 +65,7 @@ class MasterLp {
   int num_tasks_;
   int num_agents_;
   std::vector<Column> columns_;
+  std::vector<SubsetRowCut> cuts_;  ///< rows num_tasks + num_agents + c
   std::vector<char> forced_;  ///< per task: row == 1 (force_task)
   int artificial_ = 0;        ///< artificial columns, Clp's first columns
 };

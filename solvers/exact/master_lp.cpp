@@ -51,9 +51,13 @@ void MasterLp::add(const std::vector<Column>& columns) {
   std::vector<CoinBigIndex> starts{0};
   std::vector<int> rows;
   std::vector<double> obj, lower(columns.size(), 0.0), upper(columns.size(), 1.0);
+  const int first_cut = num_tasks_ + num_agents_;
   for (const Column& c : columns) {
     rows.insert(rows.end(), c.order.begin(), c.order.end());
     rows.push_back(num_tasks_ + c.agent);
+    for (std::size_t q = 0; q < cuts_.size(); ++q) {
+      if (cut_coefficient(cuts_[q], c.order) > 0) rows.push_back(first_cut + static_cast<int>(q));
+    }
     starts.push_back(static_cast<CoinBigIndex>(rows.size()));
     obj.push_back(-c.optimistic);  // the LP relaxes with the optimistic scores
   }
@@ -61,6 +65,25 @@ void MasterLp::add(const std::vector<Column>& columns) {
   impl_->lp.addColumns(static_cast<int>(columns.size()), lower.data(), upper.data(), obj.data(),
                        starts.data(), rows.data(), ones.data());
   columns_.insert(columns_.end(), columns.begin(), columns.end());
+}
+
+void MasterLp::add_cuts(const std::vector<SubsetRowCut>& cuts) {
+  if (cuts.empty()) return;
+  // Row-wise: each cut row holds the columns with two or three of its tasks
+  // (coefficient floor(|k ∩ S| / 2) = 1); Clp's columns start after the artificials.
+  std::vector<CoinBigIndex> starts{0};
+  std::vector<int> cols;
+  const std::vector<double> lower(cuts.size(), -COIN_DBL_MAX), upper(cuts.size(), 1.0);
+  for (const SubsetRowCut& cut : cuts) {
+    for (std::size_t k = 0; k < columns_.size(); ++k) {
+      if (cut_coefficient(cut, columns_[k].order) > 0) cols.push_back(artificial_ + static_cast<int>(k));
+    }
+    starts.push_back(static_cast<CoinBigIndex>(cols.size()));
+  }
+  const std::vector<double> ones(cols.size(), 1.0);
+  impl_->lp.addRows(static_cast<int>(cuts.size()), lower.data(), upper.data(), starts.data(), cols.data(),
+                    ones.data());
+  cuts_.insert(cuts_.end(), cuts.begin(), cuts.end());
 }
 
 bool MasterLp::solve() {
@@ -100,6 +123,16 @@ std::vector<double> MasterLp::agent_duals() const {
     mu[static_cast<std::size_t>(i)] = std::max(0.0, -dual[num_tasks_ + i]);
   }
   return mu;
+}
+
+CutDuals MasterLp::cut_duals() const {
+  CutDuals out{.cuts = cuts_, .sigma = std::vector<double>(cuts_.size(), 0.0)};
+  if (columns_.empty() && artificial_ == 0) return out;
+  const double* dual = impl_->lp.dualRowSolution();
+  for (std::size_t c = 0; c < cuts_.size(); ++c) {
+    out.sigma[c] = std::max(0.0, -dual[num_tasks_ + num_agents_ + static_cast<int>(c)]);
+  }
+  return out;
 }
 
 std::vector<double> MasterLp::values() const {

@@ -23,6 +23,7 @@ struct ExactOptions {
   long long max_bp_nodes = 0;
   bool branching = false;
   bool separate_agents = false;
+  std::string cuts = "none";
   std::string start = "ils";
   std::vector<std::string> latest_start;
 };
@@ -64,6 +65,9 @@ std::shared_ptr<const OptionSet<ExactOptions>> exact_option_set(bool branch_and_
   set->flag("branching", &ExactOptions::branching,
             "Branch-and-price right after the root (no column enumeration; docs/exact.md "
             "\"Branch-and-price\")");
+  set->choice("cuts", &ExactOptions::cuts, {"none", "subset-row"},
+              "Cutting planes at the root: none, or subset-row cuts over task triples, kept in "
+              "branch-and-price (docs/exact.md \"Subset-row cuts\")");
   set->choice("start", &ExactOptions::start, {"ils", "sga"},
               "Start incumbent: the better of SGA's and the ILS's (docs/ils.md), or SGA's alone "
               "(docs/exact.md \"Start solution\")");
@@ -83,7 +87,8 @@ exact::Options to_exact(const ExactOptions& o, const RunContext& context) {
                      .branching = o.branching,
                      .start = o.start == "sga" ? exact::PrimalStart::sga : exact::PrimalStart::ils,
                      .stop = context.stop,
-                     .share_identical_agents = !o.separate_agents};
+                     .share_identical_agents = !o.separate_agents,
+                     .cuts = o.cuts == "subset-row" ? exact::Cuts::subset_row : exact::Cuts::none};
   for (const std::string& item : o.latest_start) {
     const auto [id, t] = exact::parse_latest_start(item);
     auto [it, fresh] = out.latest_start.emplace(id, t);

@@ -43,8 +43,10 @@ long long labels_left(const Context& ctx, const Options& options, long long budg
 std::size_t column_cap(const Options& options, std::size_t otherwise);
 /// The work-limit and time-limit flags and the options into `out`.
 void record_limits(Solution& out, const Options& options, const Context& ctx);
-/// Keeps the `keep` columns of best adjusted score (score - pi), in their order.
-void keep_best(std::vector<Column>& columns, const std::vector<double>& pi, std::size_t keep);
+/// Keeps the `keep` columns of best adjusted score (score - pi - cut
+/// penalty, subset_row.hpp), in their order.
+void keep_best(std::vector<Column>& columns, const std::vector<double>& pi, std::size_t keep,
+               const CutDuals& cuts = {});
 /// Throws std::invalid_argument when the options are not valid.
 void check(const Options& options);
 /// The solve's deadline (time limit minus a margin for output).

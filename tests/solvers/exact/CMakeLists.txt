@@ -27,5 +27,5 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CBC REQUIRED IMPORTED_TARGET cbc)
 teamtask_test(test_exact_micro
   SOURCES brute_force.cpp oracle_timing.cpp tiny.cpp micro.cpp compact_milp.cpp micro_test.cpp
-          identical_agents_test.cpp
+          identical_agents_test.cpp subset_row_test.cpp
   LIBS teamtask_exact teamtask_instances teamtask_verify teamtask_io teamtask_model PkgConfig::CBC)
