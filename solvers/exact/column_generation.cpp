@@ -9,6 +9,7 @@
 #include "solvers/exact/agent_classes.hpp"
 #include "solvers/exact/labeling.hpp"
 #include "solvers/exact/master.hpp"
+#include "solvers/exact/tolerance.hpp"
 
 namespace teamtask::exact {
 namespace {
@@ -261,7 +262,8 @@ RootResult solve_root(const Problem& problem, const std::vector<AgentGraph>& gra
       continue;
     }
     if (fresh.empty() && all_complete && options.separate_cuts && !deadline.expired() &&
-        result.cut_rounds < options.max_cut_rounds && lp.cuts().size() < static_cast<std::size_t>(options.max_cuts)) {
+        result.cut_rounds < options.max_cut_rounds && lp.cuts().size() < static_cast<std::size_t>(options.max_cuts) &&
+        !(std::isfinite(options.cut_target) && proves_optimal(result.bound, options.cut_target))) {
       // Converged: cut the LP solution off and go on (Jepsen et al. 2008).
       SeparationOptions so = options.separation;
       so.max_cuts = std::min(so.max_cuts, options.max_cuts - static_cast<int>(lp.cuts().size()));

@@ -87,6 +87,9 @@ struct RootOptions {
   SeparationOptions separation;     ///< violation threshold, cuts per round
   int max_cuts = 150;               ///< cuts in the master at most (separation stops there)
   int max_cut_rounds = 10;          ///< separation rounds that added cuts, at most
+  /// A known solution's value (exact: the incumbent z): no separation once
+  /// the bound proves it optimal (tolerance.hpp), nothing left to cut.
+  double cut_target = -std::numeric_limits<double>::infinity();
 };
 
 struct RootResult {

@@ -235,6 +235,7 @@ RootResult root(const Problem& problem, Context& ctx, const Options& options,
   ro.critical = &ctx.critical;
   ro.share_identical_agents = options.share_identical_agents;
   ro.separate_cuts = options.cuts == Cuts::subset_row;
+  ro.cut_target = ctx.incumbent.objective;
   RootResult r = solve_root(problem, ctx.graphs, ctx.incumbent_columns,
                             ctx.have_pool ? &ctx.pool : nullptr, deadline, ro);
   ctx.labels += r.labels;
