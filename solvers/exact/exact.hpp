@@ -74,8 +74,9 @@ struct Options {
   /// Off: every agent separately (`--separate-agents`).
   bool share_identical_agents = true;
   /// Subset-row cuts separated at the root once its generation converges,
-  /// kept in every branch-and-price node's master (`--cuts`).
-  Cuts cuts = Cuts::none;
+  /// kept in every branch-and-price node's master (`--cuts`; default on,
+  /// measured in docs/exact.md "Subset-row cuts"; none: the run of before).
+  Cuts cuts = Cuts::subset_row;
   /// Problems with the options (empty: valid).
   std::vector<std::string> validate() const;
 };

@@ -23,7 +23,7 @@ struct ExactOptions {
   long long max_bp_nodes = 0;
   bool branching = false;
   bool separate_agents = false;
-  std::string cuts = "none";
+  std::string cuts = "subset-row";
   std::string start = "ils";
   std::vector<std::string> latest_start;
 };

@@ -109,7 +109,9 @@ TEST(ExactBranchAndPrice, EqualsExactOnGeneratedInstances) {
     const Problem p = family_problem(family, 6, 30, seed, FuelModel::path);
     SCOPED_TRACE(p.name());
     const Solution today = exact::solve(p, {.time_limit_s = 60.0});
-    const Solution bp = exact::solve(p, {.time_limit_s = 60.0, .branching = true});
+    // The tree without subset-row cuts, so that both rules get used (the
+    // cuts' tighter roots need fewer branches); `today` cuts (the default).
+    const Solution bp = exact::solve(p, {.time_limit_s = 60.0, .branching = true, .cuts = exact::Cuts::none});
     ASSERT_EQ(today.status, Status::optimal);
     ASSERT_EQ(bp.status, Status::optimal);
     EXPECT_NEAR(bp.objective, today.objective, tol(today.objective));
@@ -152,14 +154,16 @@ TEST(ExactBranchAndPrice, TakesOverWhenTheGapEnumerationIsIncomplete) {
   // proves the optimum by branch-and-price (without full enumeration). With
   // the root keeping every set's best order (docs/exact.md "Bound") the root
   // bound closes more tiny instances, so more seeds are drawn to meet some
-  // with an LP gap.
+  // with an LP gap. Without subset-row cuts: with them the root closes
+  // every one of these instances.
   long long used = 0;
   for (std::uint64_t seed = 1; seed <= 300; ++seed) {
     const Problem p = tiny_problem(seed * 7919 + 5, {});
     SCOPED_TRACE(p.name());
     const double optimum = brute_force(p).objective;
     const Solution s =
-        exact::solve(p, {.time_limit_s = 30.0, .enumeration_budget = 0, .gap_enumeration_budget = 1});
+        exact::solve(p, {.time_limit_s = 30.0, .enumeration_budget = 0, .gap_enumeration_budget = 1,
+                         .cuts = exact::Cuts::none});
     ASSERT_EQ(s.status, Status::optimal);
     EXPECT_NEAR(s.objective, optimum, tol(optimum));
     EXPECT_GE(*s.bound, optimum - tol(optimum));

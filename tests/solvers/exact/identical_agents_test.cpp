@@ -250,7 +250,9 @@ TEST(IdenticalAgents, BranchAndPriceSplitsClassesAndStaysExact) {
     const Problem p = generated_team(family, seed);
     SCOPED_TRACE(p.name());
     ASSERT_EQ(exact::agent_classes(graphs_of(p), true).size(), 1u);
-    exact::Options o{.time_limit_s = 60.0, .branching = true};
+    // Without subset-row cuts: their tighter root leaves these trees no
+    // agent-task branch to make (the default exact below cuts).
+    exact::Options o{.time_limit_s = 60.0, .branching = true, .cuts = exact::Cuts::none};
     const Solution shared = exact::solve(p, o);
     o.share_identical_agents = false;
     const Solution separate = exact::solve(p, o);
