@@ -11,6 +11,7 @@ add_library(teamtask_exact
   labeling_price.cpp
   labeling_dssr.cpp
   labeling_enumerate.cpp
+  labeling_time_bound.cpp
   master_lp.cpp
   master_cbc.cpp
   column_generation.cpp

@@ -15,10 +15,12 @@
 // over its kept orders).
 
 #include <algorithm>
+#include <limits>
 #include <unordered_map>
 
 #include "solvers/exact/labeling.hpp"
 #include "solvers/exact/labeling_detail.hpp"
+#include "solvers/exact/labeling_time_bound.hpp"
 
 namespace teamtask::exact {
 
@@ -36,7 +38,7 @@ class Enumerator {
   Enumerator(const AgentGraph& g, std::span<const double> pi, double threshold,
              const Deadline& deadline, long long budget)
       : g_(g), pi_(pi), threshold_(threshold), deadline_(deadline), budget_(budget),
-        bits_(g.num_tasks) {}
+        bits_(g.num_tasks), time_(g, pi) {}
 
   EnumerationResult run() {
     std::vector<int> level;
@@ -85,6 +87,15 @@ class Enumerator {
       if (gain > 0.0) gains_.push_back(gain);
     }
     l.bound = l.adjusted + detail::top_sum(gains_, g_.max_bundle - l.count);
+    if (l.bound >= threshold_ && threshold_ > -std::numeric_limits<double>::infinity()) {
+      // The time knapsack over the same open tasks (labeling_time_bound.hpp):
+      // it bounds every elementary completion too, so the smaller is kept.
+      const std::uint64_t* set = scratch_.data();
+      const double knapsack = time_.bound(l.ready, [&](TaskIndex m) {
+        return !BitStore::test(set, m) && !detail::unreachable(g_, l, m, detail::earliest_next(g_, l, m));
+      });
+      l.bound = std::min(l.bound, l.adjusted + knapsack);
+    }
     const bool closes = detail::can_close(g_, l) &&
                         l.score - detail::closing_fuel(g_, l) > kPositiveScore &&
                         l.adjusted - detail::closing_fuel(g_, l) >= threshold_;
@@ -213,6 +224,7 @@ class Enumerator {
   std::vector<int> closings_;  ///< labels whose closed path is a candidate column
   std::vector<std::uint64_t> scratch_;
   std::vector<double> gains_;
+  detail::TimeKnapsack time_;  ///< the time-resource completion bound
   long long created_ = 0;
   bool stopped_ = false;
   bool timed_out_ = false;  ///< the deadline (not the budget) stopped it

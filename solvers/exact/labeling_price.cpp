@@ -12,12 +12,14 @@
 // as much. With Theta = every task, every path is elementary.
 
 #include <algorithm>
+#include <limits>
 #include <functional>
 #include <optional>
 #include <queue>
 
 #include "solvers/exact/labeling_detail.hpp"
 #include "solvers/exact/labeling_relaxed.hpp"
+#include "solvers/exact/labeling_time_bound.hpp"
 
 namespace teamtask::exact::detail {
 
@@ -63,10 +65,17 @@ std::vector<std::pair<double, int>> drain(Heap& heap) {
 class Pricer {
  public:
   Pricer(const AgentGraph& g, std::span<const double> pi, double floor, int max_columns,
-         const Deadline& deadline, long long budget, int beam, const CriticalSet& critical)
+         const Deadline& deadline, long long budget, int beam, const CriticalSet& critical,
+         bool time_bound)
       : g_(g), pi_(pi), floor_(floor), max_columns_(std::max(1, max_columns)), beam_(beam),
         deadline_(deadline), budget_(budget), critical_(critical), bits_(std::max(1, critical.size)),
-        buckets_(static_cast<std::size_t>(g.num_tasks)) {}
+        buckets_(static_cast<std::size_t>(g.num_tasks)) {
+    if (time_bound) time_.emplace(g, pi);
+    constant_gains_ = !g.retime;
+    for (const TaskIndex m : g.tasks) {
+      if (g.plain[static_cast<std::size_t>(m)] == 0 || g.discount[m] != 0.0) constant_gains_ = false;
+    }
+  }
 
   RelaxedPricing run() {
     set_.assign(static_cast<std::size_t>(bits_.words()), 0);
@@ -148,7 +157,9 @@ class Pricer {
   /// tasks are looked at); when that cannot prune, with the gains at the
   /// earliest start after `l`, walking the same list until no task left can
   /// enter the best L_t - count (each task's true gain is at most both
-  /// values, so the smaller sum is a bound too).
+  /// values, so the smaller sum is a bound too). Between the two, the time
+  /// knapsack (labeling_time_bound.hpp) over the same open tasks; every
+  /// bound holds for every elementary completion, so the smallest is kept.
   double completion_bound(const Label& l, const std::uint64_t* set) {
     const int slots = g_.max_bundle - l.count;
     if (slots <= 0) return l.adjusted;
@@ -161,6 +172,15 @@ class Pricer {
       ++taken;
     }
     if (quick <= prune_floor()) return quick;
+    if (time_) {
+      const double knapsack =
+          l.adjusted + time_->bound(l.ready, [&](TaskIndex m) { return open_after(l, set, m); });
+      quick = std::min(quick, knapsack);
+      if (quick <= prune_floor()) return quick;
+    }
+    // Gains that do not depend on the start time: the second stage would
+    // sum the same gains of the same open tasks.
+    if (constant_gains_) return quick;
     gains_.clear();
     // The gain of an open task is at most its static gain: only tasks whose
     // static gain beats the smallest of the best `slots` found can matter.
@@ -359,6 +379,10 @@ class Pricer {
   std::vector<double> gains_;
   std::vector<TaskIndex> critical_tasks_;  ///< usable tasks in Theta
   std::vector<std::pair<double, TaskIndex>> static_gains_;  ///< positive gain bounds, best first
+  std::optional<TimeKnapsack> time_;  ///< the time-resource bound, when enabled
+  /// Every task's reward is constant in time (default kind, discount 0), so
+  /// a gain bound does not depend on the start time.
+  bool constant_gains_ = false;
   long long created_ = 0;
   bool stopped_ = false;
   bool timed_out_ = false;  ///< the deadline (not the budget) stopped it
@@ -368,8 +392,8 @@ class Pricer {
 
 RelaxedPricing price_relaxed(const AgentGraph& g, std::span<const double> pi, double floor,
                              int max_columns, const Deadline& deadline, long long label_budget,
-                             int beam, const CriticalSet& critical) {
-  return Pricer(g, pi, floor, max_columns, deadline, label_budget, beam, critical).run();
+                             int beam, const CriticalSet& critical, bool time_bound) {
+  return Pricer(g, pi, floor, max_columns, deadline, label_budget, beam, critical, time_bound).run();
 }
 
 }  // namespace teamtask::exact::detail

@@ -44,8 +44,10 @@ struct RelaxedPricing {
   bool stopped = false;  ///< the deadline or the label budget stopped the pass
 };
 
+/// time_bound: add the time-resource completion bound (labeling_time_bound.hpp)
+/// to the count bound; off only to test it (the best path does not depend on it).
 RelaxedPricing price_relaxed(const AgentGraph& g, std::span<const double> pi, double floor,
                              int max_columns, const Deadline& deadline, long long label_budget,
-                             int beam, const CriticalSet& critical);
+                             int beam, const CriticalSet& critical, bool time_bound = true);
 
 }  // namespace teamtask::exact::detail

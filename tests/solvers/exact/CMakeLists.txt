@@ -3,7 +3,7 @@
 # every score kind (score_kinds_test.cpp).
 teamtask_test(test_exact
   SOURCES brute_force.cpp tiny.cpp oracle_test.cpp family_test.cpp assignment_test.cpp
-          time_limit_test.cpp labeling_test.cpp labeling_dssr_test.cpp labeling_carry_test.cpp score_kinds_test.cpp
+          time_limit_test.cpp labeling_test.cpp labeling_dssr_test.cpp labeling_carry_test.cpp labeling_time_bound_test.cpp score_kinds_test.cpp
           soundness_test.cpp
           work_limits_test.cpp moving_oracle.cpp moving_test.cpp latest_start_test.cpp
           top_oracle.cpp top_test.cpp branch_and_price_test.cpp start_test.cpp
