@@ -87,13 +87,17 @@ class Enumerator {
       if (gain > 0.0) gains_.push_back(gain);
     }
     l.bound = l.adjusted + detail::top_sum(gains_, g_.max_bundle - l.count);
-    if (l.bound >= threshold_ && threshold_ > -std::numeric_limits<double>::infinity()) {
+    if (l.bound >= threshold_ && threshold_ > -std::numeric_limits<double>::infinity() &&
+        time_.may_beat_count(l.ready, g_.max_bundle - l.count)) {
       // The time knapsack over the same open tasks (labeling_time_bound.hpp):
       // it bounds every elementary completion too, so the smaller is kept.
       const std::uint64_t* set = scratch_.data();
-      const double knapsack = time_.bound(l.ready, [&](TaskIndex m) {
-        return !BitStore::test(set, m) && !detail::unreachable(g_, l, m, detail::earliest_next(g_, l, m));
-      });
+      const double knapsack = time_.bound(
+          l.ready,
+          [&](TaskIndex m) {
+            return !BitStore::test(set, m) && !detail::unreachable(g_, l, m, detail::earliest_next(g_, l, m));
+          },
+          l.bound - l.adjusted);
       l.bound = std::min(l.bound, l.adjusted + knapsack);
     }
     const bool closes = detail::can_close(g_, l) &&

@@ -172,9 +172,11 @@ class Pricer {
       ++taken;
     }
     if (quick <= prune_floor()) return quick;
-    if (time_) {
+    if (time_ && time_->may_beat_count(l.ready, slots)) {
+      // Stopped once it reaches the count bound (short routes: after a few items).
       const double knapsack =
-          l.adjusted + time_->bound(l.ready, [&](TaskIndex m) { return open_after(l, set, m); });
+          l.adjusted +
+          time_->bound(l.ready, [&](TaskIndex m) { return open_after(l, set, m); }, quick - l.adjusted);
       quick = std::min(quick, knapsack);
       if (quick <= prune_floor()) return quick;
     }

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 namespace teamtask::exact::detail {
 
@@ -80,6 +81,9 @@ TimeKnapsack::TimeKnapsack(const AgentGraph& g, std::span<const double> pi) {
     const double rb = ratio(b);
     return ra > rb || (ra == rb && a.task < b.task);
   });
+  for (const Item& item : items_) heaviest_.push_back(item.weight);
+  std::sort(heaviest_.begin(), heaviest_.end(), std::greater<>());
+  for (std::size_t k = 1; k < heaviest_.size(); ++k) heaviest_[k] += heaviest_[k - 1];
 }
 
 }  // namespace teamtask::exact::detail

@@ -17,6 +17,7 @@
 // fractional optimum (items by gain / weight, best first, the last one cut)
 // bounds every such solution.
 
+#include <algorithm>
 #include <limits>
 #include <span>
 #include <vector>
@@ -39,9 +40,12 @@ class TimeKnapsack {
 
   /// Upper bound on the adjusted gain (without the return leg's fuel, >= 0)
   /// of every elementary completion of a label ready (finished its last
-  /// task) at `ready` whose tasks all satisfy open(m).
+  /// task) at `ready` whose tasks all satisfy open(m). Stops as soon as the
+  /// sum reaches `enough` (a bound the caller has already) and then returns
+  /// a value >= enough, so min(enough, result) is a bound either way.
   template <class Open>
-  double bound(double ready, Open&& open) const {
+  double bound(double ready, Open&& open,
+               double enough = std::numeric_limits<double>::infinity()) const {
     double room = horizon_ - ready;
     if (room < 0.0) return 0.0;
     double sum = 0.0;
@@ -50,12 +54,23 @@ class TimeKnapsack {
       if (item.weight <= room) {
         sum += item.gain;
         room -= item.weight;
+        if (sum >= enough) return sum;
       } else {
         sum += item.gain * (room / item.weight);
         break;
       }
     }
     return sum;
+  }
+
+  /// Can the knapsack be below the count bound of `slots` tasks for a label
+  /// ready at `ready`? Not when the `slots` heaviest items fit in the room
+  /// left: then the count bound's tasks are a 0/1 solution of the knapsack,
+  /// so its optimum is at least their gains (short routes: skipped).
+  bool may_beat_count(double ready, int slots) const {
+    if (slots <= 0 || items_.empty()) return false;
+    const auto k = static_cast<std::size_t>(std::min<std::size_t>(static_cast<std::size_t>(slots), items_.size()));
+    return heaviest_[k - 1] > horizon_ - ready;
   }
 
   /// The horizon H (with its rounding allowance): no task of a feasible path
@@ -65,6 +80,7 @@ class TimeKnapsack {
 
  private:
   std::vector<Item> items_;
+  std::vector<double> heaviest_;  ///< [k]: the sum of the k + 1 largest weights
   double horizon_ = std::numeric_limits<double>::infinity();
 };
 

@@ -151,6 +151,12 @@ void check_labels(const exact::AgentGraph& g, const std::vector<double>& pi, con
       if (on_path[static_cast<std::size_t>(item.task)] == 0) gains.push_back(item.gain);
     }
     const double count_bound = exact::detail::top_sum(gains, g.max_bundle - l.count);
+    // Stopped at the count bound, as the pricing calls it: still a bound.
+    const double capped =
+        kn.bound(l.ready, [&](TaskIndex m) { return on_path[static_cast<std::size_t>(m)] == 0; }, count_bound);
+    if (std::isfinite(best)) {
+      EXPECT_GE(std::min(count_bound, capped), best - tol(best));
+    }
     ++counts.labels;
     counts.tighter += bound < count_bound - 1e-9 ? 1 : 0;
     if (l.count < g.max_bundle) check_labels(g, pi, kn, &l, on_path, counts);
@@ -202,6 +208,7 @@ TEST(LabelingTimeBound, ItemsHorizonAndCutItemByHand) {
   const auto both = [](TaskIndex) { return true; };
   EXPECT_NEAR(kn.bound(0.0, both), 75.0, 1e-9);                         // both fit (40 <= 50)
   EXPECT_NEAR(kn.bound(20.0, both), 45.0 + 30.0 * (10.0 / 20.0), 1e-5);  // b whole, half of a
+  EXPECT_NEAR(kn.bound(20.0, both, 40.0), 45.0, 1e-9);  // stopped once the sum reaches 40
 }
 
 TEST(LabelingTimeBound, PricingMatchesTheElementaryLabelingWithoutIt) {
