@@ -12,7 +12,6 @@
 // as much. With Theta = every task, every path is elementary.
 
 #include <algorithm>
-#include <limits>
 #include <functional>
 #include <optional>
 #include <queue>
