@@ -17,6 +17,15 @@ function(teamtask_test_flags name)
   if(TEAMTASK_SANITIZE)
     target_compile_options(${name} PRIVATE -O0)
   endif()
+  # GCC 12 at -O3 reports std::string memcpy bounds ("exceeds maximum
+  # object size", "pointer overflow") inside <bits/char_traits.h> in four
+  # test files once the standard headers come from the precompiled header
+  # (false positives of the family of GCC bug 105329); the library code
+  # keeps both warnings.
+  if(TEAMTASK_PCH)
+    target_compile_options(${name} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-stringop-overflow>
+                                           $<$<CXX_COMPILER_ID:GNU>:-Wno-array-bounds>)
+  endif()
 endfunction()
 
 # The headers nearly every test translation unit parses (GoogleTest, gmock,
