@@ -14,6 +14,7 @@
 #include "solvers/acbba/acbba.hpp"
 #include "solvers/acbba/agent.hpp"
 #include "solvers/acbba/digest.hpp"
+#include "tests/solvers/acbba/expect_valid.hpp"
 #include "verify/check.hpp"
 
 namespace teamtask::acbba {
@@ -102,13 +103,7 @@ TEST(AcbbaDigest, AnAgentsDigestFollowsItsView) {
   }
 }
 
-void expect_valid(const Problem& p, const Solution& s, const std::string& what) {
-  EXPECT_EQ(s.status, Status::converged) << what;
-  EXPECT_EQ(s.stats.extra.at("disagreements"), 0.0) << what;
-  EXPECT_EQ(s.stats.extra.at("conflicts_dropped"), 0.0) << what;
-  const auto report = verify::check(p, to_record(p, s));
-  EXPECT_TRUE(report.ok()) << what << ": " << (report.ok() ? "" : report.violation->message);
-}
+using testing::expect_valid;
 
 // Two agents; every update of agent 1 to agent 0 is lost, and so are the
 // first block answers of 1 to 0: agent 0 learns 1's bids only from a later

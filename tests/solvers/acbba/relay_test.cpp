@@ -16,6 +16,7 @@
 #include "solvers/acbba/acbba.hpp"
 #include "solvers/acbba/agent.hpp"
 #include "solvers/acbba/relay.hpp"
+#include "tests/solvers/acbba/expect_valid.hpp"
 #include "verify/check.hpp"
 
 namespace teamtask::acbba {
@@ -94,14 +95,7 @@ TEST(AcbbaRelay, ACoveredRelayIsNotSentAnUncoveredOneIs) {
   EXPECT_FALSE(sends_task(relay_of_a_claim({1, 0, 1}), 0, claim));   // complete graph: pruned
 }
 
-/// Converged, conflict-free, verified, no conflict resolution needed.
-void expect_valid(const Problem& p, const Solution& s, const std::string& what) {
-  EXPECT_EQ(s.status, Status::converged) << what;
-  EXPECT_EQ(s.stats.extra.at("disagreements"), 0.0) << what;
-  EXPECT_EQ(s.stats.extra.at("conflicts_dropped"), 0.0) << what;
-  const auto report = verify::check(p, to_record(p, s));
-  EXPECT_TRUE(report.ok()) << what << ": " << (report.ok() ? "" : report.violation->message);
-}
+using testing::expect_valid;
 
 // On a full network every relay is pruned: the updates are the bidders' own
 // entries and withdrawals, far fewer transmissions than flooding.

@@ -30,23 +30,6 @@ double extra(const Solution& s, const std::string& key) {
   return it == s.stats.extra.end() ? 0.0 : it->second;
 }
 
-/// m copies of tiny_problem(seed)'s first agent (distinct ids), rewards
-/// without discount (so the compact MILP applies).
-Problem::Data team_data(std::uint64_t seed, int m, int max_tasks) {
-  const Problem base = tiny_problem(seed, {.max_agents = 1, .max_tasks = max_tasks});
-  Problem::Data d = base.data();
-  for (Task& t : d.tasks) t.discount = 0.0;
-  const Agent a = d.agents.front();
-  d.agents.clear();
-  for (int k = 0; k < m; ++k) {
-    Agent b = a;
-    b.id = 10 + 3 * k;
-    d.agents.push_back(b);
-  }
-  d.name += "-team" + std::to_string(m);
-  return d;
-}
-
 /// Three copies of a generated instance's first agent (every task allowed), path fuel.
 Problem generated_team(instances::Family family, std::uint64_t seed) {
   Problem::Data d = family_problem(family, 3, 16 + static_cast<int>(seed % 3) * 4, seed, FuelModel::path).data();
@@ -103,7 +86,7 @@ TEST(IdenticalAgents, TeamsEqualBruteForceAndTheCompactMilp) {
   int shared_classes = 0;
   for (int m = 2; m <= 4; ++m) {
     for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-      const Problem p(team_data(seed * 2654435761ULL + static_cast<std::uint64_t>(m), m, m == 4 ? 6 : 7));
+      const Problem p(identical_team(seed * 2654435761ULL + static_cast<std::uint64_t>(m), m, m == 4 ? 6 : 7));
       SCOPED_TRACE(p.name());
       const auto classes = exact::agent_classes(graphs_of(p), true);
       ASSERT_EQ(classes.size(), 1u);  // copies of one agent: one class
@@ -158,7 +141,7 @@ TEST(IdenticalAgents, AgentsDifferingInOneAttributeDoNotShare) {
   for (const Differs what : {Differs::speed, Differs::start, Differs::fuel, Differs::avail, Differs::return_by,
                              Differs::home}) {
     for (std::uint64_t seed = 1; seed <= 6; ++seed) {
-      Problem::Data d = team_data(seed * 104729 + static_cast<std::uint64_t>(what), 3, 7);
+      Problem::Data d = identical_team(seed * 104729 + static_cast<std::uint64_t>(what), 3, 7);
       // Every task possible for every agent, so only the attribute tells them apart.
       d.compatibility.reset();
       change(d.agents.back(), what);
@@ -177,7 +160,7 @@ TEST(IdenticalAgents, AgentsDifferingInOneAttributeDoNotShare) {
 }
 
 TEST(IdenticalAgents, LatestStartSeparatesAnAgent) {
-  const Problem p(team_data(31, 3, 7));
+  const Problem p(identical_team(31, 3, 7));
   exact::Options o{.time_limit_s = 30.0, .enumeration_budget = 0};
   o.latest_start[p.agent(1).id] = 40.0;
   const std::vector<exact::AgentGraph> graphs{exact::build_agent_graph(p, 0), exact::build_agent_graph(p, 1, 40.0),
@@ -194,7 +177,7 @@ TEST(IdenticalAgents, LatestStartSeparatesAnAgent) {
 }
 
 TEST(IdenticalAgents, SharingOffGivesOneClassPerAgent) {
-  const Problem p(team_data(5, 4, 6));
+  const Problem p(identical_team(5, 4, 6));
   const auto classes = exact::agent_classes(graphs_of(p), false);
   ASSERT_EQ(classes.size(), 4u);
   for (std::size_t i = 0; i < classes.size(); ++i) EXPECT_EQ(classes[i], (std::vector<AgentIndex>{static_cast<AgentIndex>(i)}));
@@ -203,7 +186,7 @@ TEST(IdenticalAgents, SharingOffGivesOneClassPerAgent) {
 TEST(IdenticalAgents, AnAgentTaskDecisionSplitsTheClass) {
   // "j forbidden for agent 1" (branching.hpp rule 2) removes j from agent
   // 1's graph only: agent 1 leaves the class, the others stay together.
-  Problem::Data d = team_data(77, 3, 7);
+  Problem::Data d = identical_team(77, 3, 7);
   d.compatibility.reset();
   const Problem p(std::move(d));
   ASSERT_GT(p.num_tasks(), 0);
@@ -223,7 +206,7 @@ TEST(IdenticalAgents, AnAgentTaskDecisionSplitsTheClass) {
 
 TEST(IdenticalAgents, BranchAndPriceEqualsBruteForceOnTeams) {
   for (std::uint64_t seed = 1; seed <= 30; ++seed) {
-    Problem::Data d = team_data(seed * 6151 + 11, 2 + static_cast<int>(seed % 2), 7);
+    Problem::Data d = identical_team(seed * 6151 + 11, 2 + static_cast<int>(seed % 2), 7);
     d.max_bundle = 2 + static_cast<int>(seed % 2);
     const Problem p(std::move(d));
     SCOPED_TRACE(p.name());

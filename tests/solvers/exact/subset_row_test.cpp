@@ -75,28 +75,12 @@ int expect_same_optimum(const Problem& p, double optimum, bool tree = true) {
   return cuts;
 }
 
-/// m copies of tiny_problem(seed)'s first agent, rewards without discount.
-Problem team(std::uint64_t seed, int m, int max_tasks, FuelModel fuel) {
-  const Problem base = tiny_problem(seed, {.max_agents = 1, .max_tasks = max_tasks, .fuel = fuel});
-  Problem::Data d = base.data();
-  for (Task& t : d.tasks) t.discount = 0.0;
-  const Agent a = d.agents.front();
-  d.agents.clear();
-  for (int k = 0; k < m; ++k) {
-    Agent b = a;
-    b.id = 10 + 3 * k;
-    d.agents.push_back(b);
-  }
-  d.name += "-team" + std::to_string(m);
-  return Problem(std::move(d));
-}
-
 TEST(SubsetRow, TeamsEqualWithoutCutsBruteForceAndCompactMilp) {
   int cut_runs = 0;
   for (int m = 2; m <= 4; ++m) {
     for (std::uint64_t seed = 1; seed <= 8; ++seed) {
-      const Problem p = team(seed * 7919 + static_cast<std::uint64_t>(m), m, 7,
-                             seed % 2 ? FuelModel::path : FuelModel::constant);
+      const Problem p(identical_team(seed * 7919 + static_cast<std::uint64_t>(m), m, 7,
+                                     seed % 2 ? FuelModel::path : FuelModel::constant));
       SCOPED_TRACE(p.name());
       const double optimum = brute_force(p).objective;
       EXPECT_NEAR(compact_milp(p).objective, optimum, tol(optimum));

@@ -53,6 +53,21 @@ Problem tiny_problem(std::uint64_t seed, const TinyOptions& o) {
   return Problem(std::move(d));
 }
 
+Problem::Data identical_team(std::uint64_t seed, int m, int max_tasks, FuelModel fuel) {
+  const Problem base = tiny_problem(seed, {.max_agents = 1, .max_tasks = max_tasks, .fuel = fuel});
+  Problem::Data d = base.data();
+  for (Task& t : d.tasks) t.discount = 0.0;
+  const Agent a = d.agents.front();
+  d.agents.clear();
+  for (int k = 0; k < m; ++k) {
+    Agent b = a;
+    b.id = 10 + 3 * k;
+    d.agents.push_back(b);
+  }
+  d.name += "-team" + std::to_string(m);
+  return d;
+}
+
 Problem family_problem(instances::Family family, int agents, int tasks, std::uint64_t seed,
                        FuelModel fuel, int max_bundle) {
   instances::GeneratorOptions g{.family = family, .agents = agents, .tasks = tasks, .seed = seed,

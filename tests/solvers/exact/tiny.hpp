@@ -22,6 +22,12 @@ struct TinyOptions {
 /// A random instance from `seed` (deterministic).
 Problem tiny_problem(std::uint64_t seed, const TinyOptions& options);
 
+/// m copies of tiny_problem(seed)'s first agent (ids 10, 13, 16, ...),
+/// rewards without discount (so that the compact MILP applies): a team of
+/// identical agents (docs/exact.md "Identical agents").
+Problem::Data identical_team(std::uint64_t seed, int m, int max_tasks,
+                             FuelModel fuel = FuelModel::constant);
+
 /// A family instance (instances::generate) of the given size.
 Problem family_problem(instances::Family family, int agents, int tasks, std::uint64_t seed,
                        FuelModel fuel, int max_bundle = 0);
